@@ -1,0 +1,13 @@
+# One shared library per plugin, each linked against libglint only.
+glint_add_plugin(camera_pinhole cameras/pinhole.cpp)
+glint_add_plugin(camera_thin_lens cameras/thin_lens.cpp)
+glint_add_plugin(shape_sphere shapes/sphere.cpp)
+glint_add_plugin(shape_quadric shapes/quadric.cpp)
+glint_add_plugin(shape_mesh shapes/mesh.cpp)
+glint_add_plugin(material_phong materials/phong.cpp)
+glint_add_plugin(material_mirror materials/mirror.cpp)
+glint_add_plugin(material_glass materials/glass.cpp)
+glint_add_plugin(texture_checker textures/checker.cpp)
+glint_add_plugin(light_point lights/point.cpp)
+glint_add_plugin(light_directional lights/directional.cpp)
+glint_add_plugin(integrator_whitted integrators/whitted.cpp)

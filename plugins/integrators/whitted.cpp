@@ -1,0 +1,79 @@
+// Whitted ray tracing (Whitted 1980), traced as POV-Ray 3.7 does (povray-model.md section 8):
+// local shading from every light with shadow rays that pass through transparent surfaces,
+// plus recursion into each delta lobe, to a maximum depth and a contribution cut-off.
+// Covers light paths E S* D L with delta lights.
+#include "glint/plugin.h"
+#include "glint/render.h"
+#include "glint/scene.h"
+
+namespace glint {
+namespace {
+
+class Whitted final : public SamplingIntegrator {
+ public:
+  explicit Whitted(const Params& p) : max_depth_(p.get_int("max_depth")), cutoff_(p.get_float("cutoff")) {}
+
+  Color li(const Scene& scene, const Ray& ray, Sampler& sampler, AovSample* aov) const override {
+    return trace(scene, ray, 0, 1.0, sampler, aov);
+  }
+  std::string name() const override { return "whitted"; }
+
+ private:
+  Color trace(const Scene& scene, const Ray& ray, int depth, double weight, Sampler& sampler, AovSample* aov) const {
+    if (depth >= max_depth_ || weight < cutoff_) return Color(0.0);
+    Hit hit;
+    if (!scene.intersect(ray, hit)) return scene.background;
+    const Material* m = hit.material;
+    if (aov) {
+      aov->depth = hit.t * glm::length(ray.direction);
+      aov->normal = hit.ns;
+      aov->albedo = m ? m->albedo(hit) : Color(0.0);
+    }
+    if (!m) return Color(0.0);
+
+    Color L = m->ambient(hit) * scene.ambient_light;
+    if (m->lobes() & (kLobeDiffuse | kLobeGlossy)) {
+      const Vec3 n = hit.facing_normal();
+      for (const auto& light : scene.lights()) {
+        const LightSample ls = light->sample(hit.p, Vec2(0.5));
+        if (glm::dot(n, ls.wi) < 1e-10) continue;
+        const Color f = m->eval(hit, hit.wo, ls.wi);
+        if (is_black(f)) continue;
+        const Color t = light->casts_shadows() ? scene.transmittance(hit, ls) : Color(1.0);
+        L += f * ls.irradiance * t;
+      }
+    }
+    SpecularBranch branches[2];
+    const int count = m->specular_branches(hit, hit.wo, branches);
+    for (int i = 0; i < count; ++i) {
+      const SpecularBranch& b = branches[i];
+      const double w = weight * max_component(b.weight);
+      if (w < cutoff_) continue;
+      L += b.weight * trace(scene, hit.spawn(b.direction), depth + 1, w, sampler, nullptr);
+    }
+    // A ray that travelled inside an absorbing object loses light on the way (Beer-Lambert).
+    if (!hit.front_face && m->has_interior_absorption())
+      L *= m->interior_transmittance(hit.t * glm::length(ray.direction));
+    return L;
+  }
+
+  int max_depth_;
+  double cutoff_;
+};
+
+}  // namespace
+}  // namespace glint
+
+GLINT_PLUGIN(registry) {
+  using namespace glint;
+  registry.add<Integrator>(
+      Schema{"integrator", "whitted",
+             "Whitted ray tracing as POV-Ray 3.7 does it: paths E S* D L with delta lights.",
+             {
+                 {"max_depth", ParamType::Int, 5, "Ray tree depth; deeper rays return black (POV-Ray max_trace_level)",
+                  Range::closed(1, 256)},
+                 {"cutoff", ParamType::Float, 1.0 / 255, "Rays weighing less return black (POV-Ray adc_bailout)",
+                  Range::closed(0, 1)},
+             }},
+      [](const Params& p) { return std::make_unique<Whitted>(p); });
+}

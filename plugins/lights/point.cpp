@@ -1,0 +1,51 @@
+// A point light. Its colour is what a white Lambertian surface facing it reflects (POV-Ray's
+// convention, irradiance pi * colour); falloff "none" is POV-Ray's default, "inverse_square" the
+// physical 1/r^2 (then colour * pi is the intensity in W/sr).
+#include "glint/plugin.h"
+
+namespace glint {
+namespace {
+
+class PointLight final : public Light {
+ public:
+  explicit PointLight(const Params& p)
+      : position_(p.get_vec3("position")),
+        color_(p.get_color("color")),
+        inverse_square_(p.get_string("falloff") == "inverse_square"),
+        shadows_(p.get_bool("shadows")) {}
+
+  LightSample sample(const Vec3& p, const Vec2&) const override {
+    LightSample s;
+    const Vec3 to_light = position_ - p;
+    const double d2 = glm::dot(to_light, to_light);
+    s.wi = to_light / std::sqrt(d2);
+    s.position = position_;
+    s.irradiance = kPi * color_ * (inverse_square_ ? 1.0 / d2 : 1.0);
+    return s;
+  }
+  bool is_delta() const override { return true; }
+  bool casts_shadows() const override { return shadows_; }
+  Vec3 position() const override { return position_; }
+
+ private:
+  Vec3 position_;
+  Color color_;
+  bool inverse_square_, shadows_;
+};
+
+}  // namespace
+}  // namespace glint
+
+GLINT_PLUGIN(registry) {
+  using namespace glint;
+  registry.add<Light>(
+      Schema{"light", "point", "A point light with POV-Ray (none) or physical (inverse_square) falloff.",
+             {
+                 {"position", ParamType::Vec3, Default::required(), "Position"},
+                 {"color", ParamType::Color, 1.0, "Colour: the radiance of a facing white diffuse surface",
+                  Range::non_negative()},
+                 {"falloff", ParamType::String, "none", "Distance falloff", {}, {"none", "inverse_square"}},
+                 {"shadows", ParamType::Bool, true, "Cast shadows (false: POV-Ray's shadowless)"},
+             }},
+      [](const Params& p) { return std::make_unique<PointLight>(p); });
+}

@@ -1,0 +1,2 @@
+add_subdirectory(glint)
+add_subdirectory(app)

@@ -1,0 +1,75 @@
+#include "cli.h"
+
+#include <charconv>
+
+namespace glint::cli {
+
+Args::Args(int argc, char** argv, int first) : args_(argv + first, argv + argc) {}
+
+bool Args::flag(const std::string& name) {
+  const auto it = std::find(args_.begin(), args_.end(), name);
+  if (it == args_.end()) return false;
+  args_.erase(it);
+  return true;
+}
+
+std::optional<std::string> Args::value(const std::string& name, const std::string& alias) {
+  std::optional<std::string> out;
+  for (size_t i = 0; i < args_.size();) {
+    if (args_[i] == name || (!alias.empty() && args_[i] == alias)) {
+      if (i + 1 >= args_.size()) throw UsageError(args_[i] + " needs a value");
+      out = args_[i + 1];
+      args_.erase(args_.begin() + long(i), args_.begin() + long(i) + 2);
+    } else if (args_[i].rfind(name + "=", 0) == 0) {
+      out = args_[i].substr(name.size() + 1);
+      args_.erase(args_.begin() + long(i));
+    } else {
+      ++i;
+    }
+  }
+  return out;
+}
+
+std::vector<std::string> Args::values(const std::string& name) {
+  std::vector<std::string> out;
+  for (size_t i = 0; i < args_.size();) {
+    if (args_[i] == name) {
+      if (i + 1 >= args_.size()) throw UsageError(name + " needs a value");
+      out.push_back(args_[i + 1]);
+      args_.erase(args_.begin() + long(i), args_.begin() + long(i) + 2);
+    } else if (args_[i].rfind(name + "=", 0) == 0) {
+      out.push_back(args_[i].substr(name.size() + 1));
+      args_.erase(args_.begin() + long(i));
+    } else {
+      ++i;
+    }
+  }
+  return out;
+}
+
+std::vector<std::string> Args::positional() {
+  for (const auto& a : args_)
+    if (a.size() > 1 && a[0] == '-') throw UsageError("unknown option " + a);
+  return args_;
+}
+
+int parse_int(const std::string& flag, const std::string& text, long lo, long hi) {
+  long v = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || end != text.data() + text.size() || v < lo || v > hi)
+    throw UsageError(flag + " needs an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                     "], not \"" + text + "\"");
+  return int(v);
+}
+
+Registry& registry(const std::vector<std::string>& plugin_paths) {
+  static Registry r;
+  static bool loaded = false;
+  if (!loaded) {
+    r.load_directories(plugin_search_path(plugin_paths));
+    loaded = true;
+  }
+  return r;
+}
+
+}  // namespace glint::cli

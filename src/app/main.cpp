@@ -1,0 +1,44 @@
+// glint: the command line.
+#include "cli.h"
+
+#include <cstdio>
+#include <cstring>
+
+namespace {
+
+const char* kUsage = R"(glint: a ray tracer built on Embree
+
+usage:
+  glint render PATH... [-o OUTDIR] [--spp N] [--threads N] [--seed S] [--resolution WxH]
+                       [--set KEY=VALUE]... [--display D] [--view V] [--format LIST]
+  glint info SCENE
+  glint compare A B [--diff OUT] [--threshold RMSE]
+  glint plugins [--describe NAME] [--markdown]
+
+every command takes --plugin-path DIR (repeatable); GLINT_PLUGIN_PATH adds folders too.
+exit status: 0 success, 1 bad command line, 2 a scene or image failed.
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    std::fputs(kUsage, argc < 2 ? stderr : stdout);
+    return argc < 2 ? glint::cli::kExitUsage : 0;
+  }
+  const std::string command = argv[1];
+  try {
+    if (command == "render") return glint::cli::render(argc, argv);
+    if (command == "info") return glint::cli::info(argc, argv);
+    if (command == "compare") return glint::cli::compare(argc, argv);
+    if (command == "plugins") return glint::cli::plugins(argc, argv);
+    std::fprintf(stderr, "glint: unknown command \"%s\"\n\n%s", command.c_str(), kUsage);
+    return glint::cli::kExitUsage;
+  } catch (const glint::cli::UsageError& e) {
+    std::fprintf(stderr, "glint %s: %s\n", command.c_str(), e.what());
+    return glint::cli::kExitUsage;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "glint %s: %s\n", command.c_str(), e.what());
+    return glint::cli::kExitFailed;
+  }
+}

@@ -1,0 +1,172 @@
+// glint render: one scene file, or every scene under a folder; a bad scene is reported and the
+// rest still render.
+#include "cli.h"
+
+#include "glint/builder.h"
+#include "glint/color.h"
+#include "glint/image_io.h"
+#include "glint/scene.h"
+
+#include <tbb/global_control.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <mutex>
+#include <sstream>
+
+namespace glint::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+struct Job {
+  fs::path scene;
+  fs::path output_stem;  // OUTDIR/<path relative to the folder given, without extension>
+};
+
+std::vector<Job> collect_jobs(const std::vector<std::string>& paths, const fs::path& outdir) {
+  std::vector<Job> jobs;
+  for (const auto& p : paths) {
+    const fs::path path(p);
+    std::error_code ec;
+    if (fs::is_directory(path, ec)) {
+      std::vector<fs::path> found;
+      for (auto it = fs::recursive_directory_iterator(path, fs::directory_options::skip_permission_denied, ec);
+           it != fs::recursive_directory_iterator(); it.increment(ec)) {
+        if (ec) break;
+        if (it->is_regular_file(ec) && it->path().extension() == ".json") found.push_back(it->path());
+      }
+      std::sort(found.begin(), found.end());
+      for (const auto& f : found) jobs.push_back({f, outdir / fs::relative(f, path).replace_extension()});
+    } else {
+      jobs.push_back({path, outdir / path.stem()});
+    }
+  }
+  return jobs;
+}
+
+// A one-line progress display with an ETA, on a terminal only.
+class Progress {
+ public:
+  Progress(std::string label, bool enabled) : label_(std::move(label)), enabled_(enabled), start_(Clock::now()) {}
+  void update(double fraction) {
+    if (!enabled_) return;
+    std::lock_guard lock(mutex_);
+    const auto now = Clock::now();
+    if (now - last_ < std::chrono::milliseconds(200) && fraction < 1) return;
+    last_ = now;
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const double eta = fraction > 0 ? elapsed * (1 - fraction) / fraction : 0;
+    std::fprintf(stderr, "\r  %s %3d%%  ETA %.1fs   ", label_.c_str(), int(fraction * 100), eta);
+    std::fflush(stderr);
+  }
+  void finish() {
+    if (enabled_) std::fprintf(stderr, "\r\033[K");
+  }
+
+ private:
+  std::string label_;
+  bool enabled_;
+  Clock::time_point start_, last_;
+  std::mutex mutex_;
+};
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::string item;
+  for (std::stringstream in(s); std::getline(in, item, sep);)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+}  // namespace
+
+int render(int argc, char** argv) {
+  Args args(argc, argv, 2);
+  const fs::path outdir = args.value("--output", "-o").value_or("out");
+  BuildOverrides overrides;
+  if (auto v = args.value("--spp")) overrides.spp = parse_int("--spp", *v, 1, 1 << 20);
+  if (auto v = args.value("--seed")) overrides.seed = uint64_t(parse_int("--seed", *v, 0, 1L << 31));
+  if (auto v = args.value("--resolution")) {
+    const auto x = v->find('x');
+    if (x == std::string::npos) throw UsageError("--resolution takes WxH, e.g. 640x480");
+    overrides.width = parse_int("--resolution", v->substr(0, x), 1, 32768);
+    overrides.height = parse_int("--resolution", v->substr(x + 1), 1, 32768);
+  }
+  const auto threads_arg = args.value("--threads");
+  const int threads = threads_arg ? parse_int("--threads", *threads_arg, 1, 1024) : 0;
+  const auto assignments = args.values("--set");
+  const auto plugin_paths = args.values("--plugin-path");
+  const std::string display = args.value("--display").value_or("");
+  const std::string view = args.value("--view").value_or("");
+  const auto formats = split(args.value("--format").value_or("exr,png"), ',');
+  const bool quiet = args.flag("--quiet");
+  const auto paths = args.positional();
+  if (paths.empty()) throw UsageError("render needs a scene file or folder");
+
+  std::optional<tbb::global_control> limit;
+  if (threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, size_t(threads));
+
+  Registry& reg = registry(plugin_paths);
+  for (const auto& e : reg.load_errors()) std::fprintf(stderr, "glint: warning: plugin %s\n", e.c_str());
+  const ColorManager colors;
+  if (!quiet) std::fprintf(stderr, "glint: colour: %s\n", colors.description().c_str());
+
+  const auto jobs = collect_jobs(paths, outdir);
+  if (jobs.empty()) throw UsageError("no scene files (*.json) found");
+  std::vector<std::pair<fs::path, std::string>> failures;
+  const bool tty = isatty(STDERR_FILENO) && !quiet;
+
+  for (const auto& job : jobs) {
+    const auto start = Clock::now();
+    try {
+      std::vector<std::string> warnings;
+      auto scene = load_scene(job.scene, reg, assignments, overrides, &warnings);
+      for (const auto& w : warnings) std::fprintf(stderr, "%s\n", w.c_str());
+      const auto loaded = Clock::now();
+      Film film(scene->film);
+      Progress progress(job.scene.string(), tty);
+      RenderOptions options;
+      options.seed = scene->seed;
+      options.spp = scene->film.spp;
+      options.progress = [&](double f) { progress.update(f); };
+      scene->integrator().render(*scene, film, options);
+      progress.finish();
+      if (const auto nan = film.nonfinite_summary(); !nan.empty())
+        std::fprintf(stderr, "%s: warning: %s\n", job.scene.c_str(), nan.c_str());
+      const auto rendered = Clock::now();
+      fs::create_directories(job.output_stem.parent_path());
+      std::string written;
+      for (const auto& format : formats) {
+        fs::path out = job.output_stem;
+        out += "." + format;
+        write_film(film, out, colors, display, view);
+        written += (written.empty() ? "" : ", ") + out.string();
+      }
+      const auto secs = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
+      if (!quiet)
+        std::fprintf(stderr, "glint: %s -> %s (%dx%d, %d spp, %s; load %.2fs, render %.2fs)\n",
+                     job.scene.c_str(), written.c_str(), film.width(), film.height(), scene->film.spp,
+                     scene->integrator().name().c_str(), secs(start, loaded), secs(loaded, rendered));
+    } catch (const std::exception& e) {
+      std::string message = e.what();
+      if (!dynamic_cast<const SceneError*>(&e)) message = job.scene.string() + ": " + message;
+      std::fprintf(stderr, "glint: error: %s\n", message.c_str());
+      failures.emplace_back(job.scene, message);
+    }
+  }
+
+  if (jobs.size() > 1 || !failures.empty()) {
+    std::fprintf(stderr, "glint: rendered %zu of %zu scenes", jobs.size() - failures.size(), jobs.size());
+    if (failures.empty()) std::fprintf(stderr, "\n");
+    else {
+      std::fprintf(stderr, "; failed:\n");
+      for (const auto& [scene, why] : failures) std::fprintf(stderr, "  %s\n", why.c_str());
+    }
+  }
+  return failures.empty() ? kExitOk : kExitFailed;
+}
+
+}  // namespace glint::cli

@@ -1,0 +1,30 @@
+# libglint: the core, and the only library plugins link against.
+add_library(glint SHARED
+  accel.cpp builder.cpp color.cpp document.cpp film.cpp image_io.cpp material.cpp mesh_data.cpp
+  params.cpp plugin.cpp ray.cpp render.cpp sampling.cpp scene.cpp shape.cpp transform.cpp)
+add_library(glint::glint ALIAS glint)
+target_include_directories(glint PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:include>)
+target_link_libraries(glint
+  PUBLIC glm::glm nlohmann_json::nlohmann_json
+  PRIVATE embree TBB::tbb PkgConfig::OIIO PkgConfig::OCIO TinyGLTF::TinyGLTF ${CMAKE_DL_LIBS})
+target_compile_options(glint PRIVATE -Wall -Wextra)
+set_target_properties(glint PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+
+# Data the library finds beside itself: share/glint/ocio/config.ocio.
+set(GLINT_DATA_DIR ${CMAKE_BINARY_DIR}/share/glint)
+configure_file(ocio/config.ocio ${GLINT_DATA_DIR}/ocio/config.ocio COPYONLY)
+
+# find_package(glint) from the build tree (out-of-tree plugins, tests) and from an install.
+include(CMakePackageConfigHelpers)
+export(TARGETS glint NAMESPACE glint:: FILE ${CMAKE_BINARY_DIR}/glintTargets.cmake)
+configure_file(${PROJECT_SOURCE_DIR}/cmake/glintConfig.cmake.in ${CMAKE_BINARY_DIR}/glintConfig.cmake @ONLY)
+file(COPY ${PROJECT_SOURCE_DIR}/cmake/GlintPlugin.cmake DESTINATION ${CMAKE_BINARY_DIR})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/glintConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+
+install(TARGETS glint EXPORT glintTargets LIBRARY DESTINATION lib)
+install(DIRECTORY ./ DESTINATION include/glint FILES_MATCHING PATTERN "*.h")
+install(FILES ocio/config.ocio DESTINATION share/glint/ocio)
+install(EXPORT glintTargets NAMESPACE glint:: DESTINATION lib/cmake/glint)
+install(FILES ${CMAKE_BINARY_DIR}/glintConfig.cmake ${CMAKE_BINARY_DIR}/glintConfigVersion.cmake
+        ${PROJECT_SOURCE_DIR}/cmake/GlintPlugin.cmake DESTINATION lib/cmake/glint)

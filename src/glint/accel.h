@@ -1,0 +1,66 @@
+// The acceleration layer. Every Embree call in glint lives in accel.cpp, so that moving from
+// Embree 3 to Embree 4 touches that file alone. Embree traverses in float; analytic shapes get the
+// double-precision ray through the intersection context and solve their roots in double.
+#pragma once
+
+#include "glint/math.h"
+#include "glint/ray.h"
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace glint {
+
+class Shape;
+
+inline constexpr unsigned kNoGeometry = ~0u;
+
+struct RawHit {
+  unsigned geometry = kNoGeometry;
+  unsigned primitive = 0;
+  double t = kInfinity;
+  Vec2 uv{0.0};  // barycentrics for triangles; the shape's own for analytic ones
+  const Shape* shape = nullptr;
+};
+
+// What an analytic shape gives the acceleration layer: bounds and a ray query per primitive.
+class UserGeometry {
+ public:
+  virtual ~UserGeometry() = default;
+  virtual size_t primitive_count() const { return 1; }
+  virtual Bounds3 primitive_bounds(size_t primitive) const = 0;
+  // The nearest hit with ray.tmin < t < tmax; fills t and uv.
+  virtual bool intersect(const Ray& ray, size_t primitive, double tmax, double& t, Vec2& uv) const = 0;
+};
+
+class Accel {
+ public:
+  Accel();
+  ~Accel();
+  Accel(const Accel&) = delete;
+  Accel& operator=(const Accel&) = delete;
+
+  // positions: x,y,z per vertex plus one float of padding Embree may read past the end; the
+  // buffers are shared, not copied, and must outlive the Accel.
+  unsigned add_triangles(const std::vector<float>& positions, size_t vertex_count,
+                         const std::vector<uint32_t>& indices, const Shape* owner);
+  unsigned add_user_geometry(const UserGeometry* geometry, const Shape* owner);
+  void commit();
+
+  bool intersect(const Ray& ray, RawHit& hit) const;
+  bool occluded(const Ray& ray) const;
+  const Shape* shape(unsigned geometry) const { return owners_[geometry]; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::vector<const Shape*> owners_;
+};
+
+// Embree's version and CPU dispatch, for `glint info` and the benchmark.
+std::string embree_description();
+// Sets the floating-point modes Embree is fastest with (flush denormals) on this thread.
+void enable_fast_float_mode();
+
+}  // namespace glint

@@ -1,0 +1,156 @@
+#include "glint/builder.h"
+
+#include "glint/plugin.h"
+
+namespace glint {
+namespace {
+
+const Schema kFilmSchema{
+    "film", "film", "Image size, samples per pixel and reconstruction filter.",
+    {
+        {"width", ParamType::Int, 640, "Image width in pixels", Range::closed(1, 32768)},
+        {"height", ParamType::Int, 480, "Image height in pixels", Range::closed(1, 32768)},
+        {"spp", ParamType::Int, 1, "Samples per pixel; 1 samples each pixel centre", Range::closed(1, 1 << 20)},
+        {"filter", ParamType::String, "gaussian", "Reconstruction filter", {}, {"box", "tent", "gaussian"}},
+        {"seed", ParamType::Int, 0, "Seed of every random sample", Range::non_negative()},
+        {"aov_depth", ParamType::Bool, false, "Write the camera-ray hit distance as channel Z"},
+        {"aov_normal", ParamType::Bool, false, "Write the shading normal as N.X, N.Y, N.Z"},
+        {"aov_albedo", ParamType::Bool, false, "Write the surface colour as albedo.R, .G, .B"},
+    }};
+
+const std::vector<std::string> kTopLevelKeys{"film", "camera", "integrator", "materials", "shapes",
+                                             "lights", "background", "ambient_light", "description"};
+
+// The largest image the renderer agrees to hold in memory.
+constexpr double kMaxFilmPixels = 1 << 28;
+
+Color read_color(const Node& n, const std::string& key, const Color& fallback) {
+  if (n.json->is_null()) return fallback;
+  const Json& j = *n.json;
+  if (j.is_number() && std::isfinite(j.get<double>()) && j.get<double>() >= 0) return Color(j.get<double>());
+  if (j.is_array() && j.size() == 3 && j[0].is_number() && j[1].is_number() && j[2].is_number()) {
+    const Color c(j[0].get<double>(), j[1].get<double>(), j[2].get<double>());
+    if (is_finite(c) && min_component(c) >= 0) return c;
+  }
+  n.fail("\"" + key + "\" must be a colour: a number >= 0 or [r, g, b]");
+}
+
+}  // namespace
+
+std::shared_ptr<const Texture> BuildContext::texture(const Node& value) {
+  const Json& j = *value.json;
+  if (j.is_number()) return std::make_shared<ConstantTexture>(Color(j.get<double>()));
+  if (j.is_array()) return std::make_shared<ConstantTexture>(Color(j[0].get<double>(), j[1].get<double>(), j[2].get<double>()));
+  return registry_.create<Texture>(value, this);
+}
+
+std::shared_ptr<const Material> BuildContext::material(const Node& value) {
+  if (value.json->is_string()) {
+    const std::string name = value.json->get<std::string>();
+    const auto it = materials.find(name);
+    if (it == materials.end()) {
+      std::string known;
+      for (const auto& [k, m] : materials) known += (known.empty() ? "" : ", ") + k;
+      value.fail("no material named \"" + name + "\" in \"materials\"" +
+                 (known.empty() ? std::string(" (there are none)") : " (known: " + known + ")"));
+    }
+    return it->second;
+  }
+  return registry_.create<Material>(value, this);
+}
+
+SceneDescription describe_json_scene(std::shared_ptr<const Document> document) {
+  SceneDescription d;
+  const Node root{&document->root(), document.get()};
+  for (const auto& [key, v] : root.json->items())
+    if (std::find(kTopLevelKeys.begin(), kTopLevelKeys.end(), key) == kTopLevelKeys.end()) {
+      std::string known;
+      for (const auto& k : kTopLevelKeys) known += (known.empty() ? "" : ", ") + k;
+      Node{&v, document.get()}.fail("unknown top-level key \"" + key + "\" (known: " + known + ")");
+    }
+  d.film = root.member("film");
+  d.camera = root.member("camera");
+  d.integrator = root.member("integrator");
+  d.background = root.member("background");
+  d.ambient_light = root.member("ambient_light");
+  if (d.camera.json->is_null()) root.fail("the scene has no \"camera\"");
+  const Node materials = root.member("materials");
+  if (!materials.json->is_null()) {
+    if (!materials.json->is_object()) materials.fail("\"materials\" must be an object of named materials");
+    for (const auto& [name, m] : materials.json->items()) d.materials.emplace_back(name, Node{&m, document.get()});
+  }
+  for (const auto& [key, list] : {std::pair{"shapes", &d.shapes}, std::pair{"lights", &d.lights}}) {
+    const Node n = root.member(key);
+    if (n.json->is_null()) continue;
+    if (!n.json->is_array()) n.fail(std::string("\"") + key + "\" must be an array");
+    for (const auto& e : *n.json) list->push_back(Node{&e, document.get()});
+  }
+  d.document = std::move(document);
+  return d;
+}
+
+FilmSettings read_film(const SceneDescription& d, const BuildOverrides& overrides, uint64_t* seed) {
+  static const Json empty = Json::object();
+  const Node node = d.film.json->is_null() ? Node{&empty, nullptr} : d.film;
+  const Params p(kFilmSchema, node, nullptr);
+  FilmSettings f;
+  f.width = overrides.width.value_or(p.get_int("width"));
+  f.height = overrides.height.value_or(p.get_int("height"));
+  f.spp = overrides.spp.value_or(p.get_int("spp"));
+  const std::string filter = p.get_string("filter");
+  f.filter = filter == "box" ? PixelFilter::Box : filter == "tent" ? PixelFilter::Tent : PixelFilter::Gaussian;
+  f.aov_depth = p.get_bool("aov_depth");
+  f.aov_normal = p.get_bool("aov_normal");
+  f.aov_albedo = p.get_bool("aov_albedo");
+  if (double(f.width) * f.height > kMaxFilmPixels)
+    node.fail("a film of " + std::to_string(f.width) + "x" + std::to_string(f.height) +
+              " pixels is larger than glint renders (at most 2^28 pixels)");
+  if (seed) *seed = overrides.seed.value_or(uint64_t(p.get_int("seed")));
+  return f;
+}
+
+std::unique_ptr<Scene> build_scene(const SceneDescription& d, const Registry& registry,
+                                   const BuildOverrides& overrides, std::vector<std::string>* warnings) {
+  auto scene = std::make_unique<Scene>();
+  scene->source = d.document->name();
+  scene->film = read_film(d, overrides, &scene->seed);
+  scene->background = read_color(d.background, "background", Color(0.0));
+  scene->ambient_light = read_color(d.ambient_light, "ambient_light", Color(1.0));
+
+  BuildContext context(registry, scene->film);
+  for (const auto& [name, node] : d.materials) {
+    auto m = registry.create<Material>(node, &context);
+    context.materials[name] = m;
+    scene->materials[name] = m;
+  }
+  scene->set_camera(registry.create<Camera>(d.camera, &context));
+
+  static const Json whitted = {{"type", "whitted"}};
+  const Node integrator = d.integrator.json->is_null() ? Node{&whitted, nullptr} : d.integrator;
+  scene->set_integrator(registry.create<Integrator>(integrator, &context));
+
+  for (const Node& n : d.shapes) {
+    auto shape = registry.create<Shape>(n, &context);
+    const Node material = n.member("material");
+    if (!material.json->is_null()) shape->set_material(context.material(material));
+    else context.warn(n.location(), "shape has no \"material\"; it renders black");
+    if (n.has("name")) shape->set_name(n.member("name").json->get<std::string>());
+    scene->add_shape(std::move(shape));
+  }
+  for (const Node& n : d.lights) scene->add_light(registry.create<Light>(n, &context));
+  if (d.lights.empty()) context.warn(d.camera.location(), "the scene has no lights");
+
+  scene->finalize();
+  if (warnings) *warnings = context.warnings();
+  return scene;
+}
+
+std::unique_ptr<Scene> load_scene(const std::filesystem::path& file, const Registry& registry,
+                                  const std::vector<std::string>& assignments,
+                                  const BuildOverrides& overrides, std::vector<std::string>* warnings) {
+  auto document = Document::parse_file(file);
+  for (const auto& a : assignments) document->apply_override(a);
+  return build_scene(describe_json_scene(std::move(document)), registry, overrides, warnings);
+}
+
+}  // namespace glint

@@ -1,0 +1,71 @@
+// Parsing and building are separate steps (pbrt-v4's parser/target split): a front end turns a
+// file into a SceneDescription (directives, each with its source location) and one builder turns
+// directives into a Scene. The JSON front end is scene_file.cpp; glTF and a POV-Ray subset can
+// feed the same builder.
+#pragma once
+
+#include "glint/document.h"
+#include "glint/film.h"
+#include "glint/scene.h"
+#include "glint/texture.h"
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace glint {
+
+class Registry;
+
+struct SceneDescription {
+  std::shared_ptr<const Document> document;  // keeps every Node alive
+  Node film, camera, integrator, background, ambient_light;
+  std::vector<std::pair<std::string, Node>> materials;  // named, in file order
+  std::vector<Node> shapes, lights;
+};
+
+// Command-line settings that win over the scene's.
+struct BuildOverrides {
+  std::optional<int> spp;
+  std::optional<int> width, height;
+  std::optional<uint64_t> seed;
+};
+
+class BuildContext {
+ public:
+  BuildContext(const Registry& registry, const FilmSettings& film) : registry_(registry), film_(film) {}
+
+  // A number or [r, g, b] becomes a constant texture; an object is built by its texture plugin.
+  std::shared_ptr<const Texture> texture(const Node& value);
+  // A name of the scene's "materials", or an inline material object.
+  std::shared_ptr<const Material> material(const Node& value);
+
+  const FilmSettings& film() const { return film_; }
+  const Registry& registry() const { return registry_; }
+  void warn(const SourceLocation& where, const std::string& message) {
+    warnings_.push_back(where.str() + ": warning: " + message);
+  }
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  std::map<std::string, std::shared_ptr<const Material>> materials;
+
+ private:
+  const Registry& registry_;
+  FilmSettings film_;
+  std::vector<std::string> warnings_;
+};
+
+// The JSON front end: checks the top level and splits it into directives.
+SceneDescription describe_json_scene(std::shared_ptr<const Document> document);
+// Reads film settings (validated, with the overrides applied).
+FilmSettings read_film(const SceneDescription& d, const BuildOverrides& overrides, uint64_t* seed);
+// The builder. Throws SceneError on the first problem; warnings go to *warnings.
+std::unique_ptr<Scene> build_scene(const SceneDescription& d, const Registry& registry,
+                                   const BuildOverrides& overrides, std::vector<std::string>* warnings);
+// Parse, apply --set assignments, build.
+std::unique_ptr<Scene> load_scene(const std::filesystem::path& file, const Registry& registry,
+                                  const std::vector<std::string>& assignments,
+                                  const BuildOverrides& overrides, std::vector<std::string>* warnings);
+
+}  // namespace glint

@@ -1,0 +1,150 @@
+#include "glint/mesh_data.h"
+
+#include <tiny_gltf.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <stdexcept>
+
+namespace glint {
+
+void MeshData::append(const MeshData& other, const Transform& t) {
+  const auto base = uint32_t(positions.size());
+  for (const Vec3& p : other.positions) positions.push_back(t.point(p));
+  if (!other.normals.empty() || !normals.empty()) {
+    normals.resize(base, Vec3(0.0));
+    for (const Vec3& n : other.normals) normals.push_back(glm::normalize(t.normal(n)));
+    normals.resize(positions.size(), Vec3(0.0));
+  }
+  if (!other.uvs.empty() || !uvs.empty()) {
+    uvs.resize(base, Vec2(0.0));
+    uvs.insert(uvs.end(), other.uvs.begin(), other.uvs.end());
+    uvs.resize(positions.size(), Vec2(0.0));
+  }
+  for (uint32_t i : other.indices) indices.push_back(base + i);
+}
+
+namespace {
+
+struct GltfReader {
+  const tinygltf::Model& model;
+  std::string file;
+
+  [[noreturn]] void fail(const std::string& what) const { throw std::runtime_error(file + ": " + what); }
+
+  // Reads an accessor as doubles, `components` per element, checking every bound on the way.
+  std::vector<double> read(int accessor_index, int components) const {
+    if (accessor_index < 0 || size_t(accessor_index) >= model.accessors.size())
+      fail("accessor " + std::to_string(accessor_index) + " does not exist");
+    const auto& acc = model.accessors[accessor_index];
+    if (acc.bufferView < 0 || size_t(acc.bufferView) >= model.bufferViews.size())
+      fail("accessor " + std::to_string(accessor_index) + " has no buffer view");
+    const auto& view = model.bufferViews[acc.bufferView];
+    if (view.buffer < 0 || size_t(view.buffer) >= model.buffers.size()) fail("buffer view without a buffer");
+    const auto& buffer = model.buffers[view.buffer];
+    const int n = tinygltf::GetNumComponentsInType(acc.type);
+    const int size = tinygltf::GetComponentSizeInBytes(acc.componentType);
+    if (n != components || size <= 0)
+      fail("accessor " + std::to_string(accessor_index) + " has " + std::to_string(n) +
+           " components, expected " + std::to_string(components));
+    const size_t stride = view.byteStride ? view.byteStride : size_t(n) * size;
+    const size_t start = view.byteOffset + acc.byteOffset;
+    if (acc.count > 0 && (start + (acc.count - 1) * stride + size_t(n) * size > view.byteOffset + view.byteLength ||
+                          view.byteOffset + view.byteLength > buffer.data.size()))
+      fail("accessor " + std::to_string(accessor_index) + " reads past the end of its buffer");
+    std::vector<double> out(acc.count * n);
+    for (size_t i = 0; i < acc.count; ++i)
+      for (int c = 0; c < n; ++c) {
+        const unsigned char* p = buffer.data.data() + start + i * stride + size_t(c) * size;
+        double v = 0;
+        switch (acc.componentType) {
+          case TINYGLTF_COMPONENT_TYPE_FLOAT: { float f; std::memcpy(&f, p, 4); v = f; break; }
+          case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { uint32_t u; std::memcpy(&u, p, 4); v = u; break; }
+          case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t u; std::memcpy(&u, p, 2); v = u; break; }
+          case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: v = *p; break;
+          default: fail("accessor " + std::to_string(accessor_index) + " has an unsupported component type");
+        }
+        out[i * n + c] = v;
+      }
+    return out;
+  }
+
+  MeshData primitive(const tinygltf::Primitive& prim) const {
+    MeshData m;
+    if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1) return m;  // points and lines: no surface
+    const auto pos = prim.attributes.find("POSITION");
+    if (pos == prim.attributes.end()) fail("a mesh primitive has no POSITION");
+    const auto p = read(pos->second, 3);
+    for (size_t i = 0; i < p.size(); i += 3) m.positions.emplace_back(p[i], p[i + 1], p[i + 2]);
+    if (const auto it = prim.attributes.find("NORMAL"); it != prim.attributes.end()) {
+      const auto n = read(it->second, 3);
+      for (size_t i = 0; i < n.size(); i += 3) m.normals.emplace_back(n[i], n[i + 1], n[i + 2]);
+      if (m.normals.size() != m.positions.size()) fail("NORMAL and POSITION counts differ");
+    }
+    if (const auto it = prim.attributes.find("TEXCOORD_0"); it != prim.attributes.end()) {
+      const auto t = read(it->second, 2);
+      for (size_t i = 0; i < t.size(); i += 2) m.uvs.emplace_back(t[i], 1.0 - t[i + 1]);
+      if (m.uvs.size() != m.positions.size()) fail("TEXCOORD_0 and POSITION counts differ");
+    }
+    if (prim.indices >= 0) {
+      for (double i : read(prim.indices, 1)) m.indices.push_back(uint32_t(i));
+    } else {
+      for (uint32_t i = 0; i < m.positions.size(); ++i) m.indices.push_back(i);
+    }
+    if (m.indices.size() % 3) fail("a triangle primitive has " + std::to_string(m.indices.size()) + " indices");
+    return m;
+  }
+
+  Transform node_transform(const tinygltf::Node& node) const {
+    if (node.matrix.size() == 16) return Transform(glm::make_mat4(node.matrix.data()));
+    Mat4 m(1.0);
+    if (node.translation.size() == 3) m = glm::translate(m, Vec3(node.translation[0], node.translation[1], node.translation[2]));
+    if (node.rotation.size() == 4)
+      m *= glm::mat4_cast(glm::dquat(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]));
+    if (node.scale.size() == 3) m = glm::scale(m, Vec3(node.scale[0], node.scale[1], node.scale[2]));
+    return Transform(m);
+  }
+
+  void visit(int index, const Transform& parent, MeshData& out, int depth) const {
+    if (index < 0 || size_t(index) >= model.nodes.size()) fail("node " + std::to_string(index) + " does not exist");
+    if (depth > 256) fail("the node hierarchy is deeper than 256 (a cycle?)");
+    const auto& node = model.nodes[index];
+    const Transform t = parent * node_transform(node);
+    if (node.mesh >= 0) {
+      if (size_t(node.mesh) >= model.meshes.size()) fail("node " + std::to_string(index) + " names a missing mesh");
+      for (const auto& prim : model.meshes[node.mesh].primitives) out.append(primitive(prim), t);
+    }
+    for (int child : node.children) visit(child, t, out, depth + 1);
+  }
+};
+
+}  // namespace
+
+MeshData load_gltf_meshes(const std::filesystem::path& path) {
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model model;
+  std::string err, warn;
+  const bool binary = path.extension() == ".glb";
+  const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path.string())
+                         : loader.LoadASCIIFromFile(&model, &err, &warn, path.string());
+  if (!ok) throw std::runtime_error(path.string() + ": cannot read glTF: " + (err.empty() ? "unknown error" : err));
+  GltfReader reader{model, path.string()};
+  MeshData out;
+  try {
+    if (!model.scenes.empty()) {
+      const int s = model.defaultScene >= 0 ? model.defaultScene : 0;
+      for (int n : model.scenes.at(size_t(s)).nodes) reader.visit(n, Transform(), out, 0);
+    } else {
+      for (const auto& mesh : model.meshes)
+        for (const auto& prim : mesh.primitives) out.append(reader.primitive(prim), Transform());
+    }
+  } catch (const std::invalid_argument& e) {
+    reader.fail(std::string("bad node transform: ") + e.what());
+  }
+  if (out.indices.empty()) reader.fail("holds no triangles");
+  return out;
+}
+
+}  // namespace glint

@@ -1,0 +1,29 @@
+// Triangle mesh data as read from a file or a scene, before it becomes a shape.
+#pragma once
+
+#include "glint/math.h"
+#include "glint/transform.h"
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace glint {
+
+struct MeshData {
+  std::vector<Vec3> positions;
+  std::vector<Vec3> normals;  // empty, or one per position
+  std::vector<Vec2> uvs;      // empty, or one per position
+  std::vector<uint32_t> indices;  // three per triangle
+
+  size_t triangle_count() const { return indices.size() / 3; }
+  // Appends other, moved by transform (normals by its inverse transpose).
+  void append(const MeshData& other, const Transform& transform);
+};
+
+// Every triangle primitive of every mesh in the default scene of a glTF 2.0 file (.gltf or
+// .glb), placed by the node hierarchy's transforms. Throws std::runtime_error naming the file.
+MeshData load_gltf_meshes(const std::filesystem::path& path);
+
+}  // namespace glint

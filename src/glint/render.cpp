@@ -1,0 +1,69 @@
+#include "glint/render.h"
+
+#include "glint/accel.h"
+#include "glint/camera.h"
+#include "glint/scene.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <atomic>
+
+namespace glint {
+
+void SamplingIntegrator::render(const Scene& scene, Film& film, const RenderOptions& options) const {
+  const int w = film.width(), h = film.height();
+  const int tiles_x = (w + kTileSize - 1) / kTileSize, tiles_y = (h + kTileSize - 1) / kTileSize;
+  const int tile_count = tiles_x * tiles_y;
+  const int spp = std::max(1, options.spp);
+  const FilmSettings& fs = film.settings();
+  const Camera& camera = scene.camera();
+  std::atomic<int> done{0};
+
+  tbb::parallel_for(tbb::blocked_range<int>(0, tile_count, 1), [&](const tbb::blocked_range<int>& range) {
+    enable_fast_float_mode();
+    for (int tile = range.begin(); tile != range.end(); ++tile) {
+      if (options.cancel && options.cancel->load()) return;
+      const int x0 = (tile % tiles_x) * kTileSize, y0 = (tile / tiles_x) * kTileSize;
+      for (int y = y0; y < std::min(y0 + kTileSize, h); ++y)
+        for (int x = x0; x < std::min(x0 + kTileSize, w); ++x) {
+          PixelValue pixel;
+          Color sum(0.0), albedo_sum(0.0);
+          Vec3 normal_sum(0.0);
+          uint64_t good = 0, bad = 0;
+          for (int s = 0; s < spp; ++s) {
+            Sampler sampler(options.seed, x, y, uint32_t(s), uint32_t(spp));
+            // One sample per pixel looks through the pixel centre (as POV-Ray does without
+            // anti-aliasing); more are spread over the filter.
+            const Vec2 offset = spp == 1 ? Vec2(0.0) : sample_filter_offset(fs.filter, sampler.get_2d());
+            CameraSample cs;
+            cs.film = Vec2((x + 0.5 + offset.x) / w, (y + 0.5 + offset.y) / h);
+            cs.lens = sampler.get_2d();
+            cs.time = sampler.get_1d();
+            const Ray ray = camera.generate_ray(cs);
+            AovSample aov;
+            const Color L = li(scene, ray, sampler, &aov);
+            if (!is_finite(L)) {
+              ++bad;
+              continue;
+            }
+            sum += L;
+            ++good;
+            if (s == 0) {
+              pixel.depth = aov.depth;
+              pixel.normal = aov.normal;
+            }
+            albedo_sum += aov.albedo;
+          }
+          if (bad) film.report_nonfinite(x, y, bad);
+          pixel.rgb = good ? sum / double(good) : Color(0.0);
+          pixel.albedo = albedo_sum / double(spp);
+          film.set(x, y, pixel);
+        }
+      const int finished = ++done;
+      if (options.progress) options.progress(double(finished) / tile_count);
+    }
+  });
+}
+
+}  // namespace glint

@@ -1,0 +1,30 @@
+#include "glint/shape.h"
+
+namespace glint {
+
+Ray AnalyticShape::to_object(const Ray& ray) const {
+  if (to_world_.is_identity()) return ray;
+  Ray local = ray;
+  local.origin = to_world_.inverse_point(ray.origin);
+  local.direction = to_world_.inverse_vector(ray.direction);  // unnormalised: t is unchanged
+  return local;
+}
+
+bool AnalyticShape::intersect(const Ray& ray, size_t, double tmax, double& t, Vec2& uv) const {
+  return intersect_object(to_object(ray), tmax, t, uv);
+}
+
+void AnalyticShape::fill_hit(const Ray& ray, const RawHit& raw, Hit& hit) const {
+  const LocalSurface s = surface_object(to_object(ray), raw.t, raw.uv);
+  hit.t = raw.t;
+  hit.p_object = s.p;
+  hit.p = to_world_.point(s.p);
+  hit.p_error = to_world_.point_error(s.p, s.p_error);
+  hit.ng = glm::normalize(to_world_.normal(s.n));
+  hit.ns = hit.ng;
+  hit.dpdu = to_world_.vector(s.dpdu);
+  hit.dpdv = to_world_.vector(s.dpdv);
+  hit.uv = s.uv;
+}
+
+}  // namespace glint

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs glint's build and test dependencies from Debian 12's packages and Python tools from PyPI.
+# Idempotent: packages already present are skipped, so a second run costs a second or two.
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+
+packages=(
+  build-essential cmake ninja-build pkg-config
+  libembree-dev libopenimageio-dev libopencolorio-dev libtbb-dev libglm-dev
+  libtinygltf-dev nlohmann-json3-dev libstb-dev libosd-dev libgtest-dev
+  povray
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  sudo_cmd=()
+  [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo_cmd[@]}" apt-get update -qq
+  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+else
+  echo "setup: Debian packages present"
+fi
+
+# Python tools (the POV-Ray exporter and comparison scripts use the standard library plus numpy).
+if ! python3 -c "import numpy" 2>/dev/null; then
+  python3 -m pip install -q -r "$here/requirements.txt"
+fi
