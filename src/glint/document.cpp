@@ -86,12 +86,12 @@ class LocatingParser : public nlohmann::json_sax<Json> {
   }
 
   bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& ex) override {
+    // nlohmann's text is "[json.exception.parse_error.101] parse error at line 3, column 5:
+    // syntax error while parsing value - ..."; keep what comes after its own position.
     std::string message = ex.what();
-    // nlohmann's text is "[json.exception.parse_error.101] parse error at line 3, column 5: ...".
-    if (const auto colon = message.find(": "); colon != std::string::npos) {
-      message = message.substr(colon + 2);
-      if (const auto c2 = message.find(": "); c2 != std::string::npos) message = message.substr(c2 + 2);
-    }
+    if (const auto bracket = message.find("] "); bracket != std::string::npos) message = message.substr(bracket + 2);
+    if (const auto column = message.find(", column "); column != std::string::npos)
+      if (const auto colon = message.find(": ", column); colon != std::string::npos) message = message.substr(colon + 2);
     error_ = SceneError(where(line_at(position > 0 ? position - 1 : 0)), "JSON syntax error: " + message);
     return false;
   }

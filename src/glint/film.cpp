@@ -31,21 +31,21 @@ Film::Film(const FilmSettings& settings)
     : settings_(settings), pixels_(size_t(settings.width) * size_t(settings.height)) {}
 
 void Film::report_nonfinite(int x, int y, uint64_t count) {
-  nonfinite_ += count;
-  ++nonfinite_pixels_;
-  std::lock_guard lock(first_mutex_);
-  if (first_x_ < 0 || y < first_y_ || (y == first_y_ && x < first_x_)) {
-    first_x_ = x;
-    first_y_ = y;
+  log_->samples += count;
+  ++log_->pixels;
+  std::lock_guard lock(log_->mutex);
+  if (log_->first_x < 0 || y < log_->first_y || (y == log_->first_y && x < log_->first_x)) {
+    log_->first_x = x;
+    log_->first_y = y;
   }
 }
 
 std::string Film::nonfinite_summary() const {
-  if (nonfinite_ == 0) return "";
-  std::lock_guard lock(first_mutex_);
-  return std::to_string(nonfinite_.load()) + " NaN/Inf samples in " +
-         std::to_string(nonfinite_pixels_.load()) + " pixels (first at x=" + std::to_string(first_x_) +
-         ", y=" + std::to_string(first_y_) + "); they were left out of their pixels";
+  if (log_->samples == 0) return "";
+  std::lock_guard lock(log_->mutex);
+  return std::to_string(log_->samples.load()) + " NaN/Inf samples in " + std::to_string(log_->pixels.load()) +
+         " pixels (first at x=" + std::to_string(log_->first_x) + ", y=" + std::to_string(log_->first_y) +
+         "); they were left out of their pixels";
 }
 
 }  // namespace glint

@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -47,16 +48,18 @@ class Film {
   const PixelValue& at(int x, int y) const { return pixels_[size_t(y) * width() + x]; }
 
   void report_nonfinite(int x, int y, uint64_t count);
-  uint64_t nonfinite_samples() const { return nonfinite_.load(); }
+  uint64_t nonfinite_samples() const { return log_->samples.load(); }
   std::string nonfinite_summary() const;  // "" when there were none
 
  private:
+  struct NonFiniteLog {
+    std::atomic<uint64_t> samples{0}, pixels{0};
+    std::mutex mutex;
+    int first_x = -1, first_y = -1;
+  };
   FilmSettings settings_;
   std::vector<PixelValue> pixels_;
-  std::atomic<uint64_t> nonfinite_{0};
-  std::atomic<uint64_t> nonfinite_pixels_{0};
-  mutable std::mutex first_mutex_;
-  int first_x_ = -1, first_y_ = -1;
+  std::unique_ptr<NonFiniteLog> log_ = std::make_unique<NonFiniteLog>();
 };
 
 }  // namespace glint

@@ -1,1 +1,17 @@
+# Unit tests of the core and the built-in plugins, against analytic answers.
+add_executable(glint_tests
+  test_util.cpp document_test.cpp params_test.cpp plugin_test.cpp intersection_test.cpp
+  optics_test.cpp acne_test.cpp render_test.cpp image_test.cpp sampling_test.cpp)
+target_link_libraries(glint_tests PRIVATE glint GTest::gtest_main TBB::tbb)
+add_dependencies(glint_tests camera_pinhole camera_thin_lens shape_sphere shape_quadric shape_mesh
+                 material_phong material_mirror material_glass texture_checker light_point
+                 light_directional integrator_whitted test_plugin_wrong_abi test_plugin_not_a_plugin)
+target_compile_definitions(glint_tests PRIVATE
+  GLINT_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/bad_plugins")
+gtest_discover_tests(glint_tests DISCOVERY_TIMEOUT 60)
 
+# Two libraries that must be refused: one built against another plugin ABI, one not a plugin.
+add_library(test_plugin_wrong_abi MODULE bad_plugins/wrong_abi.cpp)
+add_library(test_plugin_not_a_plugin MODULE bad_plugins/not_a_plugin.cpp)
+set_target_properties(test_plugin_wrong_abi test_plugin_not_a_plugin PROPERTIES
+  PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bad_plugins)

@@ -1,0 +1,118 @@
+// Whole renders: analytic shading, POV-Ray's shadow filtering, depth limits, determinism at any
+// thread count, and NaN samples counted, not written.
+#include "test_util.h"
+
+#include "glint/render.h"
+
+#include <tbb/global_control.h>
+
+namespace glint::test {
+namespace {
+
+Film render(const Scene& scene, int spp = 1, uint64_t seed = 0) {
+  Film film(scene.film);
+  RenderOptions o;
+  o.spp = spp;
+  o.seed = seed;
+  scene.integrator().render(scene, film, o);
+  return film;
+}
+
+// A white floor at y = 0 seen from straight above, one light.
+std::string floor_scene(const std::string& extra_shapes, const std::string& light = R"([0, 10, 0])") {
+  return R"({"film": {"width": 16, "height": 16},
+    "camera": {"type": "pinhole", "position": [0, 5, 0.0001], "look_at": [0, 0, 0], "fov": 20},
+    "materials": {"white": {"type": "phong", "color": 1, "diffuse": 0.7, "ambient": 0.1},
+                  "tinted": {"type": "glass", "ior": 1.0, "tint": [1, 0.5, 0.25]}},
+    "shapes": [{"type": "mesh", "material": "white", "positions": [-50,0,-50, 50,0,-50, 50,0,50, -50,0,50],
+                "indices": [0,2,1, 0,3,2]})" +
+         extra_shapes + R"(],
+    "lights": [{"type": "point", "position": )" + light + R"(, "color": 0.5}]})";
+}
+
+TEST(Render, LambertianFloorMatchesPovRaysEquation) {
+  // radiance = C (ambient * ambient_light + diffuse * light * cos); POV-Ray has no 1/r^2 or pi.
+  auto scene = scene_from_json(floor_scene("", "[3, 4, 0]"));
+  const Film f = render(*scene);
+  const PixelValue& centre = f.at(8, 8);
+  // The pixel centre is a little off the origin; take its hit point from the depth.
+  const double cos_theta = 4.0 / 5.0;
+  EXPECT_NEAR(centre.rgb.x, 0.1 + 0.7 * 0.5 * cos_theta, 2e-3);
+}
+
+TEST(Render, ShadowsThroughGlassAreFilteredLikePovRay) {
+  // A tinted non-refracting slab of glass (a thin sphere shell) over the floor: the shadow keeps
+  // tint^2 (entering and leaving), with no Fresnel loss.
+  // The sphere sits halfway to the light, outside the camera's view.
+  auto lit = scene_from_json(floor_scene("", "[6, 8, 0]"));
+  auto shaded = scene_from_json(
+      floor_scene(R"(, {"type": "sphere", "center": [3, 4, 0], "radius": 1, "material": "tinted"})", "[6, 8, 0]"));
+  const Film a = render(*lit), b = render(*shaded);
+  const Color ambient(0.1);
+  const Color direct = a.at(8, 8).rgb - ambient;
+  const Color through = b.at(8, 8).rgb - ambient;
+  EXPECT_NEAR(through.x / direct.x, 1.0, 1e-9);
+  EXPECT_NEAR(through.y / direct.y, 0.25, 1e-9);
+  EXPECT_NEAR(through.z / direct.z, 0.0625, 1e-9);
+}
+
+TEST(Render, MaxDepthReturnsBlackLikePovRay) {
+  // Looking into a mirror sphere: depth 1 shows no reflection at all (only the primary ray).
+  const std::string scene_text = R"({"film": {"width": 4, "height": 4},
+    "camera": {"type": "pinhole", "position": [0, 0, 5], "look_at": [0, 0, 0], "fov": 5},
+    "integrator": {"type": "whitted", "max_depth": DEPTH},
+    "background": 0.5,
+    "materials": {"m": {"type": "mirror", "tint": 0.8}},
+    "shapes": [{"type": "sphere", "radius": 1, "material": "m"}]})";
+  auto with_depth = [&](int d) {
+    std::string s = scene_text;
+    s.replace(s.find("DEPTH"), 5, std::to_string(d));
+    return render(*scene_from_json(s)).at(2, 2).rgb.x;
+  };
+  EXPECT_EQ(with_depth(1), 0.0);
+  EXPECT_NEAR(with_depth(2), 0.8 * 0.5, 1e-12);  // the reflected ray escapes to the background
+}
+
+TEST(Render, ImageDoesNotDependOnThreadCount) {
+  std::string text = floor_scene(R"(, {"type": "sphere", "center": [0.5, 1, 0], "radius": 1, "material": "tinted"})");
+  const std::string size = "\"width\": 16, \"height\": 16";
+  text.replace(text.find(size), size.size(), "\"width\": 40, \"height\": 33, \"spp\": 3");
+  auto scene = scene_from_json(text);
+  std::vector<Film> films;
+  for (int threads : {1, 2, 2}) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
+    films.push_back(render(*scene, 3, 42));
+  }
+  const Film other_seed = render(*scene, 3, 43);
+  bool seed_matters = false;
+  for (int y = 0; y < 33; ++y)
+    for (int x = 0; x < 40; ++x) {
+      ASSERT_EQ(films[0].at(x, y).rgb, films[1].at(x, y).rgb) << x << "," << y;
+      ASSERT_EQ(films[0].at(x, y).rgb, films[2].at(x, y).rgb) << x << "," << y;
+      seed_matters |= films[0].at(x, y).rgb != other_seed.at(x, y).rgb;
+    }
+  EXPECT_TRUE(seed_matters);
+}
+
+class NanIntegrator final : public SamplingIntegrator {
+ public:
+  Color li(const Scene&, const Ray& ray, Sampler&, AovSample*) const override {
+    return ray.direction.x > 0.05 ? Color(std::nan(""), 0, 0) : Color(0.5);
+  }
+  std::string name() const override { return "nan"; }
+};
+
+TEST(Render, NonFiniteSamplesAreCountedAndLeftOut) {
+  auto scene = scene_from_json(floor_scene(""));
+  Film film(scene->film);
+  RenderOptions o;
+  o.spp = 2;
+  NanIntegrator().render(*scene, film, o);
+  EXPECT_GT(film.nonfinite_samples(), 0u);
+  EXPECT_NE(film.nonfinite_summary().find("NaN/Inf samples in"), std::string::npos);
+  for (int y = 0; y < film.height(); ++y)
+    for (int x = 0; x < film.width(); ++x) EXPECT_TRUE(is_finite(film.at(x, y).rgb));
+}
+
+}  // namespace
+}  // namespace glint::test

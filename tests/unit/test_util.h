@@ -1,0 +1,26 @@
+// Helpers for tests: the built-in plugins, and scenes built from inline JSON.
+#pragma once
+
+#include "glint/builder.h"
+#include "glint/plugin.h"
+#include "glint/scene.h"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <string>
+
+namespace glint::test {
+
+Registry& plugins();  // every plugin of the build's plugin folder
+
+// Builds a scene from JSON text; the film is small unless the text says otherwise.
+std::unique_ptr<Scene> scene_from_json(const std::string& json, std::vector<std::string>* warnings = nullptr);
+
+// The message of the SceneError that building this JSON throws ("" when it builds).
+std::string scene_error(const std::string& json);
+
+// A scene with one shape (JSON object text) and a pinhole camera, no lights.
+std::unique_ptr<Scene> single_shape(const std::string& shape_json);
+
+}  // namespace glint::test
