@@ -5,15 +5,17 @@
 // non-reflecting material: one primary ray through each pixel centre, and for each hit that
 // faces the light one shadow ray towards it, over 16x16 tiles in a oneTBB parallel_for, like
 // src/glint/render.cpp. Nothing is shaded: what it measures is Embree's ray rate, the ceiling
-// glint's render phase is compared with.
+// glint's render phase is compared with. It links Embree, oneTBB and tinygltf only (not libglint,
+// whose start-up loads OpenImageIO and its few hundred libraries).
 //
 //   glint_embree_raycast SCENE.json [--resolution WxH] [--threads N] [--no-cull] [--output FILE.pgm]
 //
 // A human summary goes to stderr; one JSON object with the counts and times goes to stdout.
-#include "glint/math.h"
-#include "glint/mesh_data.h"
-
 #include <embree3/rtcore.h>
+#include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
 #include <nlohmann/json.hpp>
 #include <pmmintrin.h>
 #include <sys/resource.h>
@@ -21,12 +23,14 @@
 #include <tbb/combinable.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
+#include <tiny_gltf.h>
 #include <xmmintrin.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <optional>
@@ -36,9 +40,20 @@
 
 namespace {
 
-using glint::Vec3;
+// Self-contained on purpose: no libglint, so neither its code nor the libraries it loads at start-up
+// (OpenImageIO and its dependencies) are in this process. Shading maths in double, as glint's.
+using Vec3 = glm::dvec3;
+using Mat4 = glm::dmat4;
 using Clock = std::chrono::steady_clock;
 constexpr int kTileSize = 16;  // as glint (src/glint/render.h)
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+double max_component(const Vec3& v) { return std::max({v.x, v.y, v.z}); }
+constexpr double float_gamma(int n) {  // src/glint/math.h
+  constexpr double eps = 0.5 * std::numeric_limits<float>::epsilon();
+  return n * eps / (1 - n * eps);
+}
+
 
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
@@ -67,7 +82,7 @@ struct Camera {
     const double fov = c.value("fov", 45.0);
     forward = glm::normalize(target - position);
     const Vec3 side = glm::cross(forward, up_hint);
-    const double height_at_1 = 2.0 * std::tan(fov * glint::kPi / 180.0 / 2);
+    const double height_at_1 = 2.0 * std::tan(fov * kPi / 180.0 / 2);
     right = glm::normalize(side) * height_at_1 * (double(width) / double(height));
     up = glm::normalize(glm::cross(side, forward)) * height_at_1;
   }
@@ -81,11 +96,120 @@ Vec3 offset_ray_origin(const Vec3& p, const Vec3& p_error, const Vec3& ng, const
   if (glm::dot(d, ng) < 0) offset = -offset;
   Vec3 o = p + offset;
   for (int i = 0; i < 3; ++i) {
-    if (offset[i] > 0) o[i] = std::nextafter(o[i], glint::kInfinity);
-    else if (offset[i] < 0) o[i] = std::nextafter(o[i], -glint::kInfinity);
+    if (offset[i] > 0) o[i] = std::nextafter(o[i], kInfinity);
+    else if (offset[i] < 0) o[i] = std::nextafter(o[i], -kInfinity);
   }
   return o;
 }
+
+// What glint::load_gltf_meshes (src/glint/mesh_data.cpp) reads: every triangle primitive of every
+// mesh in the default scene, placed by the node transforms; positions, normals, indices.
+struct MeshData {
+  std::vector<Vec3> positions, normals;
+  std::vector<uint32_t> indices;
+};
+
+class GltfReader {
+ public:
+  explicit GltfReader(const std::filesystem::path& path) : file_(path.string()) {
+    tinygltf::TinyGLTF loader;
+    std::string err, warn;
+    const bool ok = path.extension() == ".glb" ? loader.LoadBinaryFromFile(&model_, &err, &warn, file_)
+                                               : loader.LoadASCIIFromFile(&model_, &err, &warn, file_);
+    if (!ok) fail("cannot read glTF: " + (err.empty() ? std::string("unknown error") : err));
+  }
+
+  MeshData read() const {
+    MeshData out;
+    if (!model_.scenes.empty()) {
+      const int s = model_.defaultScene >= 0 ? model_.defaultScene : 0;
+      for (int n : model_.scenes.at(size_t(s)).nodes) visit(n, Mat4(1.0), out, 0);
+    } else {
+      for (const auto& mesh : model_.meshes)
+        for (const auto& prim : mesh.primitives) append(prim, Mat4(1.0), out);
+    }
+    if (out.indices.empty()) fail("holds no triangles");
+    return out;
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& what) const { throw std::runtime_error(file_ + ": " + what); }
+
+  std::vector<double> accessor(int index, int components) const {
+    if (index < 0 || size_t(index) >= model_.accessors.size()) fail("bad accessor");
+    const auto& acc = model_.accessors[index];
+    if (acc.bufferView < 0 || size_t(acc.bufferView) >= model_.bufferViews.size()) fail("accessor without view");
+    const auto& view = model_.bufferViews[acc.bufferView];
+    const auto& buffer = model_.buffers.at(size_t(view.buffer));
+    const int n = tinygltf::GetNumComponentsInType(acc.type);
+    const int size = tinygltf::GetComponentSizeInBytes(acc.componentType);
+    if (n != components || size <= 0) fail("accessor of the wrong type");
+    const size_t stride = view.byteStride ? view.byteStride : size_t(n) * size;
+    const size_t start = view.byteOffset + acc.byteOffset;
+    if (acc.count > 0 && start + (acc.count - 1) * stride + size_t(n) * size > buffer.data.size())
+      fail("accessor reads past its buffer");
+    std::vector<double> out(acc.count * n);
+    for (size_t i = 0; i < acc.count; ++i)
+      for (int c = 0; c < n; ++c) {
+        const unsigned char* p = buffer.data.data() + start + i * stride + size_t(c) * size;
+        switch (acc.componentType) {
+          case TINYGLTF_COMPONENT_TYPE_FLOAT: { float f; std::memcpy(&f, p, 4); out[i * n + c] = f; break; }
+          case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { uint32_t u; std::memcpy(&u, p, 4); out[i * n + c] = u; break; }
+          case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t u; std::memcpy(&u, p, 2); out[i * n + c] = u; break; }
+          case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: out[i * n + c] = *p; break;
+          default: fail("unsupported component type");
+        }
+      }
+    return out;
+  }
+
+  void append(const tinygltf::Primitive& prim, const Mat4& m, MeshData& out) const {
+    if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1) return;
+    const auto pos = prim.attributes.find("POSITION");
+    if (pos == prim.attributes.end()) fail("a primitive has no POSITION");
+    const auto base = uint32_t(out.positions.size());
+    const auto p = accessor(pos->second, 3);
+    for (size_t i = 0; i < p.size(); i += 3) out.positions.push_back(Vec3(m * glm::dvec4(p[i], p[i + 1], p[i + 2], 1.0)));
+    const glm::dmat3 nm = glm::transpose(glm::inverse(glm::dmat3(m)));
+    if (const auto it = prim.attributes.find("NORMAL"); it != prim.attributes.end()) {
+      out.normals.resize(base, Vec3(0.0));
+      const auto n = accessor(it->second, 3);
+      for (size_t i = 0; i < n.size(); i += 3) {
+        const Vec3 v = nm * Vec3(n[i], n[i + 1], n[i + 2]);
+        out.normals.push_back(glm::length(v) > 0 ? glm::normalize(v) : v);
+      }
+    }
+    if (!out.normals.empty()) out.normals.resize(out.positions.size(), Vec3(0.0));
+    if (prim.indices >= 0) {
+      for (double i : accessor(prim.indices, 1)) out.indices.push_back(base + uint32_t(i));
+    } else {
+      for (uint32_t i = 0; i < p.size() / 3; ++i) out.indices.push_back(base + i);
+    }
+    if (out.indices.size() % 3) fail("a triangle primitive's index count is not a multiple of 3");
+  }
+
+  Mat4 node_transform(const tinygltf::Node& node) const {
+    if (node.matrix.size() == 16) return glm::make_mat4(node.matrix.data());
+    Mat4 m(1.0);
+    if (node.translation.size() == 3) m = glm::translate(m, Vec3(node.translation[0], node.translation[1], node.translation[2]));
+    if (node.rotation.size() == 4)
+      m *= glm::mat4_cast(glm::dquat(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]));
+    if (node.scale.size() == 3) m = glm::scale(m, Vec3(node.scale[0], node.scale[1], node.scale[2]));
+    return m;
+  }
+
+  void visit(int index, const Mat4& parent, MeshData& out, int depth) const {
+    if (index < 0 || size_t(index) >= model_.nodes.size() || depth > 256) fail("bad node hierarchy");
+    const auto& node = model_.nodes[index];
+    const Mat4 m = parent * node_transform(node);
+    if (node.mesh >= 0)
+      for (const auto& prim : model_.meshes.at(size_t(node.mesh)).primitives) append(prim, m, out);
+    for (int child : node.children) visit(child, m, out, depth + 1);
+  }
+
+  std::string file_;
+  tinygltf::Model model_;
+};
 
 struct Counts {
   uint64_t primary = 0, hits = 0, shadow = 0, occluded = 0;
@@ -161,7 +285,7 @@ int main(int argc, char** argv) {
 
     // The mesh, laid out as plugins/shapes/mesh.cpp does: world-space float positions plus one
     // float of padding, degenerate triangles dropped, unit normals.
-    const glint::MeshData data = glint::load_gltf_meshes(mesh_path);
+    const MeshData data = GltfReader(mesh_path).read();
     std::vector<float> positions;
     positions.reserve(data.positions.size() * 3 + 1);
     for (const Vec3& p : data.positions)
@@ -170,7 +294,7 @@ int main(int argc, char** argv) {
     auto vertex = [&](uint32_t i) { return Vec3(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]); };
     std::vector<Vec3> normals;
     normals.reserve(data.normals.size());
-    for (const Vec3& n : data.normals) normals.push_back(glm::length(n) > 0 ? glm::normalize(n) : n);
+    for (const Vec3& n : data.normals) normals.push_back(glm::length(n) > 0 ? glm::normalize(n) : n);  // as mesh.cpp
     std::vector<uint32_t> indices;
     indices.reserve(data.indices.size());
     for (size_t t = 0; t + 2 < data.indices.size(); t += 3) {
@@ -244,9 +368,9 @@ int main(int argc, char** argv) {
               const Vec3 v0 = vertex(tri[0]), v1 = vertex(tri[1]), v2 = vertex(tri[2]);
               const double b1 = rh.hit.u, b2 = rh.hit.v, b0 = 1.0 - b1 - b2;
               const Vec3 p = b0 * v0 + b1 * v1 + b2 * v2;
-              const double magnitude = std::max({glint::max_component(glm::abs(v0)), glint::max_component(glm::abs(v1)),
-                                                 glint::max_component(glm::abs(v2)), glint::max_component(glm::abs(p))});
-              const Vec3 p_error(glint::float_gamma(8) * magnitude);
+              const double magnitude = std::max({max_component(glm::abs(v0)), max_component(glm::abs(v1)),
+                                                 max_component(glm::abs(v2)), max_component(glm::abs(p))});
+              const Vec3 p_error(float_gamma(8) * magnitude);
               Vec3 ng = glm::normalize(glm::cross(v1 - v0, v2 - v0));
               Vec3 ns = ng;
               if (!normals.empty()) {

@@ -3,8 +3,10 @@
 
 #include "glint/accel.h"
 #include "glint/builder.h"
+#include "glint/image_io.h"
 #include "glint/scene.h"
 
+#include <cmath>
 #include <cstdio>
 
 namespace glint::cli {
@@ -15,6 +17,25 @@ std::string vec(const Vec3& v) {
   std::snprintf(buf, sizeof buf, "(%g, %g, %g)", v.x, v.y, v.z);
   return buf;
 }
+// Size, channels and per-channel statistics of an image.
+int image_info(const std::string& path) {
+  const Image image = read_image(path);
+  std::printf("image: %s\nsize: %dx%d\nchannels: %d\n", path.c_str(), image.width, image.height, image.channels);
+  const size_t pixels = size_t(image.width) * image.height;
+  for (int c = 0; c < image.channels; ++c) {
+    double lo = INFINITY, hi = -INFINITY, sum = 0;
+    for (size_t i = 0; i < pixels; ++i) {
+      const double v = image.pixels[i * image.channels + c];
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+      sum += v;
+    }
+    const std::string name = c < int(image.channel_names.size()) ? image.channel_names[c] : std::to_string(c);
+    std::printf("  %-10s min %.9g mean %.9g max %.9g\n", name.c_str(), lo, sum / pixels, hi);
+  }
+  return kExitOk;
+}
+
 }  // namespace
 
 int info(int argc, char** argv) {
@@ -22,7 +43,8 @@ int info(int argc, char** argv) {
   const auto assignments = args.values("--set");
   const auto plugin_paths = args.values("--plugin-path");
   const auto paths = args.positional();
-  if (paths.size() != 1) throw UsageError("info needs one scene file");
+  if (paths.size() != 1) throw UsageError("info needs one scene or image file");
+  if (std::filesystem::path(paths[0]).extension() != ".json") return image_info(paths[0]);
   Registry& reg = registry(plugin_paths);
   std::vector<std::string> warnings;
   auto scene = load_scene(paths[0], reg, assignments, {}, &warnings);

@@ -11,7 +11,7 @@ const char* kUsage = R"(glint: a ray tracer built on Embree
 usage:
   glint render PATH... [-o OUTDIR] [--spp N] [--threads N] [--seed S] [--resolution WxH]
                        [--set KEY=VALUE]... [--display D] [--view V] [--format LIST]
-  glint info SCENE
+  glint info SCENE|IMAGE
   glint compare A B [--diff OUT] [--threshold RMSE]
   glint plugins [--describe NAME] [--markdown]
 

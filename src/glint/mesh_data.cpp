@@ -123,12 +123,15 @@ struct GltfReader {
 }  // namespace
 
 MeshData load_gltf_meshes(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw std::runtime_error(path.string() + ": no such file");
   tinygltf::TinyGLTF loader;
   tinygltf::Model model;
   std::string err, warn;
   const bool binary = path.extension() == ".glb";
   const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path.string())
                          : loader.LoadASCIIFromFile(&model, &err, &warn, path.string());
+  while (!err.empty() && std::isspace(static_cast<unsigned char>(err.back()))) err.pop_back();
   if (!ok) throw std::runtime_error(path.string() + ": cannot read glTF: " + (err.empty() ? "unknown error" : err));
   GltfReader reader{model, path.string()};
   MeshData out;

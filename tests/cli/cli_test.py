@@ -1,0 +1,213 @@
+"""The glint command line as a user meets it: batches with bad scenes, exact error messages,
+exit statuses, atomic outputs, --set, plugins built outside the tree."""
+import json
+import os
+import re
+import shutil
+import subprocess
+import tempfile
+import unittest
+from pathlib import Path
+
+GLINT = os.environ.get("GLINT", "glint")
+SOURCE = Path(os.environ.get("GLINT_SOURCE_DIR", Path(__file__).resolve().parents[2]))
+BUILD = Path(os.environ.get("GLINT_BUILD_DIR", SOURCE / "build"))
+
+
+def glint(*args, cwd=None, env=None):
+    return subprocess.run([GLINT, *map(str, args)], capture_output=True, text=True, cwd=cwd, env=env, timeout=240)
+
+
+def small_scene(**overrides):
+    scene = {
+        "film": {"width": 24, "height": 16},
+        "camera": {"type": "pinhole", "position": [0, 1, 4], "look_at": [0, 0.5, 0]},
+        "materials": {"red": {"type": "phong", "color": [0.8, 0.1, 0.1]}},
+        "shapes": [{"type": "sphere", "center": [0, 0.5, 0], "radius": 0.5, "material": "red"}],
+        "lights": [{"type": "point", "position": [2, 4, 3]}],
+    }
+    scene.update(overrides)
+    return scene
+
+
+def image_stats(path):
+    """Per-channel (min, mean, max) from `glint info IMAGE`."""
+    out = glint("info", path)
+    assert out.returncode == 0, out.stderr
+    stats = {}
+    for line in out.stdout.splitlines():
+        m = re.match(r"\s+(\S+)\s+min (\S+) mean (\S+) max (\S+)", line)
+        if m:
+            stats[m.group(1)] = tuple(float(v) for v in m.group(2, 3, 4))
+    size = re.search(r"size: (\d+)x(\d+)", out.stdout)
+    return stats, (int(size.group(1)), int(size.group(2)))
+
+
+class TempDirTest(unittest.TestCase):
+    def setUp(self):
+        self.dir = Path(tempfile.mkdtemp(prefix="glint-cli-"))
+
+    def tearDown(self):
+        shutil.rmtree(self.dir, ignore_errors=True)
+
+    def write(self, name, content):
+        path = self.dir / name
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(content if isinstance(content, str) else json.dumps(content, indent=2))
+        return path
+
+
+class Batch(TempDirTest):
+    def test_bad_scenes_are_reported_and_the_rest_render(self):
+        scenes = self.dir / "scenes"
+        self.write("scenes/a.json", small_scene())
+        self.write("scenes/sub/b.json", small_scene())
+        self.write("scenes/broken.json", '{\n  "camera": {"type": "pinhole"},\n  "shapes": [\n}\n')
+        bad = small_scene()
+        bad["shapes"][0]["radius"] = -2
+        text = self.write("scenes/negative.json", bad).read_text()
+        radius_line = text[: text.index('"radius"')].count("\n") + 1
+        out = glint("render", scenes, "-o", self.dir / "out")
+        self.assertEqual(out.returncode, 2, out.stderr)
+        for name in ["a.exr", "a.png", "sub/b.exr", "sub/b.png"]:
+            self.assertTrue((self.dir / "out" / name).is_file(), name)
+        self.assertFalse((self.dir / "out" / "broken.exr").exists())
+        self.assertIn("rendered 2 of 4 scenes; failed:", out.stderr)
+        self.assertIn(f"{scenes}/broken.json:4: JSON syntax error: syntax error while parsing value - unexpected '}}'",
+                      out.stderr)
+        self.assertIn(f"{scenes}/negative.json:{radius_line}: \"radius\" must be > 0, not -2", out.stderr)
+        # Nothing but finished images in the output folder: no temporaries left behind.
+        leftovers = [p.name for p in (self.dir / "out").rglob("*") if p.is_file() and p.suffix not in (".exr", ".png")]
+        self.assertEqual(leftovers, [])
+
+    def test_all_good_exits_zero(self):
+        self.write("one/a.json", small_scene())
+        out = glint("render", self.dir / "one", "-o", self.dir / "out", "--quiet")
+        self.assertEqual(out.returncode, 0, out.stderr)
+
+
+class Errors(TempDirTest):
+    def check(self, scene_text, message):
+        path = self.write("s.json", scene_text)
+        out = glint("render", path, "-o", self.dir / "out")
+        self.assertEqual(out.returncode, 2, out.stderr)
+        self.assertIn(f"glint: error: {path}:{message}", out.stderr)
+
+    def test_missing_file(self):
+        out = glint("render", self.dir / "nope.json", "-o", self.dir / "out")
+        self.assertEqual(out.returncode, 2)
+        self.assertIn(f"{self.dir}/nope.json: cannot open scene file: No such file or directory", out.stderr)
+
+    def test_exact_messages(self):
+        self.check('{"camera": {"type": "pinhole", "fov": 200}}', '1: "fov" must be in (0, 180), not 200')
+        self.check('{"camera": {"type": "pinhole"},\n"materials": {"g": {"type": "glass", "ior": -1}}}',
+                   '2: "ior" must be > 0, not -1')
+        self.check('{"camera": {"type": "fisheye"}}', '1: unknown camera type "fisheye" (known: pinhole, thin_lens)')
+        self.check('{"camera": {"type": "pinhole", "position": [0, 0, 0], "look_at": [0, 0, 0]}}',
+                   '1: "look_at": is the camera position')
+        self.check('{"camera": {"type": "pinhole"},\n"shapes": [{"type": "mesh", "file": "missing.glb"}]}',
+                   f'2: "file": {self.dir}/missing.glb: no such file')
+
+    def test_bad_command_line(self):
+        out = glint("render")
+        self.assertEqual(out.returncode, 1)
+        self.assertIn("render needs a scene file or folder", out.stderr)
+        out = glint("render", "x.json", "--spp", "zero")
+        self.assertEqual(out.returncode, 1)
+        self.assertIn('--spp needs an integer in [1, 1048576], not "zero"', out.stderr)
+
+
+class Output(TempDirTest):
+    def test_unwritable_output_folder_is_a_clear_error(self):
+        path = self.write("s.json", small_scene())
+        blocker = self.write("file-not-folder", "x")
+        out = glint("render", path, "-o", blocker / "sub")
+        self.assertEqual(out.returncode, 2)
+        self.assertIn("glint: error:", out.stderr)
+
+    def test_set_resolution_and_formats(self):
+        path = self.write("s.json", small_scene())
+        out = glint("render", path, "-o", self.dir / "out", "--set", "film.width=7", "--resolution", "9x5",
+                    "--format", "exr", "--quiet")
+        self.assertEqual(out.returncode, 0, out.stderr)
+        _, size = image_stats(self.dir / "out" / "s.exr")
+        self.assertEqual(size, (9, 5))  # --resolution wins over the scene, --set over the file
+        self.assertFalse((self.dir / "out" / "s.png").exists())
+        glint("render", path, "-o", self.dir / "out2", "--set", "film.width=7", "--format", "exr", "--quiet")
+        self.assertEqual(image_stats(self.dir / "out2" / "s.exr")[1], (7, 16))
+
+    def test_aovs_and_compare(self):
+        scene = small_scene()
+        scene["film"].update({"aov_depth": True, "aov_normal": True, "aov_albedo": True})
+        path = self.write("s.json", scene)
+        for out_dir in ("a", "b"):
+            self.assertEqual(glint("render", path, "-o", self.dir / out_dir, "--quiet", "--threads", "1" if out_dir == "a" else "2").returncode, 0)
+        stats, _ = image_stats(self.dir / "a" / "s.exr")
+        self.assertEqual(set(stats), {"R", "G", "B", "Z", "N.X", "N.Y", "N.Z", "albedo.R", "albedo.G", "albedo.B"})
+        self.assertAlmostEqual(stats["Z"][0], 4.0 ** 0 * (17 ** 0.5 - 0.5) - 0.0, delta=0.6)
+        cmp = glint("compare", self.dir / "a" / "s.exr", self.dir / "b" / "s.exr", "--diff", self.dir / "d.exr",
+                    "--threshold", "0")
+        self.assertEqual(cmp.returncode, 0, cmp.stdout)
+        self.assertIn("rmse 0\n", cmp.stdout)
+        self.assertTrue((self.dir / "d.exr").is_file())
+
+
+class Commands(TempDirTest):
+    def test_info(self):
+        path = self.write("s.json", small_scene())
+        out = glint("info", path)
+        self.assertEqual(out.returncode, 0, out.stderr)
+        self.assertIn("film: 24x16, 1 spp", out.stdout)
+        self.assertIn("sphere radius 0.5", out.stdout)
+        self.assertIn("bounds: (-0.5, 0, -0.5) - (0.5, 1, 0.5)", out.stdout)
+
+    def test_plugins_list_and_describe(self):
+        out = glint("plugins")
+        self.assertEqual(out.returncode, 0)
+        self.assertRegex(out.stdout, r"integrator whitted\s+\S+integrator_whitted.so")
+        out = glint("plugins", "--describe", "glass")
+        self.assertIn('material "glass"', out.stdout)
+        self.assertIn("ior (float, 1.5, > 0)", out.stdout)
+
+    def test_plugin_reference_is_up_to_date(self):
+        out = glint("plugins", "--markdown")
+        committed = (SOURCE / "plugins" / "REFERENCE.md").read_text()
+        self.assertEqual(out.stdout, committed,
+                         "plugins/REFERENCE.md is stale: regenerate it with `glint plugins --markdown`")
+
+
+class OutOfTreePlugin(TempDirTest):
+    def test_template_builds_against_the_build_tree_and_renders(self):
+        build = self.dir / "plugin-build"
+        cfg = subprocess.run(["cmake", "-S", SOURCE / "plugins" / "template", "-B", build, "-G", "Ninja",
+                              f"-Dglint_DIR={BUILD}", "-DCMAKE_BUILD_TYPE=Release"], capture_output=True, text=True)
+        self.assertEqual(cfg.returncode, 0, cfg.stdout + cfg.stderr)
+        b = subprocess.run(["cmake", "--build", build], capture_output=True, text=True)
+        self.assertEqual(b.returncode, 0, b.stdout + b.stderr)
+        # A square facing the camera, lit by ambient light only, so each pixel is the texture.
+        scene = {
+            "film": {"width": 8, "height": 8},
+            "camera": {"type": "pinhole", "position": [0, 0, 5], "look_at": [0, 0, 0], "fov": 10},
+            "materials": {"m": {"type": "phong", "ambient": 1, "diffuse": 0,
+                                "color": {"type": "gradient", "from": [1, 0, 0], "to": [0, 0, 1]}}},
+            "shapes": [{"type": "mesh", "material": "m", "positions": [-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0],
+                        "indices": [0, 1, 2, 0, 2, 3]}],
+        }
+        path = self.write("s.json", scene)
+        out = glint("render", path, "-o", self.dir / "out", "--format", "exr", "--quiet", "--plugin-path", build)
+        self.assertEqual(out.returncode, 0, out.stderr)
+        stats, _ = image_stats(self.dir / "out" / "s.exr")
+        self.assertAlmostEqual(stats["R"][1], 0.5, places=6)  # symmetric about x = 0
+        self.assertAlmostEqual(stats["B"][1], 0.5, places=6)
+        self.assertLess(stats["R"][0], 0.45)
+        self.assertGreater(stats["R"][2], 0.55)
+        listing = glint("plugins", "--plugin-path", build)
+        self.assertRegex(listing.stdout, r"texture\s+gradient\s+\S+texture_gradient.so")
+        # Without the path, the scene names the missing plugin.
+        out = glint("render", path, "-o", self.dir / "out")
+        self.assertEqual(out.returncode, 2)
+        self.assertIn('unknown texture type "gradient" (known: checker)', out.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -1,0 +1,374 @@
+#!/usr/bin/env python3
+"""glint's benchmark: glint beside POV-Ray 3.7 on the Whitted scene, and beside raw Embree on a mesh.
+
+  python3 tools/benchmark.py [--threads N] [--quick] [--triangles N] [--json FILE]
+
+(a) scenes/whitted.json at 640x480, without anti-aliasing (glint spp 1; POV-Ray -A) and with it
+    (glint --spp 10, jittered filter samples; POV-Ray +A0.0 -J +R3, 1 + 3x3 = 10 samples a pixel),
+    POV-Ray rendering the .pov twin that tools/export_pov.py writes (rows skipped when the exporter
+    or povray is missing).
+(b) a torus-knot mesh of about 1M triangles (tools/make_mesh.py, cached), rendered by glint
+    (Whitted, max_depth 1, no reflection: one primary ray a pixel, one shadow ray a lit hit) beside
+    build/bin/glint_embree_raycast, which casts the same rays with Embree alone.
+
+For each run: the whole process's wall time, the render phase (glint's "render Y s", POV-Ray's
+Trace Time, the peer's ray-casting phase), rays/s where the ray count is known, and peak RSS
+(/usr/bin/time -v, else wait4's rusage). Every command runs on the same thread count. Each figure
+is the median of --repeat runs, after --warmup untimed ones.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import re
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
+TIME_BIN = "/usr/bin/time"
+
+
+# ----------------------------------------------------------------------------------------------
+# Running and measuring one command
+
+
+class RunError(RuntimeError):
+    pass
+
+
+def run_measured(cmd: list[str], env: dict | None = None, cwd: Path | None = None) -> dict:
+    """Runs cmd to completion: wall seconds, peak RSS in KiB, exit code, stdout and stderr."""
+    use_time = os.access(TIME_BIN, os.X_OK)
+    with tempfile.TemporaryDirectory(prefix="glint-bench-run-") as tmp:
+        out_path, err_path, time_path = (Path(tmp) / n for n in ("stdout", "stderr", "time"))
+        full = [TIME_BIN, "-v", "-o", str(time_path)] + cmd if use_time else cmd
+        with open(out_path, "wb") as out, open(err_path, "wb") as err:
+            start = time.perf_counter()
+            proc = subprocess.Popen(full, stdout=out, stderr=err, stdin=subprocess.DEVNULL, env=env, cwd=cwd)
+            _, status, usage = os.wait4(proc.pid, 0)
+            wall = time.perf_counter() - start
+            proc.returncode = os.waitstatus_to_exitcode(status)
+        rss = usage.ru_maxrss  # KiB on Linux; /usr/bin/time's own RSS when it wraps the command
+        if use_time:
+            text = time_path.read_text(errors="replace")
+            m = re.search(r"Maximum resident set size \(kbytes\):\s*(\d+)", text)
+            if m:
+                rss = int(m.group(1))
+            m = re.search(r"Exit status:\s*(\d+)", text)
+            if m and proc.returncode == 0:
+                proc.returncode = int(m.group(1))
+        return {
+            "cmd": cmd,
+            "rc": proc.returncode,
+            "wall_s": wall,
+            "peak_rss_kib": rss,
+            "stdout": out_path.read_text(errors="replace"),
+            "stderr": err_path.read_text(errors="replace"),
+        }
+
+
+def run_checked(cmd: list[str], what: str, **kw) -> dict:
+    r = run_measured(cmd, **kw)
+    if r["rc"] != 0:
+        tail = "\n".join((r["stderr"] or r["stdout"]).strip().splitlines()[-15:])
+        raise RunError(f"{what} failed (exit {r['rc']}): {' '.join(cmd)}\n{tail}")
+    return r
+
+
+def repeated(fn, repeat: int, warmup: int) -> dict:
+    """Runs fn() warmup + repeat times; the median of each timing over the timed runs."""
+    for _ in range(warmup):
+        fn()
+    runs = [fn() for _ in range(repeat)]
+    summary = {}
+    for key in runs[0]:
+        values = [r[key] for r in runs]
+        if all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in values if v is not None) and \
+                all(v is not None for v in values):
+            summary[key] = max(values) if key == "peak_rss_kib" else statistics.median(values)
+            if key.endswith("_s"):
+                summary[key + "_all"] = values
+        else:
+            summary[key] = values[-1]
+    summary["runs"] = len(runs)
+    return summary
+
+
+# ----------------------------------------------------------------------------------------------
+# The three programs
+
+GLINT_SUMMARY = re.compile(r"load ([0-9.]+)s, render ([0-9.]+)s")
+
+
+def glint_run(glint: Path, scene: Path, outdir: Path, threads: int, spp: int, resolution: str | None) -> dict:
+    cmd = [str(glint), "render", str(scene), "-o", str(outdir), "--threads", str(threads), "--spp", str(spp),
+           "--format", "exr"]
+    if resolution:
+        cmd += ["--resolution", resolution]
+    r = run_checked(cmd, "glint")
+    m = GLINT_SUMMARY.search(r["stderr"])
+    if not m:
+        raise RunError(f"glint printed no 'load X s, render Y s' summary:\n{r['stderr'][-2000:]}")
+    return {"wall_s": r["wall_s"], "load_s": float(m.group(1)), "render_s": float(m.group(2)),
+            "peak_rss_kib": r["peak_rss_kib"]}
+
+
+POV_TIME = r"{}:\s+\d+ hours\s+\d+ minutes\s+\d+ seconds \(([0-9.]+) seconds\)"
+
+
+def povray_run(povray: str, pov: Path, outdir: Path, threads: int, width: int, height: int, aa: bool,
+               home: Path) -> dict:
+    out = outdir / (pov.stem + ("_aa" if aa else "") + ".exr")
+    cmd = [povray, f"+I{pov}", f"+O{out}", "+Fe", f"+W{width}", f"+H{height}", "-D", f"+WT{threads}"]
+    cmd += ["+A0.0", "-J", "+R3"] if aa else ["-A"]
+    env = dict(os.environ, HOME=str(home))
+    r = run_checked(cmd, "povray", env=env, cwd=pov.parent)
+    text = r["stderr"] + r["stdout"]
+    trace = re.search(POV_TIME.format("Trace Time"), text)
+    parse = re.search(POV_TIME.format("Parse Time"), text)
+    rays = re.search(r"Rays:\s+(\d+)", text)
+    shadow = re.search(r"Shadow Ray Tests:\s+(\d+)", text)
+    result = {"wall_s": r["wall_s"], "load_s": float(parse.group(1)) if parse else None,
+              "render_s": float(trace.group(1)) if trace else None, "peak_rss_kib": r["peak_rss_kib"],
+              "rays": None}
+    if rays and shadow:
+        # POV-Ray's own statistics: camera, reflected and refracted rays, plus shadow ray tests.
+        result["rays"] = int(rays.group(1)) + int(shadow.group(1))
+    return result
+
+
+def peer_run(peer: Path, scene: Path, threads: int) -> dict:
+    r = run_checked([str(peer), str(scene), "--threads", str(threads)], "glint_embree_raycast")
+    j = json.loads(r["stdout"].strip().splitlines()[-1])
+    return {"wall_s": r["wall_s"], "load_s": j["load_s"] + j["build_s"], "build_s": j["build_s"],
+            "render_s": j["cast_s"], "peak_rss_kib": r["peak_rss_kib"], "rays": j["rays"],
+            "primary_rays": j["primary_rays"], "shadow_rays": j["shadow_rays"], "hits": j["hits"],
+            "triangles": j["triangles"], "internal_wall_s": j["wall_s"]}
+
+
+# ----------------------------------------------------------------------------------------------
+# Output
+
+
+def fmt(v, spec: str) -> str:
+    return "-" if v is None else format(v, spec)
+
+
+def ratio(a, b):
+    return a / b if a is not None and b not in (None, 0) else None
+
+
+def print_table(rows: list[dict]) -> None:
+    head = ["case", "renderer", "wall s", "load s", "render s", "rays", "Mrays/s", "peak MiB"]
+    lines = []
+    for r in rows:
+        rate = ratio(r.get("rays"), r.get("render_s"))
+        lines.append([r["case"], r["renderer"], fmt(r.get("wall_s"), ".3f"), fmt(r.get("load_s"), ".3f"),
+                      fmt(r.get("render_s"), ".3f"), fmt(r.get("rays"), ",d"),
+                      fmt(rate / 1e6 if rate else None, ".2f"),
+                      fmt(r["peak_rss_kib"] / 1024 if r.get("peak_rss_kib") else None, ".1f")])
+    widths = [max(len(x) for x in col) for col in zip(head, *lines)]
+    align = lambda cells: "  ".join(c.ljust(w) if i < 2 else c.rjust(w)  # noqa: E731
+                                    for i, (c, w) in enumerate(zip(cells, widths)))
+    print(align(head))
+    print("  ".join("-" * w for w in widths))
+    for line in lines:
+        print(align(line))
+
+
+def print_ratios(ratios: list[dict]) -> None:
+    if not ratios:
+        return
+    print()
+    width = max(len(r["what"]) for r in ratios)
+    for r in ratios:
+        target = ""
+        if r.get("target"):
+            verdict = "n/a" if r["value"] is None else ("met" if r["met"] else "MISSED")
+            target = f"   target {r['target']}: {verdict}"
+        print(f"{r['what'].ljust(width)}  {fmt(r['value'], '.3f')}{target}")
+
+
+# ----------------------------------------------------------------------------------------------
+
+
+def find_build(build: Path) -> tuple[Path, Path]:
+    glint = build / "bin" / "glint"
+    peer = build / "bin" / "glint_embree_raycast"
+    if not os.access(glint, os.X_OK):
+        sys.exit(f"benchmark: {glint} is missing: build glint first (cmake --build {build})")
+    return glint, peer
+
+
+def ensure_mesh(cache: Path, triangles: int, resolution: str) -> Path:
+    cache.mkdir(parents=True, exist_ok=True)
+    glb = cache / f"knot_{triangles}.glb"
+    scene = cache / f"knot_{triangles}_{resolution}.json"
+    generator = HERE / "make_mesh.py"
+    stale = lambda p: not p.exists() or p.stat().st_mtime < generator.stat().st_mtime  # noqa: E731
+    if stale(glb) or stale(scene):
+        print(f"benchmark: generating {glb.name} ({triangles} triangles) in {cache}", file=sys.stderr)
+        run_checked([sys.executable, str(generator), "--triangles", str(triangles), "-o", str(glb),
+                     "--scene", str(scene), "--resolution", resolution], "make_mesh.py")
+    return scene
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__.split("\n\n", 1)[1])
+    ap.add_argument("--threads", type=int, default=os.cpu_count() or 1, help="threads for every program (default: all cores)")
+    ap.add_argument("--quick", action="store_true", help="small sizes, one run each: a smoke test")
+    ap.add_argument("--triangles", type=int, help="mesh size (default 1000000; --quick 20000)")
+    ap.add_argument("--mesh-resolution", help="mesh scene film WxH (default 1600x1200; --quick 320x240)")
+    ap.add_argument("--resolution", help="Whitted scene film WxH (default 640x480; --quick 160x120)")
+    ap.add_argument("--aa-spp", type=int, default=10,
+                    help="glint's samples a pixel with AA (default 10, POV-Ray's +A0.0 +R3 count)")
+    ap.add_argument("--repeat", type=int, help="timed runs of each command; the median is shown (default 3; --quick 1)")
+    ap.add_argument("--warmup", type=int, help="untimed runs first (default 1; --quick 0)")
+    ap.add_argument("--build", type=Path, default=ROOT / "build", help="glint's build folder (default: build/)")
+    ap.add_argument("--peer", type=Path, help="the raw-Embree peer (default: BUILD/bin/glint_embree_raycast)")
+    ap.add_argument("--cache", type=Path, help="where the generated mesh is kept (default ~/.cache/glint-bench)")
+    ap.add_argument("--povray", default=shutil.which("povray"), help="the povray program (default: on PATH)")
+    ap.add_argument("--only", choices=["whitted", "mesh"], help="run one part only")
+    ap.add_argument("--json", type=Path, help="also write the results here as JSON")
+    args = ap.parse_args(argv)
+
+    quick = args.quick
+    threads = max(1, args.threads)
+    triangles = args.triangles or (20_000 if quick else 1_000_000)
+    mesh_res = args.mesh_resolution or ("320x240" if quick else "1600x1200")
+    whitted_res = args.resolution or ("160x120" if quick else "640x480")
+    repeat = args.repeat or (1 if quick else 3)
+    warmup = args.warmup if args.warmup is not None else (0 if quick else 1)
+    cache = args.cache or Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "glint-bench"
+    w, h = (int(x) for x in whitted_res.lower().split("x"))
+    glint, peer = find_build(args.build.resolve())
+    if args.peer:
+        peer = args.peer.resolve()
+
+    load = os.getloadavg()[0]
+    print(f"benchmark: {threads} threads, {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
+          f"load average {load:.2f}; median of {repeat} run(s) after {warmup} warm-up", file=sys.stderr)
+    if load > 0.5 * (os.cpu_count() or 1):
+        print("benchmark: warning: the machine is busy; timings will be noisy", file=sys.stderr)
+
+    rows: list[dict] = []
+    ratios: list[dict] = []
+    notes: list[str] = []
+
+    def note(msg: str) -> None:
+        notes.append(msg)
+        print(f"benchmark: {msg}", file=sys.stderr)
+
+    with tempfile.TemporaryDirectory(prefix="glint-bench-") as tmp_name:
+        tmp = Path(tmp_name)
+        home = tmp / "home"
+        home.mkdir()
+        (tmp / "pov").mkdir()
+
+        # (a) Whitted: glint beside POV-Ray.
+        if args.only in (None, "whitted"):
+            scene = ROOT / "scenes" / "whitted.json"
+            pov = None
+            exporter = HERE / "export_pov.py"
+            if not exporter.exists():
+                note(f"skipping the POV-Ray rows: {exporter.relative_to(ROOT)} does not exist yet")
+            elif not args.povray:
+                note("skipping the POV-Ray rows: povray is not installed (tools/setup.sh installs it)")
+            else:
+                pov = tmp / "whitted.pov"
+                try:
+                    run_checked([sys.executable, str(exporter), str(scene), "-o", str(pov)], "export_pov.py")
+                except RunError as e:
+                    note(f"skipping the POV-Ray rows: {e}")
+                    pov = None
+            for aa in (False, True):
+                spp = args.aa_spp if aa else 1
+                case = f"whitted {w}x{h} " + (f"AA ({spp} spp)" if aa else "no AA")
+                g = repeated(lambda: glint_run(glint, scene, tmp / "glint", threads, spp, whitted_res), repeat, warmup)
+                rows.append(dict(g, case=case, renderer="glint", rays=None))
+                if pov is None:
+                    continue
+                try:
+                    p = repeated(lambda: povray_run(args.povray, pov, tmp / "pov", threads, w, h, aa, home),
+                                 repeat, warmup)
+                except RunError as e:
+                    note(f"POV-Ray failed: {e}")
+                    continue
+                label = "POV-Ray " + ("+A0.0 -J +R3" if aa else "-A")
+                rows.append(dict(p, case=case, renderer=label))
+                ratios.append({"what": f"{case}: glint/POV-Ray wall", "value": ratio(g["wall_s"], p["wall_s"]),
+                               "target": "<= 0.25"})
+                ratios.append({"what": f"{case}: glint/POV-Ray render", "value": ratio(g["render_s"], p["render_s"])})
+                ratios.append({"what": f"{case}: glint/POV-Ray peak RSS",
+                               "value": ratio(g["peak_rss_kib"], p["peak_rss_kib"])})
+
+        # (b) The mesh: glint beside raw Embree.
+        if args.only in (None, "mesh"):
+            scene = ensure_mesh(cache, triangles, mesh_res)
+            case = f"mesh {triangles // 1000}k tris {mesh_res}"
+            p = None
+            if not os.access(peer, os.X_OK):
+                note(f"skipping the raw-Embree row: {peer} is missing "
+                     f"(cmake --build {args.build} --target glint_embree_raycast)")
+            else:
+                p = repeated(lambda: peer_run(peer, scene, threads), repeat, warmup)
+            g = repeated(lambda: glint_run(glint, scene, tmp / "glint", threads, 1, None), repeat, warmup)
+            g_rays = p["primary_rays"] + p["shadow_rays"] if p else None  # the same rays, counted by the peer
+            rows.append(dict(g, case=case, renderer="glint", rays=g_rays))
+            if p:
+                rows.append(dict(p, case=case, renderer="raw Embree"))
+                g_rate, p_rate = ratio(g_rays, g["render_s"]), ratio(p["rays"], p["render_s"])
+                ratios.append({"what": f"{case}: glint/raw-Embree rays/s", "value": ratio(g_rate, p_rate),
+                               "target": ">= 0.70"})
+                ratios.append({"what": f"{case}: glint/raw-Embree wall", "value": ratio(g["wall_s"], p["wall_s"])})
+                ratios.append({"what": f"{case}: glint/raw-Embree load+build",
+                               "value": ratio(g["load_s"], p["load_s"])})
+                ratios.append({"what": f"{case}: glint/raw-Embree peak RSS",
+                               "value": ratio(g["peak_rss_kib"], p["peak_rss_kib"])})
+
+    for r in ratios:
+        if r.get("target") and r["value"] is not None:
+            op, bound = r["target"].split()
+            r["met"] = r["value"] <= float(bound) if op == "<=" else r["value"] >= float(bound)
+
+    print()
+    print_table(rows)
+    print_ratios(ratios)
+    if notes:
+        print()
+        for n in notes:
+            print(f"note: {n.splitlines()[0]}")
+    print("\nwall: the whole process; render: glint's render phase, POV-Ray's Trace Time, raw Embree's ray casting;"
+          "\nrays: glint's mesh rays are the peer's count of the same rays (primary + shadow); POV-Ray's are its own"
+          "\nstatistics (Rays + Shadow Ray Tests); Mrays/s = rays / render s.")
+
+    if args.json:
+        doc = {
+            "command": [sys.executable, *sys.argv] if argv is None else ["benchmark.py", *argv],
+            "config": {"threads": threads, "quick": quick, "triangles": triangles, "mesh_resolution": mesh_res,
+                       "whitted_resolution": whitted_res, "aa_spp": args.aa_spp, "repeat": repeat, "warmup": warmup},
+            "machine": {"cores": os.cpu_count(), "load_average": os.getloadavg(), "platform": platform.platform()},
+            "rows": [{**r, "rays_per_s": ratio(r.get("rays"), r.get("render_s"))} for r in rows],
+            "ratios": ratios,
+            "notes": notes,
+        }
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(json.dumps(doc, indent=2) + "\n")
+        print(f"benchmark: wrote {args.json}", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    try:
+        sys.exit(main())
+    except RunError as e:
+        sys.exit(f"benchmark: {e}")

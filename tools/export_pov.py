@@ -1,0 +1,1123 @@
+#!/usr/bin/env python3
+"""Convert a glint JSON scene into an equivalent POV-Ray 3.7 scene (.pov).
+
+    python3 tools/export_pov.py SCENE.json [-o OUT.pov] [--width W --height H]
+
+The output follows POV-Ray's classic (non-radiosity) model as described in
+shared/reference/povray-model.md; glint's whitted integrator, phong/mirror/glass materials,
+point/directional lights and pinhole camera are defined to render the same image.
+
+glint is right-handed and POV-Ray left-handed, so every point, direction and normal is mirrored
+in z (S = diag(1, 1, -1)); object matrices become S M S and quadrics S Q S. A mirrored camera
+looking at the mirrored world gives the same (unmirrored) image.
+
+Anything that cannot be exported is reported as "FILE: WHERE: WHAT" on stderr with exit status 2.
+Standard library only.
+"""
+
+from __future__ import annotations
+
+import argparse
+import base64
+import json
+import math
+import os
+import re
+import struct
+import sys
+
+# --------------------------------------------------------------------------------------------
+# Errors
+
+
+class ExportError(Exception):
+    """Something in the scene has no POV-Ray equivalent, or the scene is invalid."""
+
+    def __init__(self, where: str, what: str):
+        super().__init__(f"{where}: {what}" if where else what)
+
+
+def fail(where: str, what: str):
+    raise ExportError(where, what)
+
+
+def warn(msg: str) -> None:
+    print(f"export_pov: warning: {msg}", file=sys.stderr)
+
+
+# --------------------------------------------------------------------------------------------
+# Small linear algebra (4x4 as row-major nested lists, column-vector convention: p' = M p)
+
+IDENTITY = [[1.0 if r == c else 0.0 for c in range(4)] for r in range(4)]
+MIRROR = [[1.0, 0, 0, 0], [0, 1.0, 0, 0], [0, 0, -1.0, 0], [0, 0, 0, 1.0]]
+
+
+def matmul(a, b):
+    return [[sum(a[r][k] * b[k][c] for k in range(4)) for c in range(4)] for r in range(4)]
+
+
+def mat_translate(t):
+    m = [row[:] for row in IDENTITY]
+    m[0][3], m[1][3], m[2][3] = t
+    return m
+
+
+def mat_scale(s):
+    m = [row[:] for row in IDENTITY]
+    m[0][0], m[1][1], m[2][2] = s
+    return m
+
+
+def mat_rotate(axis, degrees):
+    # glm::rotate: right-handed rotation about the normalised axis.
+    n = math.sqrt(sum(a * a for a in axis))
+    x, y, z = (a / n for a in axis)
+    a = math.radians(degrees)
+    c, s = math.cos(a), math.sin(a)
+    t = 1.0 - c
+    return [
+        [c + t * x * x, t * x * y - s * z, t * x * z + s * y, 0.0],
+        [t * x * y + s * z, c + t * y * y, t * y * z - s * x, 0.0],
+        [t * x * z - s * y, t * y * z + s * x, c + t * z * z, 0.0],
+        [0.0, 0.0, 0.0, 1.0],
+    ]
+
+
+def det3(m):
+    return (m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+            - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]))
+
+
+def inverse3(m):
+    d = det3(m)
+    inv = [[0.0] * 3 for _ in range(3)]
+    for r in range(3):
+        for c in range(3):
+            r1, r2 = [i for i in range(3) if i != c]
+            c1, c2 = [i for i in range(3) if i != r]
+            minor = m[r1][c1] * m[r2][c2] - m[r1][c2] * m[r2][c1]
+            inv[r][c] = (-1) ** (r + c) * minor / d
+    return inv
+
+
+def check_transform(m, where):
+    """glint's Transform constructor: finite and not singular."""
+    for row in m:
+        for v in row:
+            if not math.isfinite(v):
+                fail(where, "transform matrix has a NaN or infinite entry")
+    scale = max(math.sqrt(sum(m[r][c] ** 2 for r in range(3))) for c in range(3))
+    d = det3(m)
+    if scale == 0 or not abs(d) > 1e-12 * scale ** 3:
+        fail(where, f"transform matrix is singular (determinant {d:g})")
+    return m
+
+
+def xform_point(m, p):
+    return [m[r][0] * p[0] + m[r][1] * p[1] + m[r][2] * p[2] + m[r][3] for r in range(3)]
+
+
+def xform_normal(m, n):
+    """Inverse transpose of the linear part, as glint's Transform::normal."""
+    inv = inverse3(m)
+    return [inv[0][r] * n[0] + inv[1][r] * n[1] + inv[2][r] * n[2] for r in range(3)]
+
+
+def mirror(v):
+    return [v[0], v[1], -v[2]]
+
+
+def sub(a, b):
+    return [a[i] - b[i] for i in range(3)]
+
+
+def cross(a, b):
+    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+
+
+def dot(a, b):
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+def length(a):
+    return math.sqrt(dot(a, a))
+
+
+def normalize(a):
+    n = length(a)
+    return [x / n for x in a]
+
+
+def f32(x):
+    return struct.unpack("f", struct.pack("f", x))[0]
+
+
+# --------------------------------------------------------------------------------------------
+# Number formatting
+
+
+def num(x) -> str:
+    x = float(x)
+    if not math.isfinite(x):
+        raise ValueError(f"non-finite number {x}")
+    if x == 0:
+        return "0"
+    if x == int(x) and abs(x) < 1e15:
+        return str(int(x))
+    return repr(x)
+
+
+def vec(v) -> str:
+    return "<" + ", ".join(num(x) for x in v) + ">"
+
+
+def rgb(c) -> str:
+    if c[0] == c[1] == c[2]:
+        return f"rgb {num(c[0])}"
+    return f"rgb {vec(c)}"
+
+
+def pov_matrix(m) -> str:
+    """POV-Ray's `matrix` takes row vectors: <m00 m01 m02, m10 ..., m20 ..., t0 t1 t2> with
+    p' = p * M, i.e. the transpose of the column-vector 3x3, then the translation."""
+    vals = [m[0][0], m[1][0], m[2][0], m[0][1], m[1][1], m[2][1], m[0][2], m[1][2], m[2][2],
+            m[0][3], m[1][3], m[2][3]]
+    return "matrix <" + ", ".join(num(v) for v in vals) + ">"
+
+
+def is_identity(m) -> bool:
+    return all(m[r][c] == IDENTITY[r][c] for r in range(4) for c in range(4))
+
+
+# --------------------------------------------------------------------------------------------
+# Parameter access with glint's schemas (types, defaults, unknown keys)
+
+REQUIRED = object()
+
+SCHEMAS = {
+    ("camera", "pinhole"): {"position": [0, 0, 5], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov": 45.0},
+    ("camera", "thin_lens"): {"position": [0, 0, 5], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov": 45.0,
+                              "aperture_radius": 0.05, "focus_distance": None},
+    ("integrator", "whitted"): {"max_depth": 5, "cutoff": 1.0 / 255},
+    ("light", "point"): {"position": REQUIRED, "color": 1.0, "falloff": "none", "shadows": True},
+    ("light", "directional"): {"direction": REQUIRED, "color": 1.0},
+    ("material", "phong"): {"color": [0.8, 0.8, 0.8], "ambient": 0.1, "diffuse": 0.6, "brilliance": 1.0,
+                            "phong": 0.0, "phong_size": 40.0, "specular": 0.0, "roughness": 0.05,
+                            "reflection": 0.0},
+    ("material", "mirror"): {"tint": 1.0, "fresnel": False, "ior": 1.5},
+    ("material", "glass"): {"ior": 1.5, "tint": 1.0, "absorption": 0.0},
+    ("shape", "sphere"): {"center": [0, 0, 0], "radius": 1.0, "transform": None},
+    ("shape", "quadric"): {"Q": None, "coefficients": None, "bounds_min": [-1, -1, -1],
+                           "bounds_max": [1, 1, 1], "transform": None},
+    ("shape", "mesh"): {"file": None, "positions": None, "indices": None, "normals": None, "uvs": None,
+                        "smooth": False, "transform": None},
+    ("texture", "checker"): {"color1": [0, 0, 1], "color2": [0, 1, 0], "size": 1.0},
+}
+# Keys every shape may carry besides its own parameters (read by the scene builder).
+SHAPE_COMMON = {"type", "name", "material"}
+
+
+class Params:
+    def __init__(self, kind: str, obj, where: str, extra_keys=()):
+        if not isinstance(obj, dict):
+            fail(where, f"a {kind} must be a JSON object")
+        t = obj.get("type")
+        if not isinstance(t, str):
+            fail(where, f"a {kind} needs a \"type\"")
+        if (kind, t) not in SCHEMAS:
+            known = sorted(n for k, n in SCHEMAS if k == kind)
+            fail(where, f"{kind} type \"{t}\" cannot be exported to POV-Ray (supported: {', '.join(known)})")
+        self.kind, self.type, self.obj, self.where = kind, t, obj, where
+        self.schema = SCHEMAS[(kind, t)]
+        for key in obj:
+            if key != "type" and key not in self.schema and key not in extra_keys:
+                fail(f"{where}.{key}", f"unknown parameter \"{key}\" for {kind} \"{t}\"")
+        for key, default in self.schema.items():
+            if default is REQUIRED and key not in obj:
+                fail(where, f"{kind} \"{t}\" needs parameter \"{key}\"")
+
+    def at(self, key):
+        return f"{self.where}.{key}"
+
+    def has(self, key):
+        return key in self.obj and self.obj[key] is not None
+
+    def raw(self, key):
+        if self.has(key):
+            return self.obj[key]
+        return self.schema[key]
+
+    def float(self, key, positive=False, non_negative=False):
+        v = self.raw(key)
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+            fail(self.at(key), "must be a finite number")
+        if positive and not v > 0:
+            fail(self.at(key), f"must be > 0, not {v}")
+        if non_negative and not v >= 0:
+            fail(self.at(key), f"must be >= 0, not {v}")
+        return float(v)
+
+    def int(self, key):
+        v = self.raw(key)
+        if isinstance(v, bool) or not isinstance(v, int):
+            fail(self.at(key), "must be an integer")
+        return v
+
+    def bool(self, key):
+        v = self.raw(key)
+        if not isinstance(v, bool):
+            fail(self.at(key), "must be true or false")
+        return v
+
+    def string(self, key):
+        v = self.raw(key)
+        if not isinstance(v, str):
+            fail(self.at(key), "must be a string")
+        return v
+
+    def vec3(self, key):
+        return as_vec3(self.raw(key), self.at(key))
+
+    def color(self, key):
+        return as_color(self.raw(key), self.at(key))
+
+    def floats(self, key):
+        v = self.raw(key)
+        if not isinstance(v, list) or any(isinstance(x, bool) or not isinstance(x, (int, float)) for x in v):
+            fail(self.at(key), "must be an array of numbers")
+        if any(not math.isfinite(x) for x in v):
+            fail(self.at(key), "must hold finite numbers")
+        return [float(x) for x in v]
+
+    def ints(self, key):
+        v = self.raw(key)
+        if not isinstance(v, list) or any(isinstance(x, bool) or not isinstance(x, int) for x in v):
+            fail(self.at(key), "must be an array of integers")
+        return v
+
+
+def as_vec3(v, where):
+    if (not isinstance(v, list) or len(v) != 3
+            or any(isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x) for x in v)):
+        fail(where, "must be an array of 3 finite numbers")
+    return [float(x) for x in v]
+
+
+def as_color(v, where):
+    if isinstance(v, (int, float)) and not isinstance(v, bool):
+        c = [float(v)] * 3
+    elif isinstance(v, list):
+        c = as_vec3(v, where)
+    else:
+        fail(where, "must be a colour: a number or [r, g, b]")
+    if any(not math.isfinite(x) or x < 0 for x in c):
+        fail(where, "must be a colour with finite components >= 0")
+    return c
+
+
+# --------------------------------------------------------------------------------------------
+# Transforms (glint's parse_transform)
+
+
+def parse_transform(v, where):
+    if v is None:
+        return [row[:] for row in IDENTITY]
+
+    def matrix16(a, w):
+        if not isinstance(a, list) or len(a) != 16:
+            fail(w, "\"matrix\" must be 16 numbers, row by row (the last row 0 0 0 1)")
+        if any(isinstance(x, bool) or not isinstance(x, (int, float)) for x in a):
+            fail(w, "\"matrix\" entries must be numbers")
+        m = [[float(a[r * 4 + c]) for c in range(4)] for r in range(4)]
+        if m[3] != [0.0, 0.0, 0.0, 1.0]:
+            fail(w, "\"matrix\" must be affine: its last row must be 0 0 0 1")
+        return check_transform(m, w)
+
+    def vec3_or_number(a, w, what):
+        if isinstance(a, (int, float)) and not isinstance(a, bool):
+            return [float(a)] * 3
+        if (not isinstance(a, list) or len(a) != 3
+                or any(isinstance(x, bool) or not isinstance(x, (int, float)) for x in a)):
+            fail(w, f"\"{what}\" must be an array of 3 numbers")
+        r = [float(x) for x in a]
+        if any(not math.isfinite(x) for x in r):
+            fail(w, f"\"{what}\" must be finite")
+        return r
+
+    if isinstance(v, list) and len(v) == 16 and isinstance(v[0], (int, float)) and not isinstance(v[0], bool):
+        return matrix16(v, where)
+    if not isinstance(v, list):
+        fail(where, "a transform is a list of steps such as [{\"scale\": 2}, {\"translate\": [0, 1, 0]}]")
+    total = [row[:] for row in IDENTITY]
+    for i, step in enumerate(v):
+        w = f"{where}[{i}]"
+        if not isinstance(step, dict) or len(step) != 1:
+            fail(w, "each transform step is an object with one key: translate, scale, rotate or matrix")
+        (op, arg), = step.items()
+        if op == "translate":
+            m = mat_translate(vec3_or_number(arg, w, op))
+        elif op == "scale":
+            m = check_transform(mat_scale(vec3_or_number(arg, w, op)), w)
+        elif op == "matrix":
+            m = matrix16(arg, w)
+        elif op == "rotate":
+            if (not isinstance(arg, dict) or "axis" not in arg or "angle" not in arg
+                    or isinstance(arg["angle"], bool) or not isinstance(arg["angle"], (int, float))):
+                fail(w, "\"rotate\" takes {\"axis\": [x, y, z], \"angle\": degrees}")
+            axis = vec3_or_number(arg["axis"], w, "axis")
+            if not length(axis) > 0:
+                fail(w, "bad transform: rotation axis has zero length")
+            m = mat_rotate(axis, float(arg["angle"]))
+        else:
+            fail(w, f"unknown transform step \"{op}\" (translate, scale, rotate, matrix)")
+        total = matmul(m, total)  # steps apply in the order written
+    return check_transform(total, where)
+
+
+def mirrored_matrix(m):
+    return matmul(MIRROR, matmul(m, MIRROR))
+
+
+# --------------------------------------------------------------------------------------------
+# Textures: constants and checkers
+
+
+def texture_const(v):
+    """The constant colour of a texture value, or None when it is a pattern."""
+    if isinstance(v, (int, float, list)) and not isinstance(v, bool):
+        return v
+    return None
+
+
+def parse_texture(v, where):
+    """A texture value -> ('const', rgb) or ('checker', t1, t2, size)."""
+    if isinstance(v, bool):
+        fail(where, "must be a number, [r, g, b] or a texture object")
+    if isinstance(v, (int, float, list)):
+        return ("const", as_color(v, where))
+    if not isinstance(v, dict):
+        fail(where, "must be a number, [r, g, b] or a texture object")
+    p = Params("texture", v, where)
+    return ("checker", parse_texture(p.raw("color1"), p.at("color1")),
+            parse_texture(p.raw("color2"), p.at("color2")), p.float("size", positive=True))
+
+
+# Because of the z mirror the pattern sees z' = -z. glint's checker cell of an axis is
+# floor(u + 1e-10); POV-Ray's floor(-u + 1e-10) has the opposite parity. Shifting the pattern by
+# one cell less 2e-10 gives floor(-u + 1 - 1e-10) = 1 - ceil(u + 1e-10), whose parity is that of
+# floor(u + 1e-10) everywhere, integer planes included.
+CHECKER_SHIFT = "translate <0, 0, -0.9999999998>"
+
+
+def checker_block(tex, leaf, wrap):
+    """POV text for a (possibly nested) checker.
+
+    leaf(rgb) gives the body of a constant entry; wrap(text) wraps a nested pattern entry as a
+    list item (pigment {...} or texture {...}). The outer pattern's transforms are applied by
+    POV-Ray to its entries too, so nested entries undo them first."""
+    _, t1, t2, size = tex
+    own = CHECKER_SHIFT + (f" scale {num(size)}" if size != 1 else "")
+    undo = (f"scale {num(1 / size)} " if size != 1 else "") + "translate <0, 0, 0.9999999998>"
+    entries = []
+    for t in (t1, t2):
+        if t[0] == "const":
+            entries.append(leaf(t[1]))
+        else:
+            entries.append(wrap(checker_block(t, leaf, wrap) + " " + undo))
+    return f"checker {entries[0]}, {entries[1]} {own}"
+
+
+def pigment_text(tex, filter_one=False):
+    """A pigment {} for a texture; filter_one writes rgbf <c, 1> (glass)."""
+    def leaf(c):
+        return f"color rgbf <{num(c[0])}, {num(c[1])}, {num(c[2])}, 1>" if filter_one else f"color {rgb(c)}"
+
+    if tex[0] == "const":
+        return "pigment { " + leaf(tex[1]) + " }"
+    return "pigment { " + checker_block(tex, leaf, lambda s: "pigment { " + s + " }") + " }"
+
+
+# --------------------------------------------------------------------------------------------
+# Materials
+
+
+class MaterialOut:
+    def __init__(self, ident, text):
+        self.ident = ident
+        self.text = text  # "#declare ident = material { ... }"
+
+
+def finish_phong(p):
+    amb = p.color("ambient")
+    parts = [f"ambient {rgb(amb)}", f"diffuse {num(p.float('diffuse', non_negative=True))}",
+             f"brilliance {num(p.float('brilliance', non_negative=True))}",
+             f"phong {num(p.float('phong', non_negative=True))}",
+             f"phong_size {num(p.float('phong_size', non_negative=True))}",
+             f"specular {num(p.float('specular', non_negative=True))}",
+             f"roughness {num(p.float('roughness', positive=True))}"]
+    refl = p.color("reflection")
+    if max(refl) > 0:
+        parts.append(f"reflection {{ {rgb(refl)} }}")
+    return "finish { " + " ".join(parts) + " }"
+
+
+def material_body(obj, where):
+    """The inside of a POV material { } for a glint material object."""
+    p = Params("material", obj, where)
+    if p.type == "phong":
+        tex = parse_texture(p.raw("color"), p.at("color"))
+        return f"texture {{ {pigment_text(tex)} {finish_phong(p)} }}"
+    if p.type == "mirror":
+        tex = parse_texture(p.raw("tint"), p.at("tint"))
+        fresnel = p.bool("fresnel")
+        ior = p.float("ior", positive=True)
+
+        def mirror_texture(c):
+            refl = f"reflection {{ 0, {rgb(c)} fresnel on }}" if fresnel else f"reflection {{ {rgb(c)} }}"
+            return f"texture {{ pigment {{ color rgb 0 }} finish {{ ambient 0 diffuse 0 {refl} }} }}"
+
+        if tex[0] == "const":
+            body = mirror_texture(tex[1])
+        else:
+            # reflection cannot follow a pigment pattern: use a texture pattern of whole textures.
+            body = "texture { " + checker_block(tex, mirror_texture, lambda s: "texture { " + s + " }") + " }"
+        return body + (f" interior {{ ior {num(ior)} }}" if fresnel else "")
+    if p.type == "glass":
+        ior = p.float("ior", positive=True)
+        tex = parse_texture(p.raw("tint"), p.at("tint"))
+        sigma = p.color("absorption")
+        text = (f"texture {{ {pigment_text(tex, filter_one=True)} finish {{ ambient 0 diffuse 0 "
+                f"reflection {{ 0, 1 fresnel on }} conserve_energy }} }}")
+        interior = f"ior {num(ior)}"
+        if max(sigma) > 0:
+            # POV-Ray: fade_power >= 1000 gives exp(-(1 - fade_color) t / fade_distance).
+            fd = 1.0 / max(sigma)
+            fc = [max(0.0, 1.0 - s * fd) for s in sigma]
+            interior += f" fade_distance {num(fd)} fade_power 1001 fade_color {rgb(fc)}"
+        return text + f" interior {{ {interior} }}"
+    raise AssertionError(p.type)
+
+
+def pov_ident(name, used):
+    base = "M_" + (re.sub(r"[^A-Za-z0-9_]", "_", name) or "material")
+    base = base[:32]
+    ident, n = base, 1
+    while ident in used:
+        n += 1
+        ident = f"{base}_{n}"
+    used.add(ident)
+    return ident
+
+
+# --------------------------------------------------------------------------------------------
+# glTF 2.0 (what glint's mesh_data.cpp reads)
+
+GLTF_COMPONENTS = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT2": 4, "MAT3": 9, "MAT4": 16}
+GLTF_TYPES = {5126: ("f", 4), 5125: ("I", 4), 5123: ("H", 2), 5121: ("B", 1)}
+
+
+def load_gltf(path, where):
+    name = str(path)
+
+    def gfail(what):
+        fail(where, f"{name}: {what}")
+
+    try:
+        with open(path, "rb") as f:
+            data = f.read()
+    except OSError as e:
+        gfail(f"cannot read glTF: {e.strerror}")
+    binary_chunk = None
+    if path.lower().endswith(".glb"):
+        if len(data) < 20 or data[:4] != b"glTF":
+            gfail("cannot read glTF: not a binary glTF (.glb) file")
+        version, total = struct.unpack_from("<II", data, 4)
+        if version != 2:
+            gfail(f"cannot read glTF: version {version}, only 2 is supported")
+        off, doc = 12, None
+        while off + 8 <= min(total, len(data)):
+            clen, ctype = struct.unpack_from("<II", data, off)
+            chunk = data[off + 8: off + 8 + clen]
+            if ctype == 0x4E4F534A:
+                doc = chunk
+            elif ctype == 0x004E4942 and binary_chunk is None:
+                binary_chunk = chunk
+            off += 8 + clen + (-clen % 4)
+        if doc is None:
+            gfail("cannot read glTF: no JSON chunk")
+    else:
+        doc = data
+    try:
+        model = json.loads(doc.decode("utf-8"))
+    except (UnicodeDecodeError, json.JSONDecodeError) as e:
+        gfail(f"cannot read glTF: {e}")
+    base = os.path.dirname(path)
+
+    buffers = []
+    for i, b in enumerate(model.get("buffers", [])):
+        uri = b.get("uri")
+        if uri is None:
+            if binary_chunk is None:
+                gfail(f"buffer {i} has no uri and there is no binary chunk")
+            buffers.append(binary_chunk)
+        elif uri.startswith("data:"):
+            try:
+                buffers.append(base64.b64decode(uri.split(",", 1)[1]))
+            except (IndexError, ValueError):
+                gfail(f"buffer {i} has a bad data: uri")
+        else:
+            from urllib.parse import unquote
+            try:
+                with open(os.path.join(base, unquote(uri)), "rb") as f:
+                    buffers.append(f.read())
+            except OSError as e:
+                gfail(f"buffer {i}: cannot read {uri}: {e.strerror}")
+
+    accessors = model.get("accessors", [])
+    views = model.get("bufferViews", [])
+
+    def read(index, components):
+        if not isinstance(index, int) or index < 0 or index >= len(accessors):
+            gfail(f"accessor {index} does not exist")
+        acc = accessors[index]
+        if "sparse" in acc:
+            gfail(f"accessor {index} is sparse (not supported)")
+        bv = acc.get("bufferView", -1)
+        if bv < 0 or bv >= len(views):
+            gfail(f"accessor {index} has no buffer view")
+        view = views[bv]
+        buf = view.get("buffer", -1)
+        if buf < 0 or buf >= len(buffers):
+            gfail("buffer view without a buffer")
+        buffer = buffers[buf]
+        n = GLTF_COMPONENTS.get(acc.get("type"), 0)
+        ctype = acc.get("componentType")
+        if n != components or ctype not in GLTF_TYPES:
+            if n == components:
+                gfail(f"accessor {index} has an unsupported component type")
+            gfail(f"accessor {index} has {n} components, expected {components}")
+        fmt, size = GLTF_TYPES[ctype]
+        stride = view.get("byteStride") or n * size
+        start = view.get("byteOffset", 0) + acc.get("byteOffset", 0)
+        count = acc.get("count", 0)
+        vend = view.get("byteOffset", 0) + view.get("byteLength", 0)
+        if count > 0 and (start + (count - 1) * stride + n * size > vend or vend > len(buffer)):
+            gfail(f"accessor {index} reads past the end of its buffer")
+        out = []
+        if stride == n * size:
+            out = list(struct.unpack_from(f"<{count * n}{fmt}", buffer, start))
+        else:
+            for i in range(count):
+                out.extend(struct.unpack_from(f"<{n}{fmt}", buffer, start + i * stride))
+        return [float(x) for x in out]
+
+    positions, normals, indices = [], [], []
+    any_normals = False
+
+    def primitive(prim):
+        mode = prim.get("mode", 4)
+        if mode != 4:
+            return None  # points and lines: no surface
+        attrs = prim.get("attributes", {})
+        if "POSITION" not in attrs:
+            gfail("a mesh primitive has no POSITION")
+        p = read(attrs["POSITION"], 3)
+        pos = [p[i:i + 3] for i in range(0, len(p), 3)]
+        nor = None
+        if "NORMAL" in attrs:
+            n = read(attrs["NORMAL"], 3)
+            nor = [n[i:i + 3] for i in range(0, len(n), 3)]
+            if len(nor) != len(pos):
+                gfail("NORMAL and POSITION counts differ")
+        if "TEXCOORD_0" in attrs:
+            t = read(attrs["TEXCOORD_0"], 2)
+            if len(t) // 2 != len(pos):
+                gfail("TEXCOORD_0 and POSITION counts differ")
+        if "indices" in prim and prim["indices"] is not None and prim["indices"] >= 0:
+            idx = [int(i) for i in read(prim["indices"], 1)]
+        else:
+            idx = list(range(len(pos)))
+        if len(idx) % 3:
+            gfail(f"a triangle primitive has {len(idx)} indices")
+        return pos, nor, idx
+
+    def append(prim_data, m):
+        nonlocal any_normals
+        pos, nor, idx = prim_data
+        base_index = len(positions)
+        check_transform(m, where)
+        for p in pos:
+            positions.append(xform_point(m, p))
+        if nor is not None or any_normals:
+            normals.extend([[0.0, 0.0, 0.0]] * (base_index - len(normals)))
+            if nor is not None:
+                for n in nor:
+                    tn = xform_normal(m, n)
+                    ln = length(tn)
+                    # glm::normalize of a zero vector is NaN in glint: the triangle shades flat.
+                    normals.append([x / ln for x in tn] if ln > 0 else [math.nan] * 3)
+            normals.extend([[0.0, 0.0, 0.0]] * (len(positions) - len(normals)))
+            any_normals = True
+        indices.extend(base_index + i for i in idx)
+
+    def node_matrix(node):
+        if isinstance(node.get("matrix"), list) and len(node["matrix"]) == 16:
+            a = [float(x) for x in node["matrix"]]  # column-major
+            return [[a[c * 4 + r] for c in range(4)] for r in range(4)]
+        m = [row[:] for row in IDENTITY]
+        if isinstance(node.get("translation"), list) and len(node["translation"]) == 3:
+            m = matmul(m, mat_translate([float(x) for x in node["translation"]]))
+        if isinstance(node.get("rotation"), list) and len(node["rotation"]) == 4:
+            x, y, z, w = (float(v) for v in node["rotation"])
+            r = [[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y), 0],
+                 [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x), 0],
+                 [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y), 0],
+                 [0, 0, 0, 1.0]]
+            m = matmul(m, r)
+        if isinstance(node.get("scale"), list) and len(node["scale"]) == 3:
+            m = matmul(m, mat_scale([float(x) for x in node["scale"]]))
+        return m
+
+    nodes, meshes = model.get("nodes", []), model.get("meshes", [])
+
+    def visit(index, parent, depth):
+        if not isinstance(index, int) or index < 0 or index >= len(nodes):
+            gfail(f"node {index} does not exist")
+        if depth > 256:
+            gfail("the node hierarchy is deeper than 256 (a cycle?)")
+        node = nodes[index]
+        m = matmul(parent, node_matrix(node))
+        mesh = node.get("mesh", -1)
+        if mesh >= 0:
+            if mesh >= len(meshes):
+                gfail(f"node {index} names a missing mesh")
+            for prim in meshes[mesh].get("primitives", []):
+                d = primitive(prim)
+                if d:
+                    append(d, m)
+        for child in node.get("children", []):
+            visit(child, m, depth + 1)
+
+    scenes = model.get("scenes", [])
+    if scenes:
+        s = model.get("scene", 0)
+        if not isinstance(s, int) or s < 0 or s >= len(scenes):
+            gfail(f"scene {s} does not exist")
+        for n in scenes[s].get("nodes", []):
+            visit(n, IDENTITY, 0)
+    else:
+        for mesh in meshes:
+            for prim in mesh.get("primitives", []):
+                d = primitive(prim)
+                if d:
+                    append(d, IDENTITY)
+    if not indices:
+        gfail("holds no triangles")
+    return positions, (normals if any_normals else None), indices
+
+
+# --------------------------------------------------------------------------------------------
+# Shapes
+
+
+def mesh_text(p, scene_dir, mat):
+    where = p.where
+    if p.has("file") == p.has("positions"):
+        fail(p.at("file" if p.has("file") else "positions"),
+             "give either \"file\" (glTF) or inline \"positions\" and \"indices\"")
+    source = "file" if p.has("file") else "positions"
+    if p.has("file"):
+        path = p.string("file")
+        if not os.path.isabs(path):
+            path = os.path.join(scene_dir, path)
+        positions, normals, indices = load_gltf(path, p.at("file"))
+    else:
+        pos = p.floats("positions")
+        if len(pos) % 3:
+            fail(p.at("positions"), f"must hold x, y, z per vertex ({len(pos)} numbers)")
+        positions = [pos[i:i + 3] for i in range(0, len(pos), 3)]
+        if not p.has("indices"):
+            fail(p.at("positions"), "inline meshes need \"indices\" too")
+        indices = p.ints("indices")
+        for i in indices:
+            if i < 0 or i >= len(positions):
+                fail(p.at("indices"), f"index {i} is out of range (the mesh has {len(positions)} vertices)")
+        if len(indices) % 3:
+            fail(p.at("indices"), "must hold three indices per triangle")
+        normals = None
+        if p.has("normals"):
+            n = p.floats("normals")
+            if len(n) != len(pos):
+                fail(p.at("normals"), "must hold one normal per vertex")
+            normals = [n[i:i + 3] for i in range(0, len(n), 3)]
+        if p.has("uvs"):
+            t = p.floats("uvs")
+            if len(t) != len(pos) // 3 * 2:
+                fail(p.at("uvs"), "must hold one u, v pair per vertex")
+    m = parse_transform(p.raw("transform"), p.at("transform"))
+    # glint stores world-space float vertices; so does the export (no object transform is left,
+    # and patterns see world space, as glint's mesh hit.p_object).
+    world = []
+    for i, v in enumerate(positions):
+        w = [f32(x) for x in xform_point(m, v)]
+        if not all(math.isfinite(x) for x in w):
+            fail(p.at(source), f"vertex {i} is not finite (NaN or infinite)")
+        world.append(w)
+    wn = None
+    if normals is not None:
+        wn = []
+        for n in normals:
+            if any(math.isnan(x) for x in n):
+                wn.append(n)
+                continue
+            ln = length(n)
+            wn.append(normalize(xform_normal(m, n)) if ln > 0 else n)
+    for t in range(0, len(indices) - 2, 3):
+        a, b, c = indices[t:t + 3]
+        if max(a, b, c) >= len(world):
+            fail(p.at(source), f"triangle {t // 3} has an index out of range")
+    if wn is None and p.bool("smooth"):
+        acc = [[0.0, 0.0, 0.0] for _ in world]
+        for t in range(0, len(indices) - 2, 3):
+            a, b, c = indices[t:t + 3]
+            face = cross(sub(world[b], world[a]), sub(world[c], world[a]))
+            for k in (a, b, c):
+                acc[k] = [acc[k][i] + face[i] for i in range(3)]
+        wn = [normalize(v) if dot(v, v) > 0 else v for v in acc]
+
+    faces = []
+    degenerate = 0
+    for t in range(0, len(indices) - 2, 3):
+        a, b, c = indices[t:t + 3]
+        if length(cross(sub(world[b], world[a]), sub(world[c], world[a]))) == 0:
+            degenerate += 1
+            continue
+        faces.append((a, b, c))
+    if degenerate:
+        warn(f"{where}: skipped {degenerate} degenerate triangles")
+    if not faces:
+        fail(p.at(source), "the mesh has no triangle with a non-zero area")
+
+    lines = [f"mesh2 {{"]
+    lines.append(f"  vertex_vectors {{ {len(world)},")
+    lines.extend("    " + vec(mirror(v)) + "," for v in world)
+    lines[-1] = lines[-1].rstrip(",")
+    lines.append("  }")
+    if wn is not None:
+        # Vertex normals, plus one face normal per triangle that has no usable vertex normal
+        # (glint shades those flat).
+        normal_list = [mirror(n) if dot(n, n) > 0 else None for n in wn]
+        out_normals, remap = [], {}
+        for i, n in enumerate(normal_list):
+            if n is not None:
+                remap[i] = len(out_normals)
+                out_normals.append(n)
+        nidx = []
+        mixed = 0
+        for (a, b, c) in faces:
+            ok = [k in remap for k in (a, b, c)]
+            if all(ok):
+                nidx.append((remap[a], remap[b], remap[c]))
+                continue
+            face_n = normalize(mirror(cross(sub(world[b], world[a]), sub(world[c], world[a]))))
+            if any(ok):
+                mixed += 1
+            fi = len(out_normals)
+            out_normals.append(face_n)
+            nidx.append(tuple(remap[k] if k in remap else fi for k in (a, b, c)))
+        if mixed:
+            warn(f"{where}: {mixed} triangles mix zero and non-zero vertex normals; "
+                 "the zero ones are replaced by the face normal (glint interpolates the others only)")
+        lines.append(f"  normal_vectors {{ {len(out_normals)},")
+        lines.extend("    " + vec(n) + "," for n in out_normals)
+        lines[-1] = lines[-1].rstrip(",")
+        lines.append("  }")
+    lines.append(f"  face_indices {{ {len(faces)},")
+    lines.extend(f"    <{a}, {b}, {c}>," for (a, b, c) in faces)
+    lines[-1] = lines[-1].rstrip(",")
+    lines.append("  }")
+    if wn is not None:
+        lines.append(f"  normal_indices {{ {len(nidx)},")
+        lines.extend(f"    <{a}, {b}, {c}>," for (a, b, c) in nidx)
+        lines[-1] = lines[-1].rstrip(",")
+        lines.append("  }")
+    lines.append(f"  {mat}")
+    lines.append("}")
+    return "\n".join(lines)
+
+
+def quadric_coefficients(p):
+    if p.has("Q") == p.has("coefficients"):
+        fail(p.at("coefficients" if p.has("Q") else "Q"),
+             "give exactly one of \"Q\" (16 numbers) and \"coefficients\" (10)")
+    if p.has("Q"):
+        q = p.floats("Q")
+        if len(q) != 16:
+            fail(p.at("Q"), f"must hold 16 numbers (a 4x4 matrix, row by row), not {len(q)}")
+        Q = [q[r * 4:(r + 1) * 4] for r in range(4)]
+        for r in range(4):
+            for c in range(r):
+                if abs(Q[r][c] - Q[c][r]) > 1e-12 * (abs(Q[r][c]) + abs(Q[c][r])):
+                    fail(p.at("Q"), f"must be symmetric (Q[{r}][{c}] differs from Q[{c}][{r}])")
+        # glint uses the symmetric matrix; take the mean of each off-diagonal pair as it does
+        # (it reads both and they agree to 1e-12).
+        k = [Q[0][0], Q[1][1], Q[2][2], Q[0][1] + Q[1][0], Q[0][2] + Q[2][0], Q[1][2] + Q[2][1],
+             Q[0][3] + Q[3][0], Q[1][3] + Q[3][1], Q[2][3] + Q[3][2], Q[3][3]]
+    else:
+        k = p.floats("coefficients")
+        if len(k) != 10:
+            fail(p.at("coefficients"), f"must hold 10 numbers A..J, not {len(k)}")
+    if all(v == 0 for v in k[:9]):
+        fail(p.at("Q" if p.has("Q") else "coefficients"), "describes no surface: every term in x, y, z is zero")
+    return k
+
+
+def shape_text(obj, where, scene_dir, materials, inline_materials):
+    p = Params("shape", obj, where, extra_keys=SHAPE_COMMON)
+    name = obj.get("name")
+    if name is not None and not isinstance(name, str):
+        fail(f"{where}.name", "must be a string")
+    mat_v = obj.get("material")
+    if mat_v is None:
+        warn(f"{where}: shape has no \"material\"; it renders black")
+        mat = "texture { pigment { color rgb 0 } finish { ambient 0 diffuse 0 } }"
+    elif isinstance(mat_v, str):
+        if mat_v not in materials:
+            known = ", ".join(materials) or "there are none"
+            fail(f"{where}.material", f"no material named \"{mat_v}\" in \"materials\" (known: {known})")
+        mat = f"material {{ {materials[mat_v].ident} }}"
+    elif isinstance(mat_v, dict):
+        mat = f"material {{ {material_body(mat_v, where + '.material')} }}"
+    else:
+        fail(f"{where}.material", "must be a material name or a material object")
+
+    header = f"// {where}" + (f": {name}" if name else "") + f" ({p.type})"
+    if p.type == "mesh":
+        return header + "\n" + mesh_text(p, scene_dir, mat)
+    m = parse_transform(p.raw("transform"), p.at("transform"))
+    tail = "" if is_identity(m) else "\n  " + pov_matrix(mirrored_matrix(m))
+    if p.type == "sphere":
+        c = p.vec3("center")
+        r = p.float("radius", positive=True)
+        return f"{header}\nsphere {{ {vec(mirror(c))}, {num(r)}\n  {mat}{tail}\n}}"
+    if p.type == "quadric":
+        A, B, C, D, E, F, G, H, I, J = quadric_coefficients(p)
+        # S Q S with S = diag(1, 1, -1, 1): the terms odd in z change sign.
+        E, F, I = -E, -F, -I
+        lo, hi = p.vec3("bounds_min"), p.vec3("bounds_max")
+        if not all(lo[i] < hi[i] for i in range(3)):
+            fail(p.at("bounds_max"), "must be greater than bounds_min on every axis")
+        blo, bhi = [lo[0], lo[1], -hi[2]], [hi[0], hi[1], -lo[2]]
+        # clipped_by keeps the open surface inside the box (both sides visible), like glint.
+        return (f"{header}\nquadric {{ {vec([A, B, C])}, {vec([D, E, F])}, {vec([G, H, I])}, {num(J)}\n"
+                f"  clipped_by {{ box {{ {vec(blo)}, {vec(bhi)} }} }}\n  {mat}{tail}\n}}")
+    raise AssertionError(p.type)
+
+
+# --------------------------------------------------------------------------------------------
+# Camera, lights, scene
+
+
+def camera_text(obj, width, height):
+    p = Params("camera", obj, "camera")
+    pos, look, up = p.vec3("position"), p.vec3("look_at"), p.vec3("up")
+    fov = p.float("fov")
+    if not 0 < fov < 180:
+        fail(p.at("fov"), f"must be in (0, 180), not {fov}")
+    fwd = sub(look, pos)
+    if length(fwd) == 0:
+        fail(p.at("look_at"), "is the camera position")
+    if length(cross(normalize(fwd), up)) < 1e-9:
+        fail(p.at("up"), "is parallel to the viewing direction")
+    aspect = width / height
+    hfov = math.degrees(2 * math.atan(aspect * math.tan(math.radians(fov) / 2)))
+    # POV-Ray applies: right, direction, angle, up, sky, location, look_at (whatever the order).
+    # angle sets |direction| = |right| / (2 tan(hfov/2)) = 1 / (2 tan(vfov/2)) with |up| = 1,
+    # which is glint's frame scaled by 1 / (2 tan(vfov/2)).
+    lines = ["camera {", "  perspective", f"  location {vec(mirror(pos))}",
+             f"  right x*{num(aspect)}", "  up y", f"  sky {vec(mirror(up))}", f"  angle {num(hfov)}",
+             f"  look_at {vec(mirror(look))}"]
+    if p.type == "thin_lens":
+        r = p.float("aperture_radius", non_negative=True)
+        fd = p.float("focus_distance", positive=True) if p.has("focus_distance") else length(fwd)
+        if r > 0:
+            focal = [pos[i] + fd * fwd[i] / length(fwd) for i in range(3)]
+            lines += ["  // glint thin_lens: POV-Ray's lens radius is aperture/4; focus plane through focal_point.",
+                      "  // Focal blur is stochastic in POV-Ray: compare statistically.",
+                      f"  aperture {num(4 * r)}", f"  focal_point {vec(mirror(focal))}",
+                      "  blur_samples 16, 256", "  confidence 0.95", "  variance 1/20000"]
+    lines.append("}")
+    return "\n".join(lines)
+
+
+def light_text(obj, where, far):
+    p = Params("light", obj, where)
+    c = p.color("color")
+    if p.type == "point":
+        pos = p.vec3("position")
+        falloff = p.string("falloff")
+        if falloff not in ("none", "inverse_square"):
+            fail(p.at("falloff"), f"must be one of none, inverse_square, not \"{falloff}\"")
+        extra = ""
+        if falloff == "inverse_square":
+            # glint: colour / d^2. POV-Ray's fade is 2 / (1 + (d/fd)^fp); with fd = 1/sqrt(2),
+            # fp = 2 it is 1 / (d^2 + 0.5): exact far from the light, brighter within ~1 unit.
+            warn(f"{where}: falloff \"inverse_square\" is approximated by POV-Ray's fade "
+                 "(1/(d^2 + 0.5) instead of 1/d^2)")
+            extra += "\n  // APPROXIMATION of glint inverse_square (1/d^2): POV gives 1/(d^2 + 0.5)"
+            extra += f"\n  fade_distance {num(1 / math.sqrt(2))} fade_power 2"
+        if not p.bool("shadows"):
+            extra += "\n  shadowless"
+        return f"// {where} (point)\nlight_source {{ {vec(mirror(pos))}, color {rgb(c)}{extra}\n}}"
+    if p.type == "directional":
+        d = p.vec3("direction")
+        if length(d) == 0:
+            fail(p.at("direction"), "has zero length")
+        d = normalize(d)
+        loc = [-x * far for x in mirror(d)]
+        return (f"// {where} (directional, direction {vec(d)})\n"
+                f"light_source {{ {vec(loc)}, color {rgb(c)}\n  parallel\n  point_at <0, 0, 0>\n}}")
+    raise AssertionError(p.type)
+
+
+def scene_extent(scene):
+    """A rough bound on the scene's size, for placing parallel lights far away."""
+    r = 1.0
+    for s in scene.get("shapes", []) or []:
+        if not isinstance(s, dict):
+            continue
+        for key in ("center", "bounds_min", "bounds_max"):
+            v = s.get(key)
+            if isinstance(v, list):
+                r = max([r] + [abs(x) for x in v if isinstance(x, (int, float))])
+        pos = s.get("positions")
+        if isinstance(pos, list):
+            r = max([r] + [abs(x) for x in pos if isinstance(x, (int, float))])
+    cam = scene.get("camera") or {}
+    if isinstance(cam, dict) and isinstance(cam.get("position"), list):
+        r = max([r] + [abs(x) for x in cam["position"] if isinstance(x, (int, float))])
+    return r
+
+
+TOP_LEVEL = {"film", "camera", "integrator", "materials", "shapes", "lights", "background", "ambient_light",
+             "description"}
+FILM_KEYS = {"width": 640, "height": 480, "spp": 1, "filter": "gaussian", "seed": 0, "aov_depth": False,
+             "aov_normal": False, "aov_albedo": False}
+
+
+def export(scene_path, width=None, height=None):
+    try:
+        with open(scene_path, encoding="utf-8") as f:
+            text = f.read()
+    except OSError as e:
+        fail("", f"cannot read: {e.strerror}")
+    try:
+        scene = json.loads(text)
+    except json.JSONDecodeError as e:
+        fail("", f"invalid JSON at line {e.lineno}, column {e.colno}: {e.msg}")
+    if not isinstance(scene, dict):
+        fail("", "a scene must be a JSON object")
+    for key in scene:
+        if key not in TOP_LEVEL:
+            fail(key, f"unknown top-level key \"{key}\" (known: {', '.join(sorted(TOP_LEVEL))})")
+    scene_dir = os.path.dirname(os.path.abspath(scene_path))
+
+    film = scene.get("film") or {}
+    if not isinstance(film, dict):
+        fail("film", "must be a JSON object")
+    for key in film:
+        if key not in FILM_KEYS:
+            fail(f"film.{key}", f"unknown parameter \"{key}\" for film")
+    W = width if width is not None else film.get("width", 640)
+    H = height if height is not None else film.get("height", 480)
+    for v, k in ((W, "width"), (H, "height")):
+        if isinstance(v, bool) or not isinstance(v, int) or not 1 <= v <= 32768:
+            fail(f"film.{k}", "must be an integer in [1, 32768]")
+
+    if "camera" not in scene:
+        fail("", "the scene has no \"camera\"")
+    integ = scene.get("integrator") or {"type": "whitted"}
+    ip = Params("integrator", integ, "integrator")
+    max_depth = ip.int("max_depth")
+    if not 1 <= max_depth <= 256:
+        fail(ip.at("max_depth"), "must be in [1, 256]")
+    cutoff = ip.float("cutoff")
+    if not 0 <= cutoff <= 1:
+        fail(ip.at("cutoff"), "must be in [0, 1]")
+
+    background = as_color(scene["background"], "background") if scene.get("background") is not None else [0, 0, 0]
+    ambient = as_color(scene["ambient_light"], "ambient_light") if scene.get("ambient_light") is not None else [1, 1, 1]
+
+    out = [f"// Exported from {os.path.basename(scene_path)} by glint tools/export_pov.py",
+           "// glint is right-handed, POV-Ray left-handed: every z is mirrored (same image).",
+           "#version 3.7;",
+           f"global_settings {{ assumed_gamma 1.0 max_trace_level {max_depth} adc_bailout {num(cutoff)} "
+           f"ambient_light {rgb(ambient)} }}",
+           f"background {{ color {rgb(background)} }}", ""]
+    if isinstance(scene.get("description"), str):
+        out.insert(1, "// " + scene["description"].replace("\n", " "))
+    out.append(camera_text(scene["camera"], W, H))
+    out.append("")
+
+    mats = scene.get("materials") or {}
+    if not isinstance(mats, dict):
+        fail("materials", "must be an object of named materials")
+    materials, used = {}, set()
+    for name, m in mats.items():
+        ident = pov_ident(name, used)
+        body = material_body(m, f"materials.{name}")
+        materials[name] = MaterialOut(ident, f"#declare {ident} = material {{ {body} }}")
+        out.append(f"// material \"{name}\"")
+        out.append(materials[name].text)
+    out.append("")
+
+    far = max(1e6, 1e3 * scene_extent(scene))
+    lights = scene.get("lights") or []
+    if not isinstance(lights, list):
+        fail("lights", "must be an array")
+    if not lights:
+        warn("the scene has no lights")
+    for i, l in enumerate(lights):
+        out.append(light_text(l, f"lights[{i}]", far))
+    out.append("")
+
+    shapes = scene.get("shapes") or []
+    if not isinstance(shapes, list):
+        fail("shapes", "must be an array")
+    for i, s in enumerate(shapes):
+        out.append(shape_text(s, f"shapes[{i}]", scene_dir, materials, None))
+    out.append("")
+    return "\n".join(out)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description="Convert a glint JSON scene to a POV-Ray 3.7 .pov file.")
+    ap.add_argument("scene", help="glint scene (.json)")
+    ap.add_argument("-o", "--output", help="output .pov (default: standard output)")
+    ap.add_argument("--width", type=int, help="image width (default: the scene's film)")
+    ap.add_argument("--height", type=int, help="image height (default: the scene's film)")
+    args = ap.parse_args(argv)
+    try:
+        text = export(args.scene, args.width, args.height)
+    except ExportError as e:
+        print(f"export_pov: error: {args.scene}: {e}", file=sys.stderr)
+        return 2
+    except ValueError as e:
+        print(f"export_pov: error: {args.scene}: {e}", file=sys.stderr)
+        return 2
+    if not args.output or args.output == "-":
+        sys.stdout.write(text)
+        return 0
+    out = args.output
+    try:
+        with open(out, "w", encoding="utf-8") as f:
+            f.write(text)
+    except OSError as e:
+        print(f"export_pov: error: cannot write {out}: {e.strerror}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
