@@ -18,8 +18,8 @@ const Schema kFilmSchema{
         {"aov_albedo", ParamType::Bool, false, "Write the surface colour as albedo.R, .G, .B"},
     }};
 
-const std::vector<std::string> kTopLevelKeys{"film", "camera", "integrator", "materials", "shapes",
-                                             "lights", "background", "ambient_light", "description"};
+const std::vector<std::string> kTopLevelKeys{"film",       "camera",        "integrator",  "materials", "shapes",
+                                             "lights",     "background",    "ambient_light", "include",  "description"};
 
 // The largest image the renderer agrees to hold in memory.
 constexpr double kMaxFilmPixels = 1 << 28;
@@ -59,8 +59,10 @@ std::shared_ptr<const Material> BuildContext::material(const Node& value) {
   return registry_.create<Material>(value, this);
 }
 
-SceneDescription describe_json_scene(std::shared_ptr<const Document> document) {
-  SceneDescription d;
+namespace {
+
+void describe_into(SceneDescription& d, const std::shared_ptr<const Document>& document,
+                   std::vector<std::filesystem::path>& chain) {
   const Node root{&document->root(), document.get()};
   for (const auto& [key, v] : root.json->items())
     if (std::find(kTopLevelKeys.begin(), kTopLevelKeys.end(), key) == kTopLevelKeys.end()) {
@@ -68,12 +70,40 @@ SceneDescription describe_json_scene(std::shared_ptr<const Document> document) {
       for (const auto& k : kTopLevelKeys) known += (known.empty() ? "" : ", ") + k;
       Node{&v, document.get()}.fail("unknown top-level key \"" + key + "\" (known: " + known + ")");
     }
-  d.film = root.member("film");
-  d.camera = root.member("camera");
-  d.integrator = root.member("integrator");
-  d.background = root.member("background");
-  d.ambient_light = root.member("ambient_light");
-  if (d.camera.json->is_null()) root.fail("the scene has no \"camera\"");
+  const Node includes = root.member("include");
+  if (!includes.json->is_null()) {
+    if (!includes.json->is_array()) includes.fail("\"include\" must be an array of scene file paths");
+    for (const auto& entry : *includes.json) {
+      const Node inc{&entry, document.get()};
+      if (!entry.is_string()) inc.fail("\"include\" entries must be file paths");
+      const auto path = document->base_dir() / entry.get<std::string>();
+      std::error_code ec;
+      const auto canonical = std::filesystem::weakly_canonical(path, ec);
+      if (std::find(chain.begin(), chain.end(), canonical) != chain.end()) {
+        std::string cycle;
+        for (const auto& c : chain) cycle += c.filename().string() + " -> ";
+        inc.fail("the scene includes itself: " + cycle + canonical.filename().string());
+      }
+      if (chain.size() > 32) inc.fail("includes are nested more than 32 deep");
+      std::shared_ptr<const Document> child;
+      try {
+        child = Document::parse_file(path);
+      } catch (const SceneError& e) {
+        if (e.where().line > 0) throw;
+        inc.fail("cannot include " + path.string() + ": " + e.message());
+      }
+      chain.push_back(canonical);
+      describe_into(d, child, chain);
+      chain.pop_back();
+      d.included.push_back(child);
+    }
+  }
+  for (auto [key, slot] : {std::pair{"film", &d.film}, std::pair{"camera", &d.camera},
+                           std::pair{"integrator", &d.integrator}, std::pair{"background", &d.background},
+                           std::pair{"ambient_light", &d.ambient_light}}) {
+    const Node n = root.member(key);
+    if (!n.json->is_null()) *slot = n;
+  }
   const Node materials = root.member("materials");
   if (!materials.json->is_null()) {
     if (!materials.json->is_object()) materials.fail("\"materials\" must be an object of named materials");
@@ -85,6 +115,18 @@ SceneDescription describe_json_scene(std::shared_ptr<const Document> document) {
     if (!n.json->is_array()) n.fail(std::string("\"") + key + "\" must be an array");
     for (const auto& e : *n.json) list->push_back(Node{&e, document.get()});
   }
+}
+
+}  // namespace
+
+SceneDescription describe_json_scene(std::shared_ptr<const Document> document) {
+  static const Json null_json;
+  SceneDescription d;
+  for (Node* n : {&d.film, &d.camera, &d.integrator, &d.background, &d.ambient_light}) *n = Node{&null_json, nullptr};
+  std::error_code ec;
+  std::vector<std::filesystem::path> chain{std::filesystem::weakly_canonical(document->name(), ec)};
+  describe_into(d, document, chain);
+  if (d.camera.json->is_null()) Node{&document->root(), document.get()}.fail("the scene has no \"camera\"");
   d.document = std::move(document);
   return d;
 }

@@ -20,7 +20,8 @@ namespace glint {
 class Registry;
 
 struct SceneDescription {
-  std::shared_ptr<const Document> document;  // keeps every Node alive
+  std::shared_ptr<const Document> document;  // the scene file itself
+  std::vector<std::shared_ptr<const Document>> included;  // keep every Node alive
   Node film, camera, integrator, background, ambient_light;
   std::vector<std::pair<std::string, Node>> materials;  // named, in file order
   std::vector<Node> shapes, lights;
@@ -56,7 +57,9 @@ class BuildContext {
   std::vector<std::string> warnings_;
 };
 
-// The JSON front end: checks the top level and splits it into directives.
+// The JSON front end: checks the top level and splits it into directives. "include" lists scene
+// files (relative to the including one) whose directives come first: the including file's own
+// film, camera, integrator, settings and same-named materials win.
 SceneDescription describe_json_scene(std::shared_ptr<const Document> document);
 // Reads film settings (validated, with the overrides applied).
 FilmSettings read_film(const SceneDescription& d, const BuildOverrides& overrides, uint64_t* seed);

@@ -160,7 +160,13 @@ def main(argv=None):
         run([sys.executable, EXPORTER, args.scene, "-o", pov_file, "--width", str(width), "--height",
              str(height)], "export_pov")
         home = os.path.join(work, "home")
-        os.makedirs(home, exist_ok=True)
+        conf_dir = os.path.join(home, ".povray", "3.7")
+        os.makedirs(conf_dir, exist_ok=True)
+        system_conf = "/etc/povray/3.7/povray.conf"
+        if os.path.exists(system_conf):
+            shutil.copy(system_conf, os.path.join(conf_dir, "povray.conf"))
+        else:
+            open(os.path.join(conf_dir, "povray.conf"), "w").close()
         env = dict(os.environ, HOME=home)
         run([args.povray, f"+I{pov_file}", f"+O{pov_exr}", "+Fe", f"+W{width}", f"+H{height}",
              "-D", "-A", "+WT1", "-P", "-V", "-GS", "-GR", "-GD"], "povray", env=env, cwd=out)

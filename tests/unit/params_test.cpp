@@ -57,7 +57,7 @@ TEST(Params, UnknownMaterialName) {
 TEST(Params, TopLevelAndFilmChecks) {
   EXPECT_EQ(scene_error("{\"camera\": {\"type\": \"pinhole\"},\n\"lihgts\": []}"),
             "test.json:2: unknown top-level key \"lihgts\" (known: film, camera, integrator, materials, shapes, "
-            "lights, background, ambient_light, description)");
+            "lights, background, ambient_light, include, description)");
   EXPECT_EQ(scene_error("{}"), "test.json:1: the scene has no \"camera\"");
   EXPECT_EQ(scene_error("{\"camera\": {\"type\": \"pinhole\"},\n\"film\": {\"width\": 0}}"),
             "test.json:2: \"width\" must be in [1, 32768], not 0");
