@@ -97,6 +97,10 @@ void write_image(const Image& image, const std::filesystem::path& path) {
 }
 
 Image read_image(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw std::runtime_error("cannot read " + path.string() + ": no such file");
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw std::runtime_error("cannot read " + path.string() + ": not a regular file");
   auto in = OIIO::ImageInput::open(path.string());
   if (!in) throw std::runtime_error("cannot read " + path.string() + ": " + OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();

@@ -132,6 +132,8 @@ MeshData load_gltf_meshes(const std::filesystem::path& path) {
   const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path.string())
                          : loader.LoadASCIIFromFile(&model, &err, &warn, path.string());
   while (!err.empty() && std::isspace(static_cast<unsigned char>(err.back()))) err.pop_back();
+  if (const auto bracket = err.find("[json.exception"); bracket != std::string::npos)  // nlohmann's tag
+    if (const auto end = err.find("] ", bracket); end != std::string::npos) err.erase(bracket, end + 2 - bracket);
   if (!ok) throw std::runtime_error(path.string() + ": cannot read glTF: " + (err.empty() ? "unknown error" : err));
   GltfReader reader{model, path.string()};
   MeshData out;

@@ -2,15 +2,25 @@
 
 #include "glint/builder.h"
 
+#include <charconv>
 #include <sstream>
 
 namespace glint {
 namespace {
 
 std::string format_number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);  // shortest form that reads back exactly
+  return std::string(buf, r.ptr);
+}
+
+// What a JSON value is, for "must be X, not Y" messages.
+std::string describe_value(const Json& j) {
+  if (j.is_string()) return "string \"" + j.get<std::string>() + "\"";
+  if (j.is_number()) return format_number(j.get<double>());
+  if (j.is_array()) return "an array of " + std::to_string(j.size());
+  if (j.is_object()) return "an object";
+  return j.type_name();
 }
 
 size_t edit_distance(std::string_view a, std::string_view b) {
@@ -152,8 +162,7 @@ void Params::validate(const ParamSpec& p, const Node& v) const {
   const Json& j = *v.json;
   const std::string key = "\"" + p.name + "\"";
   auto type_error = [&](const std::string& expected) {
-    v.fail(key + " must be " + expected + ", not " + std::string(j.type_name()) +
-           (j.is_string() ? " \"" + j.get<std::string>() + "\"" : ""));
+    v.fail(key + " must be " + expected + ", not " + describe_value(j));
   };
   auto check_range = [&](const Node& n) {
     require_finite(n, p.name);

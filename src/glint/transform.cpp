@@ -3,6 +3,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <cstdio>
 #include <stdexcept>
 
 namespace glint {
@@ -15,9 +16,11 @@ Transform::Transform(const Mat4& m) : m_(m) {
   const double det = glm::determinant(linear);
   double scale = 0;
   for (int c = 0; c < 3; ++c) scale = std::max(scale, glm::length(linear[c]));
-  if (!(std::abs(det) > 1e-12 * scale * scale * scale) || scale == 0)
-    throw std::invalid_argument("transform matrix is singular (determinant " +
-                                std::to_string(det) + ")");
+  if (!(std::abs(det) > 1e-12 * scale * scale * scale) || scale == 0) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "transform matrix is singular (determinant %g)", det);
+    throw std::invalid_argument(buf);
+  }
   inv_ = glm::inverse(m);
   normal_matrix_ = glm::inverseTranspose(linear);
   identity_ = (m == Mat4(1.0));

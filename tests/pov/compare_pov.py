@@ -117,6 +117,19 @@ def error_breakdown(diff_exr, outlier):
     return n, out_px, (out_sq / total if total > 0 else 0.0), rmse_rest, out_max
 
 
+def half_rmse(a_path, b_path):
+    """RMSE after rounding image A to half floats: what is left beyond POV-Ray's EXR precision."""
+    wa, ha, a = read_exr(a_path)
+    wb, hb, b = read_exr(b_path)
+    if (wa, ha) != (wb, hb):
+        raise ValueError("the images differ in size")
+    total = 0.0
+    for c in ("R", "G", "B"):
+        av = struct.unpack(f"<{len(a[c])}e", struct.pack(f"<{len(a[c])}e", *a[c]))
+        total += sum((x - y) ** 2 for x, y in zip(av, b[c]))
+    return (total / (3 * wa * ha)) ** 0.5
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--glint", required=True, help="glint binary")
@@ -124,6 +137,8 @@ def main(argv=None):
     ap.add_argument("--threshold", type=float, required=True, help="largest acceptable RMSE (linear)")
     ap.add_argument("--resolution", default="160x120", help="WxH (default 160x120)")
     ap.add_argument("--keep", help="keep the .pov, both EXRs and the difference image in this folder")
+    ap.add_argument("--spp", type=int, help="glint samples per pixel (default: the scene's); for thin_lens "
+                                            "scenes, whose POV-Ray twin uses stochastic focal blur")
     ap.add_argument("--povray", default="povray", help="POV-Ray 3.7 binary (default: povray)")
     ap.add_argument("--outlier", type=float, default=0.05,
                     help="a pixel differing by more than this in some channel counts as an outlier "
@@ -151,14 +166,19 @@ def main(argv=None):
         pov_exr = os.path.join(out, f"{stem}.povray.exr")
         diff_exr = os.path.join(work if not args.keep else out, f"{stem}.diff.exr")
 
+        print(f"scene {args.scene} at {width}x{height}, threshold {args.threshold:g}", flush=True)
+
         # 1. glint
         run([args.glint, "render", args.scene, "-o", glint_dir, "--resolution", f"{width}x{height}",
-             "--format", "exr", "--quiet"], "glint render")
+             "--format", "exr", "--quiet"] + (["--spp", str(args.spp)] if args.spp else []), "glint render")
         shutil.move(os.path.join(glint_dir, f"{stem}.exr"), glint_exr)
 
         # 2. export and POV-Ray (a private HOME: no user configuration file, no warning about it)
-        run([sys.executable, EXPORTER, args.scene, "-o", pov_file, "--width", str(width), "--height",
-             str(height)], "export_pov")
+        log = run([sys.executable, EXPORTER, args.scene, "-o", pov_file, "--width", str(width), "--height",
+                   str(height)], "export_pov")
+        for line in log.splitlines():
+            if "warning" in line.lower():
+                print(line)
         home = os.path.join(work, "home")
         conf_dir = os.path.join(home, ".povray", "3.7")
         os.makedirs(conf_dir, exist_ok=True)
@@ -168,8 +188,11 @@ def main(argv=None):
         else:
             open(os.path.join(conf_dir, "povray.conf"), "w").close()
         env = dict(os.environ, HOME=home)
-        run([args.povray, f"+I{pov_file}", f"+O{pov_exr}", "+Fe", f"+W{width}", f"+H{height}",
-             "-D", "-A", "+WT1", "-P", "-V", "-GS", "-GR", "-GD"], "povray", env=env, cwd=out)
+        log = run([args.povray, f"+I{pov_file}", f"+O{pov_exr}", "+Fe", f"+W{width}", f"+H{height}",
+                   "-D", "-A", "+WT1", "-P", "-V", "-GS", "-GR", "-GD"], "povray", env=env, cwd=out)
+        for line in log.splitlines():
+            if "warning" in line.lower() or line.startswith("Possible"):
+                print(f"povray: {line}")
         if not os.path.exists(pov_exr):
             sys.stderr.write(f"compare_pov: povray wrote no {pov_exr}\n")
             return 2
@@ -177,17 +200,17 @@ def main(argv=None):
         # 3. compare
         r = subprocess.run([args.glint, "compare", glint_exr, pov_exr, "--threshold", str(args.threshold),
                             "--diff", diff_exr], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-        print(f"scene {args.scene} at {width}x{height}, threshold {args.threshold:g}")
         sys.stdout.write(r.stdout)
         if r.returncode not in (0, 2) or "rmse" not in r.stdout:
             sys.stderr.write(f"compare_pov: glint compare failed (exit {r.returncode})\n")
             return 2
         try:
             n, out_px, share, rest, out_max = error_breakdown(diff_exr, args.outlier)
-            print(f"outliers (> {args.outlier:g}): {out_px} of {n} pixels ({100.0 * out_px / n:.2f}%), "
+            print(f"outliers (> {args.outlier:g}): {out_px} of {n} pixels ({100.0 * out_px / n:.3g}%), "
                   f"{100.0 * share:.1f}% of the squared error, largest {out_max:.4g}; "
                   f"rmse of the others {rest:.6g}")
-        except (OSError, ValueError, struct.error) as e:
+            print(f"rmse with glint rounded to half floats as POV-Ray's EXR is: {half_rmse(glint_exr, pov_exr):.6g}")
+        except (OSError, ValueError, KeyError, struct.error, zlib.error) as e:
             print(f"(no error breakdown: {e})")
         if args.keep:
             print(f"kept in {out}")

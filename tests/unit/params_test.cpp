@@ -21,7 +21,7 @@ TEST(Params, WrongType) {
   EXPECT_EQ(shape_error(R"({"type": "sphere", "radius": "big"})"),
             "test.json:4: \"radius\" must be a number, not string \"big\"");
   EXPECT_EQ(shape_error(R"({"type": "sphere", "center": [1, 2]})"),
-            "test.json:4: \"center\" must be an array of 3 numbers, not array");
+            "test.json:4: \"center\" must be an array of 3 numbers, not an array of 2");
 }
 
 TEST(Params, UnknownKeySuggestsTheNearestName) {
@@ -67,7 +67,7 @@ TEST(Params, TopLevelAndFilmChecks) {
 
 TEST(Params, SingularTransformAndQuadricWithoutSurface) {
   EXPECT_EQ(shape_error(R"({"type": "sphere", "transform": [{"scale": [1, 0, 1]}]})"),
-            "test.json:4: bad transform: transform matrix is singular (determinant 0.000000)");
+            "test.json:4: bad transform: transform matrix is singular (determinant 0)");
   EXPECT_EQ(shape_error(R"({"type": "quadric", "coefficients": [0,0,0,0,0,0,0,0,0,1]})"),
             "test.json:4: \"coefficients\": describes no surface: every term in x, y, z is zero");
 }
