@@ -10,6 +10,14 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(GLINT_BUILD_TESTS "Build the test suite" ON)
+option(GLINT_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GLINT_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+if(GLINT_SANITIZE)
+  # UB is an error, not a warning: the first report fails the test that found it.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Everything lands in one tree that mirrors the install layout, so the program finds its plugins
 # and data relative to libglint without being told.

@@ -3,6 +3,9 @@ include(GoogleTest)
 
 add_subdirectory(unit)
 add_subdirectory(cli)
+if(GLINT_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 # The corpus of broken inputs: every one must fail with its exact message and exit status 2.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

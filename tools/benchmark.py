@@ -14,7 +14,8 @@
 For each run: the whole process's wall time, the render phase (glint's "render Y s", POV-Ray's
 Trace Time, the peer's ray-casting phase), rays/s where the ray count is known, and peak RSS
 (/usr/bin/time -v, else wait4's rusage). Every command runs on the same thread count. Each figure
-is the median of --repeat runs, after --warmup untimed ones.
+is the fastest of --repeat runs (after --warmup untimed ones): on a shared machine the least
+disturbed run is the best estimate; the JSON also has every run and the median.
 """
 from __future__ import annotations
 
@@ -44,8 +45,40 @@ class RunError(RuntimeError):
     pass
 
 
+WAIT_IDLE_S = 0.0  # --wait-idle
+
+
+def cpu_busy(interval: float = 0.5) -> float:
+    """The fraction of all CPUs busy over `interval` seconds (from /proc/stat), or 0 if unknown."""
+    def sample():
+        with open("/proc/stat") as f:
+            v = [int(x) for x in f.readline().split()[1:]]
+        idle = v[3] + (v[4] if len(v) > 4 else 0)
+        return sum(v), idle
+    try:
+        t0, i0 = sample()
+        time.sleep(interval)
+        t1, i1 = sample()
+    except OSError:
+        return 0.0
+    return 1.0 - (i1 - i0) / max(1, t1 - t0)
+
+
+def wait_idle() -> None:
+    """Waits up to WAIT_IDLE_S seconds for the other processes on the machine to quieten down."""
+    if WAIT_IDLE_S <= 0:
+        return
+    deadline = time.monotonic() + WAIT_IDLE_S
+    busy = cpu_busy()
+    while busy > 0.15 and time.monotonic() < deadline:
+        busy = cpu_busy()
+    if busy > 0.15:
+        print(f"benchmark: warning: the CPUs are {busy:.0%} busy with other work; timing anyway", file=sys.stderr)
+
+
 def run_measured(cmd: list[str], env: dict | None = None, cwd: Path | None = None) -> dict:
-    """Runs cmd to completion: wall seconds, peak RSS in KiB, exit code, stdout and stderr."""
+    """Runs cmd to completion: wall and CPU seconds, peak RSS in KiB, exit code, stdout and stderr."""
+    wait_idle()
     use_time = os.access(TIME_BIN, os.X_OK)
     with tempfile.TemporaryDirectory(prefix="glint-bench-run-") as tmp:
         out_path, err_path, time_path = (Path(tmp) / n for n in ("stdout", "stderr", "time"))
@@ -69,6 +102,7 @@ def run_measured(cmd: list[str], env: dict | None = None, cwd: Path | None = Non
             "cmd": cmd,
             "rc": proc.returncode,
             "wall_s": wall,
+            "cpu_s": usage.ru_utime + usage.ru_stime,
             "peak_rss_kib": rss,
             "stdout": out_path.read_text(errors="replace"),
             "stderr": err_path.read_text(errors="replace"),
@@ -83,23 +117,36 @@ def run_checked(cmd: list[str], what: str, **kw) -> dict:
     return r
 
 
-def repeated(fn, repeat: int, warmup: int) -> dict:
-    """Runs fn() warmup + repeat times; the median of each timing over the timed runs."""
-    for _ in range(warmup):
-        fn()
-    runs = [fn() for _ in range(repeat)]
+def summarise(runs: list[dict]) -> dict:
+    """Each timing (*_s) is the fastest of the runs (the one least disturbed by anything else on
+    the machine), with the median and every run beside it; peak RSS is the largest."""
     summary = {}
     for key in runs[0]:
         values = [r[key] for r in runs]
-        if all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in values if v is not None) and \
-                all(v is not None for v in values):
-            summary[key] = max(values) if key == "peak_rss_kib" else statistics.median(values)
-            if key.endswith("_s"):
-                summary[key + "_all"] = values
+        numeric = all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in values)
+        if numeric and key == "peak_rss_kib":
+            summary[key] = max(values)
+        elif numeric and key.endswith("_s"):
+            summary[key] = min(values)
+            summary[key + "_median"] = statistics.median(values)
+            summary[key + "_all"] = values
         else:
             summary[key] = values[-1]
     summary["runs"] = len(runs)
     return summary
+
+
+def interleaved(fns: list, repeat: int, warmup: int) -> list[dict]:
+    """Runs each of fns warmup + repeat times, taking turns (A B A B ...) so that a burst of other
+    work on the machine hits both sides of a comparison alike; one summary per fn."""
+    for _ in range(warmup):
+        for fn in fns:
+            fn()
+    runs: list[list[dict]] = [[] for _ in fns]
+    for _ in range(repeat):
+        for i, fn in enumerate(fns):
+            runs[i].append(fn())
+    return [summarise(r) for r in runs]
 
 
 # ----------------------------------------------------------------------------------------------
@@ -117,7 +164,7 @@ def glint_run(glint: Path, scene: Path, outdir: Path, threads: int, spp: int, re
     m = GLINT_SUMMARY.search(r["stderr"])
     if not m:
         raise RunError(f"glint printed no 'load X s, render Y s' summary:\n{r['stderr'][-2000:]}")
-    return {"wall_s": r["wall_s"], "load_s": float(m.group(1)), "render_s": float(m.group(2)),
+    return {"wall_s": r["wall_s"], "cpu_s": r["cpu_s"], "load_s": float(m.group(1)), "render_s": float(m.group(2)),
             "peak_rss_kib": r["peak_rss_kib"]}
 
 
@@ -136,7 +183,7 @@ def povray_run(povray: str, pov: Path, outdir: Path, threads: int, width: int, h
     parse = re.search(POV_TIME.format("Parse Time"), text)
     rays = re.search(r"Rays:\s+(\d+)", text)
     shadow = re.search(r"Shadow Ray Tests:\s+(\d+)", text)
-    result = {"wall_s": r["wall_s"], "load_s": float(parse.group(1)) if parse else None,
+    result = {"wall_s": r["wall_s"], "cpu_s": r["cpu_s"], "load_s": float(parse.group(1)) if parse else None,
               "render_s": float(trace.group(1)) if trace else None, "peak_rss_kib": r["peak_rss_kib"],
               "rays": None}
     if rays and shadow:
@@ -148,7 +195,7 @@ def povray_run(povray: str, pov: Path, outdir: Path, threads: int, width: int, h
 def peer_run(peer: Path, scene: Path, threads: int) -> dict:
     r = run_checked([str(peer), str(scene), "--threads", str(threads)], "glint_embree_raycast")
     j = json.loads(r["stdout"].strip().splitlines()[-1])
-    return {"wall_s": r["wall_s"], "load_s": j["load_s"] + j["build_s"], "build_s": j["build_s"],
+    return {"wall_s": r["wall_s"], "cpu_s": r["cpu_s"], "load_s": j["load_s"] + j["build_s"], "build_s": j["build_s"],
             "render_s": j["cast_s"], "peak_rss_kib": r["peak_rss_kib"], "rays": j["rays"],
             "primary_rays": j["primary_rays"], "shadow_rays": j["shadow_rays"], "hits": j["hits"],
             "triangles": j["triangles"], "internal_wall_s": j["wall_s"]}
@@ -167,11 +214,12 @@ def ratio(a, b):
 
 
 def print_table(rows: list[dict]) -> None:
-    head = ["case", "renderer", "wall s", "load s", "render s", "rays", "Mrays/s", "peak MiB"]
+    head = ["case", "renderer", "wall s", "cpu s", "load s", "render s", "rays", "Mrays/s", "peak MiB"]
     lines = []
     for r in rows:
         rate = ratio(r.get("rays"), r.get("render_s"))
-        lines.append([r["case"], r["renderer"], fmt(r.get("wall_s"), ".3f"), fmt(r.get("load_s"), ".3f"),
+        lines.append([r["case"], r["renderer"], fmt(r.get("wall_s"), ".3f"), fmt(r.get("cpu_s"), ".3f"),
+                      fmt(r.get("load_s"), ".3f"),
                       fmt(r.get("render_s"), ".3f"), fmt(r.get("rays"), ",d"),
                       fmt(rate / 1e6 if rate else None, ".2f"),
                       fmt(r["peak_rss_kib"] / 1024 if r.get("peak_rss_kib") else None, ".1f")])
@@ -231,22 +279,26 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--resolution", help="Whitted scene film WxH (default 640x480; --quick 160x120)")
     ap.add_argument("--aa-spp", type=int, default=10,
                     help="glint's samples a pixel with AA (default 10, POV-Ray's +A0.0 +R3 count)")
-    ap.add_argument("--repeat", type=int, help="timed runs of each command; the median is shown (default 3; --quick 1)")
+    ap.add_argument("--repeat", type=int, help="timed runs of each command; the fastest is shown (default 5; --quick 1)")
     ap.add_argument("--warmup", type=int, help="untimed runs first (default 1; --quick 0)")
     ap.add_argument("--build", type=Path, default=ROOT / "build", help="glint's build folder (default: build/)")
     ap.add_argument("--peer", type=Path, help="the raw-Embree peer (default: BUILD/bin/glint_embree_raycast)")
     ap.add_argument("--cache", type=Path, help="where the generated mesh is kept (default ~/.cache/glint-bench)")
     ap.add_argument("--povray", default=shutil.which("povray"), help="the povray program (default: on PATH)")
+    ap.add_argument("--wait-idle", type=float, default=0.0, metavar="SECONDS",
+                    help="before each run, wait up to this long for the CPUs to be idle (a shared machine)")
     ap.add_argument("--only", choices=["whitted", "mesh"], help="run one part only")
     ap.add_argument("--json", type=Path, help="also write the results here as JSON")
     args = ap.parse_args(argv)
 
+    global WAIT_IDLE_S
+    WAIT_IDLE_S = args.wait_idle
     quick = args.quick
     threads = max(1, args.threads)
     triangles = args.triangles or (20_000 if quick else 1_000_000)
     mesh_res = args.mesh_resolution or ("320x240" if quick else "1600x1200")
     whitted_res = args.resolution or ("160x120" if quick else "640x480")
-    repeat = args.repeat or (1 if quick else 3)
+    repeat = args.repeat or (1 if quick else 5)
     warmup = args.warmup if args.warmup is not None else (0 if quick else 1)
     cache = args.cache or Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "glint-bench"
     w, h = (int(x) for x in whitted_res.lower().split("x"))
@@ -256,7 +308,7 @@ def main(argv: list[str] | None = None) -> int:
 
     load = os.getloadavg()[0]
     print(f"benchmark: {threads} threads, {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
-          f"load average {load:.2f}; median of {repeat} run(s) after {warmup} warm-up", file=sys.stderr)
+          f"load average {load:.2f}; fastest of {repeat} run(s) after {warmup} warm-up", file=sys.stderr)
     if load > 0.5 * (os.cpu_count() or 1):
         print("benchmark: warning: the machine is busy; timings will be noisy", file=sys.stderr)
 
@@ -293,15 +345,21 @@ def main(argv: list[str] | None = None) -> int:
             for aa in (False, True):
                 spp = args.aa_spp if aa else 1
                 case = f"whitted {w}x{h} " + (f"AA ({spp} spp)" if aa else "no AA")
-                g = repeated(lambda: glint_run(glint, scene, tmp / "glint", threads, spp, whitted_res), repeat, warmup)
-                rows.append(dict(g, case=case, renderer="glint", rays=None))
+                run_glint = lambda: glint_run(glint, scene, tmp / "glint", threads, spp, whitted_res)  # noqa: E731
+                run_pov = lambda: povray_run(args.povray, pov, tmp / "pov", threads, w, h, aa, home)  # noqa: E731
+                p = None
                 if pov is None:
-                    continue
-                try:
-                    p = repeated(lambda: povray_run(args.povray, pov, tmp / "pov", threads, w, h, aa, home),
-                                 repeat, warmup)
-                except RunError as e:
-                    note(f"POV-Ray failed: {e}")
+                    (g,) = interleaved([run_glint], repeat, warmup)
+                else:
+                    try:
+                        g, p = interleaved([run_glint, run_pov], repeat, warmup)
+                    except RunError as e:
+                        if "povray failed" not in str(e):
+                            raise
+                        note(f"POV-Ray failed: {e}")
+                        (g,) = interleaved([run_glint], repeat, warmup)
+                rows.append(dict(g, case=case, renderer="glint", rays=None))
+                if p is None:
                     continue
                 label = "POV-Ray " + ("+A0.0 -J +R3" if aa else "-A")
                 rows.append(dict(p, case=case, renderer=label))
@@ -315,13 +373,14 @@ def main(argv: list[str] | None = None) -> int:
         if args.only in (None, "mesh"):
             scene = ensure_mesh(cache, triangles, mesh_res)
             case = f"mesh {triangles // 1000}k tris {mesh_res}"
+            run_glint = lambda: glint_run(glint, scene, tmp / "glint", threads, 1, None)  # noqa: E731
             p = None
             if not os.access(peer, os.X_OK):
                 note(f"skipping the raw-Embree row: {peer} is missing "
                      f"(cmake --build {args.build} --target glint_embree_raycast)")
+                (g,) = interleaved([run_glint], repeat, warmup)
             else:
-                p = repeated(lambda: peer_run(peer, scene, threads), repeat, warmup)
-            g = repeated(lambda: glint_run(glint, scene, tmp / "glint", threads, 1, None), repeat, warmup)
+                g, p = interleaved([run_glint, lambda: peer_run(peer, scene, threads)], repeat, warmup)
             g_rays = p["primary_rays"] + p["shadow_rays"] if p else None  # the same rays, counted by the peer
             rows.append(dict(g, case=case, renderer="glint", rays=g_rays))
             if p:
@@ -347,15 +406,16 @@ def main(argv: list[str] | None = None) -> int:
         print()
         for n in notes:
             print(f"note: {n.splitlines()[0]}")
-    print("\nwall: the whole process; render: glint's render phase, POV-Ray's Trace Time, raw Embree's ray casting;"
-          "\nrays: glint's mesh rays are the peer's count of the same rays (primary + shadow); POV-Ray's are its own"
-          "\nstatistics (Rays + Shadow Ray Tests); Mrays/s = rays / render s.")
+    print("\nwall: the whole process; cpu: its user + system seconds; render: glint's render phase, POV-Ray's"
+          "\nTrace Time, raw Embree's ray casting. rays: for the mesh, the peer's count of the rays both cast"
+          "\n(primary + shadow); POV-Ray's are its own statistics (Rays + Shadow Ray Tests). Mrays/s = rays / render s.")
 
     if args.json:
         doc = {
             "command": [sys.executable, *sys.argv] if argv is None else ["benchmark.py", *argv],
             "config": {"threads": threads, "quick": quick, "triangles": triangles, "mesh_resolution": mesh_res,
-                       "whitted_resolution": whitted_res, "aa_spp": args.aa_spp, "repeat": repeat, "warmup": warmup},
+                       "whitted_resolution": whitted_res, "aa_spp": args.aa_spp, "repeat": repeat, "warmup": warmup,
+                       "wait_idle_s": WAIT_IDLE_S},
             "machine": {"cores": os.cpu_count(), "load_average": os.getloadavg(), "platform": platform.platform()},
             "rows": [{**r, "rays_per_s": ratio(r.get("rays"), r.get("render_s"))} for r in rows],
             "ratios": ratios,

@@ -420,9 +420,11 @@ def checker_block(tex, leaf, wrap):
     own = CHECKER_SHIFT + (f" scale {num(size)}" if size != 1 else "")
     undo = (f"scale {num(1 / size)} " if size != 1 else "") + "translate <0, 0, 0.9999999998>"
     entries = []
+    nested = t1[0] != "const" or t2[0] != "const"
     for t in (t1, t2):
         if t[0] == "const":
-            entries.append(leaf(t[1]))
+            # A list is all colours or all pigments (textures): wrap constants next to patterns.
+            entries.append(wrap(leaf(t[1])) if nested and wrap(leaf(t[1])) != leaf(t[1]) else leaf(t[1]))
         else:
             entries.append(wrap(checker_block(t, leaf, wrap) + " " + undo))
     return f"checker {entries[0]}, {entries[1]} {own}"
@@ -481,7 +483,8 @@ def material_body(obj, where):
             body = mirror_texture(tex[1])
         else:
             # reflection cannot follow a pigment pattern: use a texture pattern of whole textures.
-            body = "texture { " + checker_block(tex, mirror_texture, lambda s: "texture { " + s + " }") + " }"
+            body = "texture { " + checker_block(
+                tex, mirror_texture, lambda s: s if s.startswith("texture {") else "texture { " + s + " }") + " }"
         return body + (f" interior {{ ior {num(ior)} }}" if fresnel else "")
     if p.type == "glass":
         ior = p.float("ior", positive=True)
@@ -968,6 +971,8 @@ def light_text(obj, where, far):
             extra += "\n  // APPROXIMATION of glint inverse_square (1/d^2): POV gives 1/(d^2 + 0.5)"
             extra += f"\n  fade_distance {num(1 / math.sqrt(2))} fade_power 2"
         if not p.bool("shadows"):
+            # POV-Ray's shadowless light adds no phong/specular highlights (povray-model.md 2);
+            # glint's shadows: false keeps them (see export() for the warning).
             extra += "\n  shadowless"
         return f"// {where} (point)\nlight_source {{ {vec(mirror(pos))}, color {rgb(c)}{extra}\n}}"
     if p.type == "directional":
@@ -979,6 +984,18 @@ def light_text(obj, where, far):
         return (f"// {where} (directional, direction {vec(d)})\n"
                 f"light_source {{ {vec(loc)}, color {rgb(c)}\n  parallel\n  point_at <0, 0, 0>\n}}")
     raise AssertionError(p.type)
+
+
+def has_highlights(scene):
+    """Whether any phong material (named or inline) has a phong or specular highlight."""
+    found = []
+    for m in (scene.get("materials") or {}).values():
+        found.append(m)
+    for sh in scene.get("shapes") or []:
+        if isinstance(sh, dict) and isinstance(sh.get("material"), dict):
+            found.append(sh["material"])
+    return any(isinstance(m, dict) and m.get("type") == "phong"
+               and ((m.get("phong") or 0) > 0 or (m.get("specular") or 0) > 0) for m in found)
 
 
 def scene_extent(scene):
@@ -1080,6 +1097,9 @@ def export(scene_path, width=None, height=None):
         warn("the scene has no lights")
     for i, l in enumerate(lights):
         out.append(light_text(l, f"lights[{i}]", far))
+        if isinstance(l, dict) and l.get("shadows") is False and has_highlights(scene):
+            warn(f"lights[{i}]: \"shadows\": false becomes POV-Ray's shadowless, which also drops phong and "
+                 "specular highlights from this light; glint keeps them, so highlights will differ")
     out.append("")
 
     shapes = scene.get("shapes") or []

@@ -6,6 +6,9 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include <cstring>
+#include <fstream>
+#include <iterator>
 #include <stdexcept>
 
 namespace glint {
@@ -122,25 +125,37 @@ struct GltfReader {
 
 }  // namespace
 
-MeshData load_gltf_meshes(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw std::runtime_error(path.string() + ": no such file");
+MeshData parse_gltf_meshes(const uint8_t* data, size_t size, const std::string& name,
+                           const std::filesystem::path& base_dir) {
   tinygltf::TinyGLTF loader;
+  // Meshes only: leave images undecoded (textures are read through OpenImageIO).
+  loader.SetImageLoader([](tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*,
+                           int, void*) { return true; },
+                        nullptr);
   tinygltf::Model model;
   std::string err, warn;
-  const bool binary = path.extension() == ".glb";
-  const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path.string())
-                         : loader.LoadASCIIFromFile(&model, &err, &warn, path.string());
+  if (size > std::numeric_limits<unsigned int>::max()) throw std::runtime_error(name + ": larger than 4 GiB");
+  const bool binary = size >= 4 && std::memcmp(data, "glTF", 4) == 0;
+  size_t first = 0;
+  while (first < size && std::isspace(data[first])) ++first;
+  if (!binary && (first == size || data[first] != '{'))
+    throw std::runtime_error(name + ": not a glTF file (neither a binary glTF header nor JSON)");
+  const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, data, unsigned(size), base_dir.string())
+                         : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(data),
+                                                      unsigned(size), base_dir.string());
   while (!err.empty() && std::isspace(static_cast<unsigned char>(err.back()))) err.pop_back();
   if (const auto bracket = err.find("[json.exception"); bracket != std::string::npos)  // nlohmann's tag
     if (const auto end = err.find("] ", bracket); end != std::string::npos) err.erase(bracket, end + 2 - bracket);
-  if (!ok) throw std::runtime_error(path.string() + ": cannot read glTF: " + (err.empty() ? "unknown error" : err));
-  GltfReader reader{model, path.string()};
+  for (char& c : err)
+    if (static_cast<unsigned char>(c) >= 0x80 || (c < 0x20 && c != '\n')) c = '?';  // no raw bytes in messages
+  if (!ok) throw std::runtime_error(name + ": cannot read glTF: " + (err.empty() ? "unknown error" : err));
+  GltfReader reader{model, name};
   MeshData out;
   try {
     if (!model.scenes.empty()) {
       const int s = model.defaultScene >= 0 ? model.defaultScene : 0;
-      for (int n : model.scenes.at(size_t(s)).nodes) reader.visit(n, Transform(), out, 0);
+      if (size_t(s) >= model.scenes.size()) reader.fail("the default scene does not exist");
+      for (int n : model.scenes[size_t(s)].nodes) reader.visit(n, Transform(), out, 0);
     } else {
       for (const auto& mesh : model.meshes)
         for (const auto& prim : mesh.primitives) out.append(reader.primitive(prim), Transform());
@@ -150,6 +165,15 @@ MeshData load_gltf_meshes(const std::filesystem::path& path) {
   }
   if (out.indices.empty()) reader.fail("holds no triangles");
   return out;
+}
+
+MeshData load_gltf_meshes(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw std::runtime_error(path.string() + ": no such file");
+  std::ifstream in(path, std::ios::binary);
+  std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (!in.good() && !in.eof()) throw std::runtime_error(path.string() + ": cannot read the file");
+  return parse_gltf_meshes(bytes.data(), bytes.size(), path.string(), path.parent_path());
 }
 
 }  // namespace glint

@@ -209,7 +209,7 @@ def main(argv=None):
             print(f"outliers (> {args.outlier:g}): {out_px} of {n} pixels ({100.0 * out_px / n:.3g}%), "
                   f"{100.0 * share:.1f}% of the squared error, largest {out_max:.4g}; "
                   f"rmse of the others {rest:.6g}")
-            print(f"rmse with glint rounded to half floats as POV-Ray's EXR is: {half_rmse(glint_exr, pov_exr):.6g}")
+            print(f"half_rmse {half_rmse(glint_exr, pov_exr):.6g} (glint rounded to half floats, as POV-Ray writes EXR)")
         except (OSError, ValueError, KeyError, struct.error, zlib.error) as e:
             print(f"(no error breakdown: {e})")
         if args.keep:

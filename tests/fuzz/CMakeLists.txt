@@ -1,0 +1,18 @@
+# libFuzzer targets for the scene front ends. Build with clang:
+#   CXX=clang++ cmake -B build-fuzz -G Ninja -DGLINT_FUZZ=ON -DGLINT_SANITIZE=ON
+# and run with tools/fuzz.sh.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "GLINT_FUZZ needs clang (CXX=clang++)")
+endif()
+foreach(_target scene_fuzzer gltf_fuzzer)
+  add_executable(${_target} ${_target}.cpp)
+  target_link_libraries(${_target} PRIVATE glint)
+  target_compile_options(${_target} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${_target} PRIVATE -fsanitize=fuzzer)
+  add_dependencies(${_target} camera_pinhole camera_thin_lens shape_sphere shape_quadric shape_mesh material_phong
+                   material_mirror material_glass texture_checker light_point light_directional integrator_whitted)
+endforeach()
+# A short run as a test: the seed corpus (every bundled scene) plus 20 s of mutation each.
+add_test(NAME fuzz.scene COMMAND ${PROJECT_SOURCE_DIR}/tools/fuzz.sh $<TARGET_FILE:scene_fuzzer> 20)
+add_test(NAME fuzz.gltf COMMAND ${PROJECT_SOURCE_DIR}/tools/fuzz.sh $<TARGET_FILE:gltf_fuzzer> 20)
+set_tests_properties(fuzz.scene fuzz.gltf PROPERTIES TIMEOUT 300 LABELS fuzz)

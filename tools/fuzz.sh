@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Runs a libFuzzer target for SECONDS (default 60) from a seed corpus of the bundled scenes and
+# glTF files, under the sanitizers it was built with. New crashes are written to FUZZ_ARTIFACTS
+# (default build-fuzz/artifacts) and fail the run.
+#   tools/fuzz.sh build-fuzz/bin/scene_fuzzer 600
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+fuzzer=$1
+seconds=${2:-60}
+artifacts=${FUZZ_ARTIFACTS:-$(dirname "$fuzzer")/../fuzz-artifacts}
+corpus=$(mktemp -d)
+trap 'rm -rf "$corpus"' EXIT
+mkdir -p "$artifacts"
+case $(basename "$fuzzer") in
+  scene_fuzzer) find "$root/scenes" "$root/tests/bad" -name '*.json' -exec cp -t "$corpus" {} + ;;
+  gltf_fuzzer) find "$root/scenes" "$root/tests/bad" \( -name '*.glb' -o -name '*.gltf' \) -exec cp -t "$corpus" {} + ;;
+esac
+"$fuzzer" "$corpus" -max_total_time="$seconds" -max_len=65536 -timeout=20 -rss_limit_mb=4096 \
+  -artifact_prefix="$artifacts/" -print_final_stats=1 2>&1 | tail -25
