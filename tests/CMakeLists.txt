@@ -1,14 +1,31 @@
 find_package(GTest REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
 include(GoogleTest)
 
 add_subdirectory(unit)
 add_subdirectory(cli)
+add_subdirectory(faults)
 if(GLINT_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
 # The corpus of broken inputs: every one must fail with its exact message and exit status 2.
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME bad_input_corpus COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bad/run_corpus.py)
 set_tests_properties(bad_input_corpus PROPERTIES TIMEOUT 600 ENVIRONMENT
   "GLINT=$<TARGET_FILE:glint_app>;GLINT_BAD_PLUGINS=${CMAKE_BINARY_DIR}/tests/unit/bad_plugins")
+
+# glint against POV-Ray 3.7 on scenes both can render (tests/pov/README.md).
+find_program(POVRAY povray)
+if(POVRAY)
+  foreach(_scene scenes/whitted scenes/quadrics scenes/gltf_mesh tests/pov/scenes/transforms
+                 tests/pov/scenes/materials tests/pov/scenes/meshes tests/pov/scenes/shadowless
+                 tests/pov/scenes/absorption)
+    get_filename_component(_name ${_scene} NAME)
+    add_test(NAME pov.${_name}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/pov/compare_pov.py --glint $<TARGET_FILE:glint_app>
+                     --scene ${PROJECT_SOURCE_DIR}/${_scene}.json --threshold 0.0005 --resolution 160x120)
+    set_tests_properties(pov.${_name} PROPERTIES LABELS pov TIMEOUT 300)
+  endforeach()
+else()
+  message(WARNING "povray not found: the POV-Ray comparison tests are left out (tools/setup.sh installs it)")
+endif()

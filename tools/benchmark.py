@@ -46,22 +46,31 @@ class RunError(RuntimeError):
 
 
 WAIT_IDLE_S = 0.0  # --wait-idle
+RETRIES = 0  # --retries
+
+
+CLK_TCK = os.sysconf("SC_CLK_TCK") if hasattr(os, "sysconf") else 100
+
+
+def cpu_sample() -> tuple[int, int] | None:
+    """(all jiffies, idle jiffies) summed over the CPUs, from /proc/stat; None where unknown."""
+    try:
+        with open("/proc/stat") as f:
+            v = [int(x) for x in f.readline().split()[1:]]
+    except (OSError, ValueError):
+        return None
+    v = v[:8]  # user nice system idle iowait irq softirq steal (guest time is inside user)
+    return sum(v), v[3] + (v[4] if len(v) > 4 else 0)
 
 
 def cpu_busy(interval: float = 0.5) -> float:
-    """The fraction of all CPUs busy over `interval` seconds (from /proc/stat), or 0 if unknown."""
-    def sample():
-        with open("/proc/stat") as f:
-            v = [int(x) for x in f.readline().split()[1:]]
-        idle = v[3] + (v[4] if len(v) > 4 else 0)
-        return sum(v), idle
-    try:
-        t0, i0 = sample()
-        time.sleep(interval)
-        t1, i1 = sample()
-    except OSError:
+    """The fraction of all CPUs busy over `interval` seconds, or 0 if unknown."""
+    a = cpu_sample()
+    time.sleep(interval)
+    b = cpu_sample()
+    if a is None or b is None:
         return 0.0
-    return 1.0 - (i1 - i0) / max(1, t1 - t0)
+    return 1.0 - (b[1] - a[1]) / max(1, b[0] - a[0])
 
 
 def wait_idle() -> None:
@@ -84,11 +93,18 @@ def run_measured(cmd: list[str], env: dict | None = None, cwd: Path | None = Non
         out_path, err_path, time_path = (Path(tmp) / n for n in ("stdout", "stderr", "time"))
         full = [TIME_BIN, "-v", "-o", str(time_path)] + cmd if use_time else cmd
         with open(out_path, "wb") as out, open(err_path, "wb") as err:
+            before = cpu_sample()
             start = time.perf_counter()
             proc = subprocess.Popen(full, stdout=out, stderr=err, stdin=subprocess.DEVNULL, env=env, cwd=cwd)
             _, status, usage = os.wait4(proc.pid, 0)
             wall = time.perf_counter() - start
+            after = cpu_sample()
             proc.returncode = os.waitstatus_to_exitcode(status)
+        cpu = usage.ru_utime + usage.ru_stime
+        # CPU time the rest of the machine used meanwhile: what disturbed this run.
+        other = None
+        if before and after:
+            other = max(0.0, ((after[0] - after[1]) - (before[0] - before[1])) / CLK_TCK - cpu)
         rss = usage.ru_maxrss  # KiB on Linux; /usr/bin/time's own RSS when it wraps the command
         if use_time:
             text = time_path.read_text(errors="replace")
@@ -102,7 +118,8 @@ def run_measured(cmd: list[str], env: dict | None = None, cwd: Path | None = Non
             "cmd": cmd,
             "rc": proc.returncode,
             "wall_s": wall,
-            "cpu_s": usage.ru_utime + usage.ru_stime,
+            "cpu_s": cpu,
+            "other_cpu_s": other,
             "peak_rss_kib": rss,
             "stdout": out_path.read_text(errors="replace"),
             "stderr": err_path.read_text(errors="replace"),
@@ -145,8 +162,24 @@ def interleaved(fns: list, repeat: int, warmup: int) -> list[dict]:
     runs: list[list[dict]] = [[] for _ in fns]
     for _ in range(repeat):
         for i, fn in enumerate(fns):
-            runs[i].append(fn())
+            runs[i].append(undisturbed(fn))
     return [summarise(r) for r in runs]
+
+
+def undisturbed(fn) -> dict:
+    """fn(), run again (up to RETRIES times) while other processes took a noticeable share of the
+    CPUs during it; the last try counts whatever happened."""
+    for attempt in range(RETRIES + 1):
+        r = fn()
+        other = r.get("other_cpu_s")
+        budget = max(0.03, 0.05 * r["wall_s"] * (os.cpu_count() or 1))
+        if other is None or other <= budget:
+            break
+        if attempt < RETRIES:
+            print(f"benchmark: another process used {other:.2f} CPU-s during a {r['wall_s']:.2f} s run; again",
+                  file=sys.stderr)
+    r["retries"] = attempt
+    return r
 
 
 # ----------------------------------------------------------------------------------------------
@@ -164,7 +197,7 @@ def glint_run(glint: Path, scene: Path, outdir: Path, threads: int, spp: int, re
     m = GLINT_SUMMARY.search(r["stderr"])
     if not m:
         raise RunError(f"glint printed no 'load X s, render Y s' summary:\n{r['stderr'][-2000:]}")
-    return {"wall_s": r["wall_s"], "cpu_s": r["cpu_s"], "load_s": float(m.group(1)), "render_s": float(m.group(2)),
+    return {"wall_s": r["wall_s"], "cpu_s": r["cpu_s"], "other_cpu_s": r["other_cpu_s"], "load_s": float(m.group(1)), "render_s": float(m.group(2)),
             "peak_rss_kib": r["peak_rss_kib"]}
 
 
@@ -183,7 +216,7 @@ def povray_run(povray: str, pov: Path, outdir: Path, threads: int, width: int, h
     parse = re.search(POV_TIME.format("Parse Time"), text)
     rays = re.search(r"Rays:\s+(\d+)", text)
     shadow = re.search(r"Shadow Ray Tests:\s+(\d+)", text)
-    result = {"wall_s": r["wall_s"], "cpu_s": r["cpu_s"], "load_s": float(parse.group(1)) if parse else None,
+    result = {"wall_s": r["wall_s"], "cpu_s": r["cpu_s"], "other_cpu_s": r["other_cpu_s"], "load_s": float(parse.group(1)) if parse else None,
               "render_s": float(trace.group(1)) if trace else None, "peak_rss_kib": r["peak_rss_kib"],
               "rays": None}
     if rays and shadow:
@@ -195,7 +228,8 @@ def povray_run(povray: str, pov: Path, outdir: Path, threads: int, width: int, h
 def peer_run(peer: Path, scene: Path, threads: int) -> dict:
     r = run_checked([str(peer), str(scene), "--threads", str(threads)], "glint_embree_raycast")
     j = json.loads(r["stdout"].strip().splitlines()[-1])
-    return {"wall_s": r["wall_s"], "cpu_s": r["cpu_s"], "load_s": j["load_s"] + j["build_s"], "build_s": j["build_s"],
+    return {"wall_s": r["wall_s"], "cpu_s": r["cpu_s"], "other_cpu_s": r["other_cpu_s"],
+            "load_s": j["load_s"] + j["build_s"], "build_s": j["build_s"],
             "render_s": j["cast_s"], "peak_rss_kib": r["peak_rss_kib"], "rays": j["rays"],
             "primary_rays": j["primary_rays"], "shadow_rays": j["shadow_rays"], "hits": j["hits"],
             "triangles": j["triangles"], "internal_wall_s": j["wall_s"]}
@@ -287,12 +321,15 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--povray", default=shutil.which("povray"), help="the povray program (default: on PATH)")
     ap.add_argument("--wait-idle", type=float, default=0.0, metavar="SECONDS",
                     help="before each run, wait up to this long for the CPUs to be idle (a shared machine)")
+    ap.add_argument("--retries", type=int, default=3,
+                    help="run a timing again, up to this many times, when other processes disturbed it (default 3)")
     ap.add_argument("--only", choices=["whitted", "mesh"], help="run one part only")
     ap.add_argument("--json", type=Path, help="also write the results here as JSON")
     args = ap.parse_args(argv)
 
-    global WAIT_IDLE_S
+    global WAIT_IDLE_S, RETRIES
     WAIT_IDLE_S = args.wait_idle
+    RETRIES = max(0, args.retries)
     quick = args.quick
     threads = max(1, args.threads)
     triangles = args.triangles or (20_000 if quick else 1_000_000)
@@ -406,6 +443,8 @@ def main(argv: list[str] | None = None) -> int:
         print()
         for n in notes:
             print(f"note: {n.splitlines()[0]}")
+    if quick:
+        print("\n--quick: glint prints its phase times to 0.01 s, so these render times and ratios are a smoke test only.")
     print("\nwall: the whole process; cpu: its user + system seconds; render: glint's render phase, POV-Ray's"
           "\nTrace Time, raw Embree's ray casting. rays: for the mesh, the peer's count of the rays both cast"
           "\n(primary + shadow); POV-Ray's are its own statistics (Rays + Shadow Ray Tests). Mrays/s = rays / render s.")
@@ -415,7 +454,7 @@ def main(argv: list[str] | None = None) -> int:
             "command": [sys.executable, *sys.argv] if argv is None else ["benchmark.py", *argv],
             "config": {"threads": threads, "quick": quick, "triangles": triangles, "mesh_resolution": mesh_res,
                        "whitted_resolution": whitted_res, "aa_spp": args.aa_spp, "repeat": repeat, "warmup": warmup,
-                       "wait_idle_s": WAIT_IDLE_S},
+                       "wait_idle_s": WAIT_IDLE_S, "retries": RETRIES},
             "machine": {"cores": os.cpu_count(), "load_average": os.getloadavg(), "platform": platform.platform()},
             "rows": [{**r, "rays_per_s": ratio(r.get("rays"), r.get("render_s"))} for r in rows],
             "ratios": ratios,

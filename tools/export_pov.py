@@ -11,7 +11,10 @@ glint is right-handed and POV-Ray left-handed, so every point, direction and nor
 in z (S = diag(1, 1, -1)); object matrices become S M S and quadrics S Q S. A mirrored camera
 looking at the mirrored world gives the same (unmirrored) image.
 
-Anything that cannot be exported is reported as "FILE: WHERE: WHAT" on stderr with exit status 2.
+Scene includes are followed as glint does (included files first; later singletons and
+same-named materials win). The film's spp, filter and seed have no POV-Ray counterpart (render
+with -A for pixel centres). Anything that cannot be exported, or that glint would reject, is
+reported as "FILE: WHERE: WHAT" on stderr with exit status 2.
 Standard library only.
 """
 
@@ -214,6 +217,49 @@ SCHEMAS = {
                         "smooth": False, "transform": None},
     ("texture", "checker"): {"color1": [0, 0, 1], "color2": [0, 1, 0], "size": 1.0},
 }
+# glint's Range for each numeric parameter: (lo, hi, lo_open, hi_open). Arrays are checked per
+# element; a texture parameter's range applies to a constant (a checker's entries have their own).
+INF = math.inf
+NON_NEG, POS, UNIT = (0, INF, False, False), (0, INF, True, False), (0, 1, False, False)
+RANGES = {
+    ("camera", "fov"): (0, 180, True, True), ("camera", "aperture_radius"): NON_NEG,
+    ("camera", "focus_distance"): POS,
+    ("integrator", "max_depth"): (1, 256, False, False), ("integrator", "cutoff"): UNIT,
+    ("light", "color"): NON_NEG,
+    ("phong", "color"): NON_NEG, ("phong", "ambient"): NON_NEG, ("phong", "diffuse"): NON_NEG,
+    ("phong", "brilliance"): NON_NEG, ("phong", "phong"): NON_NEG, ("phong", "phong_size"): NON_NEG,
+    ("phong", "specular"): NON_NEG, ("phong", "roughness"): POS, ("phong", "reflection"): NON_NEG,
+    ("mirror", "tint"): NON_NEG, ("mirror", "ior"): POS,
+    ("glass", "ior"): POS, ("glass", "tint"): UNIT, ("glass", "absorption"): NON_NEG,
+    ("sphere", "radius"): POS, ("mesh", "indices"): NON_NEG,
+    ("checker", "color1"): NON_NEG, ("checker", "color2"): NON_NEG, ("checker", "size"): POS,
+}
+
+
+def describe_range(r):
+    lo, hi, lo_open, hi_open = r
+    def fmt(x):
+        return num(x) if math.isfinite(x) else "inf"
+    if hi == INF:
+        return (">" if lo_open else ">=") + " " + fmt(lo)
+    return f"in {'(' if lo_open else '['}{fmt(lo)}, {fmt(hi)}{')' if hi_open else ']'}"
+
+
+def in_range(v, r):
+    lo, hi, lo_open, hi_open = r
+    return (v > lo if lo_open else v >= lo) and (v < hi if hi_open else v <= hi)
+
+
+def check_range(key, v, r, where):
+    values = v if isinstance(v, list) else [v]
+    for x in values:
+        if isinstance(x, (int, float)) and not isinstance(x, bool):
+            if not math.isfinite(x):
+                fail(where, f"\"{key}\" must be a finite number")
+            if not in_range(x, r):
+                fail(where, f"\"{key}\" must be {describe_range(r)}, not {x:g}")
+
+
 # Keys every shape may carry besides its own parameters (read by the scene builder).
 SHAPE_COMMON = {"type", "name", "material"}
 
@@ -236,6 +282,10 @@ class Params:
         for key, default in self.schema.items():
             if default is REQUIRED and key not in obj:
                 fail(where, f"{kind} \"{t}\" needs parameter \"{key}\"")
+        for key, v in obj.items():
+            r = RANGES.get((t, key)) or RANGES.get((kind, key))
+            if r is not None and v is not None and not isinstance(v, dict):
+                check_range(key, v, r, f"{where}.{key}")
 
     def at(self, key):
         return f"{self.where}.{key}"
@@ -532,9 +582,10 @@ def load_gltf(path, where):
     except OSError as e:
         gfail(f"cannot read glTF: {e.strerror}")
     binary_chunk = None
-    if path.lower().endswith(".glb"):
-        if len(data) < 20 or data[:4] != b"glTF":
-            gfail("cannot read glTF: not a binary glTF (.glb) file")
+    # As glint: binary or JSON by content, whatever the extension.
+    if data[:4] == b"glTF":
+        if len(data) < 20:
+            gfail("cannot read glTF: the binary glTF header is truncated")
         version, total = struct.unpack_from("<II", data, 4)
         if version != 2:
             gfail(f"cannot read glTF: version {version}, only 2 is supported")
@@ -550,6 +601,8 @@ def load_gltf(path, where):
         if doc is None:
             gfail("cannot read glTF: no JSON chunk")
     else:
+        if not data.lstrip()[:1] == b"{":
+            gfail("not a glTF file (neither a binary glTF header nor JSON)")
         doc = data
     try:
         model = json.loads(doc.decode("utf-8"))
@@ -706,7 +759,7 @@ def load_gltf(path, where):
     if scenes:
         s = model.get("scene", 0)
         if not isinstance(s, int) or s < 0 or s >= len(scenes):
-            gfail(f"scene {s} does not exist")
+            gfail("the default scene does not exist")
         for n in scenes[s].get("nodes", []):
             visit(n, IDENTITY, 0)
     else:
@@ -876,7 +929,7 @@ def quadric_coefficients(p):
     return k
 
 
-def shape_text(obj, where, scene_dir, materials, inline_materials):
+def shape_text(obj, where, scene_dir, materials):
     p = Params("shape", obj, where, extra_keys=SHAPE_COMMON)
     name = obj.get("name")
     if name is not None and not isinstance(name, str):
@@ -922,8 +975,8 @@ def shape_text(obj, where, scene_dir, materials, inline_materials):
 # Camera, lights, scene
 
 
-def camera_text(obj, width, height):
-    p = Params("camera", obj, "camera")
+def camera_text(obj, width, height, where="camera"):
+    p = Params("camera", obj, where)
     pos, look, up = p.vec3("position"), p.vec3("look_at"), p.vec3("up")
     fov = p.float("fov")
     if not 0 < fov < 180:
@@ -986,76 +1039,164 @@ def light_text(obj, where, far):
     raise AssertionError(p.type)
 
 
-def has_highlights(scene):
+def has_highlights(desc):
     """Whether any phong material (named or inline) has a phong or specular highlight."""
-    found = []
-    for m in (scene.get("materials") or {}).values():
-        found.append(m)
-    for sh in scene.get("shapes") or []:
-        if isinstance(sh, dict) and isinstance(sh.get("material"), dict):
-            found.append(sh["material"])
+    found = [m for _, m, _ in desc.materials]
+    found += [sh["material"] for sh, _, _ in desc.shapes if isinstance(sh, dict) and isinstance(sh.get("material"), dict)]
     return any(isinstance(m, dict) and m.get("type") == "phong"
                and ((m.get("phong") or 0) > 0 or (m.get("specular") or 0) > 0) for m in found)
 
 
-def scene_extent(scene):
+def scene_extent(desc):
     """A rough bound on the scene's size, for placing parallel lights far away."""
+    def biggest(v):
+        return max([abs(x) for x in v if isinstance(x, (int, float)) and not isinstance(x, bool)], default=0)
+
     r = 1.0
-    for s in scene.get("shapes", []) or []:
+    for s, _, _ in desc.shapes:
         if not isinstance(s, dict):
             continue
-        for key in ("center", "bounds_min", "bounds_max"):
-            v = s.get(key)
-            if isinstance(v, list):
-                r = max([r] + [abs(x) for x in v if isinstance(x, (int, float))])
-        pos = s.get("positions")
-        if isinstance(pos, list):
-            r = max([r] + [abs(x) for x in pos if isinstance(x, (int, float))])
-    cam = scene.get("camera") or {}
+        for key in ("center", "bounds_min", "bounds_max", "positions"):
+            if isinstance(s.get(key), list):
+                r = max(r, biggest(s[key]))
+    cam = desc.camera[0]
     if isinstance(cam, dict) and isinstance(cam.get("position"), list):
-        r = max([r] + [abs(x) for x in cam["position"] if isinstance(x, (int, float))])
+        r = max(r, biggest(cam["position"]))
     return r
 
 
 TOP_LEVEL = {"film", "camera", "integrator", "materials", "shapes", "lights", "background", "ambient_light",
-             "description"}
+             "include", "description"}
 FILM_KEYS = {"width": 640, "height": 480, "spp": 1, "filter": "gaussian", "seed": 0, "aov_depth": False,
              "aov_normal": False, "aov_albedo": False}
+SINGLETONS = ("film", "camera", "integrator", "background", "ambient_light")
+
+
+class SceneDescription:
+    """The scene after includes, as glint's describe_json_scene builds it: included files first
+    (depth first, in order), then the including file. A later film, camera, integrator,
+    background or ambient_light replaces an earlier one; materials, shapes and lights accumulate
+    (a later material of the same name wins). Each item keeps its location and the folder
+    relative paths in it are resolved against."""
+
+    def __init__(self):
+        self.singletons = {k: (None, k) for k in SINGLETONS}
+        self.materials = []  # (name, object, where)
+        self.shapes = []     # (object, where, base_dir)
+        self.lights = []     # (object, where)
+        self.description = None
+
+    @property
+    def camera(self):
+        return self.singletons["camera"]
+
+
+def read_json(path, where):
+    try:
+        with open(path, encoding="utf-8") as f:
+            text = f.read()
+    except OSError as e:
+        fail(where, f"cannot read {path}: {e.strerror}")
+    except UnicodeDecodeError:
+        fail(where, f"{path} is not UTF-8 text")
+    def no_duplicates(pairs):
+        obj = {}
+        for k, v in pairs:
+            if k in obj:
+                raise ExportError(where, f"duplicate key \"{k}\"")
+            obj[k] = v
+        return obj
+
+    try:
+        return json.loads(text, object_pairs_hook=no_duplicates)
+    except json.JSONDecodeError as e:
+        fail(where, f"invalid JSON at line {e.lineno}, column {e.colno}: {e.msg}")
+
+
+def describe_into(desc, path, prefix, chain):
+    doc = read_json(path, prefix.rstrip(": "))
+    if not isinstance(doc, dict):
+        fail(prefix.rstrip(": "), "a scene must be a JSON object")
+    for key in doc:
+        if key not in TOP_LEVEL:
+            fail(prefix + key, f"unknown top-level key \"{key}\" (known: {', '.join(sorted(TOP_LEVEL))})")
+    base = os.path.dirname(os.path.abspath(path))
+    includes = doc.get("include")
+    if includes is not None:
+        if not isinstance(includes, list):
+            fail(prefix + "include", "\"include\" must be an array of scene file paths")
+        for i, entry in enumerate(includes):
+            w = f"{prefix}include[{i}]"
+            if not isinstance(entry, str):
+                fail(w, "\"include\" entries must be file paths")
+            child = os.path.join(base, entry)
+            canonical = os.path.realpath(child)
+            if canonical in chain:
+                cycle = " -> ".join(os.path.basename(c) for c in chain + [canonical])
+                fail(w, f"the scene includes itself: {cycle}")
+            if len(chain) > 32:
+                fail(w, "includes are nested more than 32 deep")
+            if not os.path.isfile(child):
+                fail(w, f"cannot include {child}: no such file")
+            shown = os.path.relpath(child)
+            if shown.startswith(".."):
+                shown = os.path.abspath(child)
+            describe_into(desc, child, f"{shown}: ", chain + [canonical])
+    for key in SINGLETONS:
+        if doc.get(key) is not None:
+            desc.singletons[key] = (doc[key], prefix + key)
+    mats = doc.get("materials")
+    if mats is not None:
+        if not isinstance(mats, dict):
+            fail(prefix + "materials", "\"materials\" must be an object of named materials")
+        desc.materials += [(name, m, f"{prefix}materials.{name}") for name, m in mats.items()]
+    for key, store in (("shapes", desc.shapes), ("lights", desc.lights)):
+        items = doc.get(key)
+        if items is None:
+            continue
+        if not isinstance(items, list):
+            fail(prefix + key, f"\"{key}\" must be an array")
+        for i, item in enumerate(items):
+            store.append((item, f"{prefix}{key}[{i}]", base) if key == "shapes" else (item, f"{prefix}{key}[{i}]"))
+    if desc.description is None and not prefix and isinstance(doc.get("description"), str):
+        desc.description = doc["description"]
 
 
 def export(scene_path, width=None, height=None):
-    try:
-        with open(scene_path, encoding="utf-8") as f:
-            text = f.read()
-    except OSError as e:
-        fail("", f"cannot read: {e.strerror}")
-    try:
-        scene = json.loads(text)
-    except json.JSONDecodeError as e:
-        fail("", f"invalid JSON at line {e.lineno}, column {e.colno}: {e.msg}")
-    if not isinstance(scene, dict):
-        fail("", "a scene must be a JSON object")
-    for key in scene:
-        if key not in TOP_LEVEL:
-            fail(key, f"unknown top-level key \"{key}\" (known: {', '.join(sorted(TOP_LEVEL))})")
-    scene_dir = os.path.dirname(os.path.abspath(scene_path))
+    desc = SceneDescription()
+    describe_into(desc, scene_path, "", [os.path.realpath(scene_path)])
 
-    film = scene.get("film") or {}
+    film, film_where = desc.singletons["film"]
+    film = film if film is not None else {}
     if not isinstance(film, dict):
-        fail("film", "must be a JSON object")
-    for key in film:
+        fail(film_where, "must be a JSON object")
+    for key, v in film.items():
+        w = f"{film_where}.{key}"
         if key not in FILM_KEYS:
-            fail(f"film.{key}", f"unknown parameter \"{key}\" for film")
+            fail(w, f"unknown parameter \"{key}\" for film")
+        if key in ("width", "height", "spp", "seed"):
+            if isinstance(v, bool) or not isinstance(v, int):
+                fail(w, f"\"{key}\" must be an integer, not {v!r}")
+            lo, hi = {"width": (1, 32768), "height": (1, 32768), "spp": (1, 1 << 20), "seed": (0, INF)}[key]
+            if not lo <= v <= hi:
+                fail(w, f"\"{key}\" must be {describe_range((lo, hi, False, False))}, not {v:g}")
+        elif key == "filter" and v not in ("box", "tent", "gaussian"):
+            fail(w, f"\"filter\" must be one of box, tent, gaussian, not {json.dumps(v)}")
+        elif key.startswith("aov_") and not isinstance(v, bool):
+            fail(w, f"\"{key}\" must be true or false")
     W = width if width is not None else film.get("width", 640)
     H = height if height is not None else film.get("height", 480)
     for v, k in ((W, "width"), (H, "height")):
         if isinstance(v, bool) or not isinstance(v, int) or not 1 <= v <= 32768:
-            fail(f"film.{k}", "must be an integer in [1, 32768]")
+            fail(f"{film_where}.{k}", "must be an integer in [1, 32768]")
+    if W * H > 1 << 28:
+        fail(film_where, f"a film of {W}x{H} pixels is larger than glint renders (at most 2^28 pixels)")
 
-    if "camera" not in scene:
+    camera, camera_where = desc.camera
+    if camera is None:
         fail("", "the scene has no \"camera\"")
-    integ = scene.get("integrator") or {"type": "whitted"}
-    ip = Params("integrator", integ, "integrator")
+    integ, integ_where = desc.singletons["integrator"]
+    ip = Params("integrator", integ if integ is not None else {"type": "whitted"}, integ_where)
     max_depth = ip.int("max_depth")
     if not 1 <= max_depth <= 256:
         fail(ip.at("max_depth"), "must be in [1, 256]")
@@ -1063,8 +1204,10 @@ def export(scene_path, width=None, height=None):
     if not 0 <= cutoff <= 1:
         fail(ip.at("cutoff"), "must be in [0, 1]")
 
-    background = as_color(scene["background"], "background") if scene.get("background") is not None else [0, 0, 0]
-    ambient = as_color(scene["ambient_light"], "ambient_light") if scene.get("ambient_light") is not None else [1, 1, 1]
+    bg, bg_where = desc.singletons["background"]
+    background = as_color(bg, bg_where) if bg is not None else [0, 0, 0]
+    amb, amb_where = desc.singletons["ambient_light"]
+    ambient = as_color(amb, amb_where) if amb is not None else [1, 1, 1]
 
     out = [f"// Exported from {os.path.basename(scene_path)} by glint tools/export_pov.py",
            "// glint is right-handed, POV-Ray left-handed: every z is mirrored (same image).",
@@ -1072,41 +1215,34 @@ def export(scene_path, width=None, height=None):
            f"global_settings {{ assumed_gamma 1.0 max_trace_level {max_depth} adc_bailout {num(cutoff)} "
            f"ambient_light {rgb(ambient)} }}",
            f"background {{ color {rgb(background)} }}", ""]
-    if isinstance(scene.get("description"), str):
-        out.insert(1, "// " + scene["description"].replace("\n", " "))
-    out.append(camera_text(scene["camera"], W, H))
+    if desc.description:
+        out.insert(1, "// " + desc.description.replace("\n", " "))
+    out.append(camera_text(camera, W, H, camera_where))
     out.append("")
 
-    mats = scene.get("materials") or {}
-    if not isinstance(mats, dict):
-        fail("materials", "must be an object of named materials")
+    # Every material is checked (glint builds them all); a later one of the same name wins.
     materials, used = {}, set()
-    for name, m in mats.items():
+    for name, m, where in desc.materials:
         ident = pov_ident(name, used)
-        body = material_body(m, f"materials.{name}")
+        body = material_body(m, where)
         materials[name] = MaterialOut(ident, f"#declare {ident} = material {{ {body} }}")
-        out.append(f"// material \"{name}\"")
+        out.append(f"// material \"{name}\" ({where})")
         out.append(materials[name].text)
     out.append("")
 
-    far = max(1e6, 1e3 * scene_extent(scene))
-    lights = scene.get("lights") or []
-    if not isinstance(lights, list):
-        fail("lights", "must be an array")
-    if not lights:
+    far = max(1e6, 1e3 * scene_extent(desc))
+    if not desc.lights:
         warn("the scene has no lights")
-    for i, l in enumerate(lights):
-        out.append(light_text(l, f"lights[{i}]", far))
-        if isinstance(l, dict) and l.get("shadows") is False and has_highlights(scene):
-            warn(f"lights[{i}]: \"shadows\": false becomes POV-Ray's shadowless, which also drops phong and "
+    highlights = has_highlights(desc)
+    for l, where in desc.lights:
+        out.append(light_text(l, where, far))
+        if isinstance(l, dict) and l.get("shadows") is False and highlights:
+            warn(f"{where}: \"shadows\": false becomes POV-Ray's shadowless, which also drops phong and "
                  "specular highlights from this light; glint keeps them, so highlights will differ")
     out.append("")
 
-    shapes = scene.get("shapes") or []
-    if not isinstance(shapes, list):
-        fail("shapes", "must be an array")
-    for i, s in enumerate(shapes):
-        out.append(shape_text(s, f"shapes[{i}]", scene_dir, materials, None))
+    for s, where, base in desc.shapes:
+        out.append(shape_text(s, where, base, materials))
     out.append("")
     return "\n".join(out)
 

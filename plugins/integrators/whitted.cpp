@@ -37,23 +37,26 @@ class Whitted final : public SamplingIntegrator {
       for (const auto& light : scene.lights()) {
         const LightSample ls = light->sample(hit.p, Vec2(0.5));
         if (glm::dot(n, ls.wi) < 1e-10) continue;
-        const Color f = m->eval(hit, hit.wo, ls.wi);
+        // POV-Ray's shadowless lights cast no shadows and make no highlights.
+        const bool shadows = light->casts_shadows();
+        const Color f = m->eval(hit, hit.wo, ls.wi, shadows ? kLobeAll : unsigned(kLobeDiffuse));
         if (is_black(f)) continue;
-        const Color t = light->casts_shadows() ? scene.transmittance(hit, ls) : Color(1.0);
-        L += f * ls.irradiance * t;
+        L += f * ls.irradiance * (shadows ? scene.transmittance(hit, ls) : Color(1.0));
       }
     }
     SpecularBranch branches[2];
     const int count = m->specular_branches(hit, hit.wo, branches);
+    // Leaving an absorbing object, POV-Ray fades the light that goes on through the interior
+    // boundary (refracted or totally reflected) by the inside path's length (section 4).
+    const bool fade = !hit.front_face && m->has_interior_absorption();
+    const Color inside = fade ? m->interior_transmittance(hit.t * glm::length(ray.direction)) : Color(1.0);
     for (int i = 0; i < count; ++i) {
       const SpecularBranch& b = branches[i];
       const double w = weight * max_component(b.weight);
       if (w < cutoff_) continue;
-      L += b.weight * trace(scene, hit.spawn(b.direction), depth + 1, w, sampler, nullptr);
+      const bool faded = fade && ((b.lobe & kLobeTransmission) || b.total_internal_reflection);
+      L += (faded ? inside : Color(1.0)) * b.weight * trace(scene, hit.spawn(b.direction), depth + 1, w, sampler, nullptr);
     }
-    // A ray that travelled inside an absorbing object loses light on the way (Beer-Lambert).
-    if (!hit.front_face && m->has_interior_absorption())
-      L *= m->interior_transmittance(hit.t * glm::length(ray.direction));
     return L;
   }
 

@@ -13,7 +13,7 @@ class Glass final : public Material {
       : ior_(p.get_float("ior")), tint_(p.get_texture("tint")), absorption_(p.get_color("absorption")) {}
 
   unsigned lobes() const override { return kLobeSpecular | kLobeReflection | kLobeTransmission; }
-  Color eval(const Hit&, const Vec3&, const Vec3&) const override { return Color(0.0); }
+  Color eval(const Hit&, const Vec3&, const Vec3&, unsigned) const override { return Color(0.0); }
   std::optional<ScatterSample> sample(const Hit&, const Vec3&, const Vec2&) const override { return std::nullopt; }
   double pdf(const Hit&, const Vec3&, const Vec3&) const override { return 0; }
 

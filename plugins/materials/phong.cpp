@@ -29,12 +29,13 @@ class Phong final : public Material {
     return l;
   }
 
-  Color eval(const Hit& hit, const Vec3& wo, const Vec3& wi) const override {
+  Color eval(const Hit& hit, const Vec3& wo, const Vec3& wi, unsigned lobes) const override {
     const Vec3 n = glm::dot(hit.ns, wo) < 0 ? -hit.ns : hit.ns;
     const double cos_i = glm::dot(n, wi);
     if (cos_i < 1e-10) return Color(0.0);
     const Color c = color_->evaluate(hit);
     Color result = c * diffuse_ * (brilliance_ == 1 ? cos_i : std::pow(cos_i, brilliance_));
+    if (!(lobes & kLobeGlossy)) return result / kPi;
     if (phong_ > 0) {
       const double cr = glm::dot(reflect(-wo, n), wi);
       if (cr > 0 && !(phong_size_ >= 60 && cr <= 0.0008)) result += Color(phong_ * std::pow(cr, phong_size_));

@@ -31,11 +31,20 @@ class Mesh final : public Shape {
     if (!indices_.empty()) accel.add_triangles(positions_, positions_.size() / 3, indices_, this);
   }
 
-  void fill_hit(const Ray&, const RawHit& raw, Hit& hit) const override {
+  void fill_hit(const Ray& ray, const RawHit& raw, Hit& hit) const override {
     const uint32_t* tri = &indices_[size_t(raw.primitive) * 3];
     const Vec3 v0 = vertex(tri[0]), v1 = vertex(tri[1]), v2 = vertex(tri[2]);
-    const double b1 = raw.uv.x, b2 = raw.uv.y, b0 = 1.0 - b1 - b2;
-    hit.t = raw.t;
+    // Embree found the triangle in float; solve the hit again in double (Moller-Trumbore), so a
+    // point near an edge or a texture boundary is placed as exactly as an analytic shape's.
+    double t = raw.t, b1 = raw.uv.x, b2 = raw.uv.y;
+    const Vec3 e1 = v1 - v0, e2 = v2 - v0, pv = glm::cross(ray.direction, e2);
+    if (const double det = glm::dot(e1, pv); det != 0) {
+      const Vec3 tv = ray.origin - v0, qv = glm::cross(tv, e1);
+      const double u = glm::dot(tv, pv) / det, v = glm::dot(ray.direction, qv) / det;
+      if (u >= 0 && v >= 0 && u + v <= 1) t = glm::dot(e2, qv) / det, b1 = u, b2 = v;
+    }
+    const double b0 = 1.0 - b1 - b2;
+    hit.t = t;
     hit.p = b0 * v0 + b1 * v1 + b2 * v2;
     hit.p_object = hit.p;
     // Embree intersects in float, with errors relative to the largest coordinate in play (a

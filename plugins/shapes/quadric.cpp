@@ -68,9 +68,12 @@ class Quadric final : public AnalyticShape {
     }
     for (int i = 0; i < n; ++i) {
       double r = roots[i];
-      // One Newton step on f(t) recovers digits lost to cancellation far from the surface.
-      const double df = 2 * (a * r + b);
-      if (df != 0) r -= (a * r * r + 2 * b * r + c) / df;
+      // One Newton step, with f evaluated at the point itself: a t^2 + 2 b t + c loses digits
+      // in proportion to the distance from the ray origin, p^T Q p only in proportion to |p|.
+      const Vec4 p(ray.at(r), 1.0);
+      const Vec4 qp = mul(p);
+      const double df = 2 * dot4(d, qp);
+      if (df != 0) r -= dot4(p, qp) / df;
       if (!(r > ray.tmin && r < tmax)) continue;
       if (!inside_box(ray.at(r))) continue;
       t = r;

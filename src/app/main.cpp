@@ -1,6 +1,7 @@
 // glint: the command line.
 #include "cli.h"
 
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 
@@ -22,6 +23,7 @@ exit status: 0 success, 1 bad command line, 2 a scene or image failed.
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::signal(SIGXFSZ, SIG_IGN);  // a file-size limit becomes a write error we report, not a kill
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
     std::fputs(kUsage, argc < 2 ? stderr : stdout);
     return argc < 2 ? glint::cli::kExitUsage : 0;

@@ -132,7 +132,11 @@ int render(int argc, char** argv) {
       options.seed = scene->seed;
       options.spp = scene->film.spp;
       options.progress = [&](double f) { progress.update(f); };
-      scene->integrator().render(*scene, film, options);
+      try {
+        scene->integrator().render(*scene, film, options);
+      } catch (const std::exception& e) {
+        throw std::runtime_error("integrator \"" + scene->integrator().name() + "\" failed while rendering: " + e.what());
+      }
       progress.finish();
       if (const auto nan = film.nonfinite_summary(); !nan.empty())
         std::fprintf(stderr, "%s: warning: %s\n", job.scene.c_str(), nan.c_str());

@@ -3,7 +3,10 @@
 #include "glint/color.h"
 
 #include <OpenImageIO/imageio.h>
+#include <signal.h>
 #include <unistd.h>
+
+#include <cerrno>
 
 #include <atomic>
 #include <stdexcept>
@@ -17,6 +20,19 @@ std::string lower_extension(const std::filesystem::path& p) {
   return e;
 }
 
+// Temporaries are ".<stem>.tmp-<pid>-<n><ext>". Removes those of processes that no longer run
+// (killed mid-write), so an interrupted batch leaves nothing behind once it is run again.
+void remove_stale_temporaries(const std::filesystem::path& dir, const std::filesystem::path& path) {
+  const std::string prefix = "." + path.stem().string() + ".tmp-";
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(prefix, 0) != 0 || entry.path().extension() != path.extension()) continue;
+    const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
+    if (pid > 0 && kill(pid_t(pid), 0) != 0 && errno == ESRCH) std::filesystem::remove(entry.path(), ec);
+  }
+}
+
 // Writes through a temporary file in the same folder, then renames it into place.
 void write_atomically(const std::filesystem::path& path, int width, int height,
                       const std::vector<std::string>& names, OIIO::TypeDesc format, const void* data,
@@ -25,6 +41,7 @@ void write_atomically(const std::filesystem::path& path, int width, int height,
   const auto dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
   if (!std::filesystem::is_directory(dir))
     throw std::runtime_error("cannot write " + path.string() + ": folder " + dir.string() + " does not exist");
+  remove_stale_temporaries(dir, path);
   const auto tmp = dir / ("." + path.stem().string() + ".tmp-" + std::to_string(getpid()) + "-" +
                           std::to_string(counter++) + path.extension().string());
   auto out = OIIO::ImageOutput::create(path.string());

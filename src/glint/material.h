@@ -17,6 +17,7 @@ enum Lobe : unsigned {
   kLobeSpecular = 1u << 2,  // a delta distribution: mirror reflection or refraction
   kLobeReflection = 1u << 3,
   kLobeTransmission = 1u << 4,
+  kLobeAll = ~0u,
 };
 
 // One delta lobe at a hit: the direction light arrives from and the weight it carries.
@@ -40,8 +41,10 @@ class Material : public Object {
 
   virtual unsigned lobes() const = 0;
 
-  // The non-delta lobes: BSDF times |cos theta_i| for light arriving from wi, seen along wo.
-  virtual Color eval(const Hit& hit, const Vec3& wo, const Vec3& wi) const = 0;
+  // The non-delta lobes: BSDF times |cos theta_i| for light arriving from wi, seen along wo,
+  // restricted to the lobes in `lobes` (e.g. diffuse only, for POV-Ray's shadowless lights).
+  virtual Color eval(const Hit& hit, const Vec3& wo, const Vec3& wi, unsigned lobes) const = 0;
+  Color eval(const Hit& hit, const Vec3& wo, const Vec3& wi) const { return eval(hit, wo, wi, kLobeAll); }
   // Samples the non-delta lobes (cosine-weighted by default).
   virtual std::optional<ScatterSample> sample(const Hit& hit, const Vec3& wo, const Vec2& u) const;
   virtual double pdf(const Hit& hit, const Vec3& wo, const Vec3& wi) const;

@@ -4,7 +4,8 @@
     python3 tests/pov/compare_pov.py --glint build/bin/glint --scene scenes/whitted.json \
         --threshold 0.002 [--resolution 160x120] [--keep DIR]
 
-Both renders are linear EXR at the same resolution. POV-Ray runs with the deterministic reference
+Both renders are linear EXR at the same resolution; glint samples pixel centres (--spp 1) unless
+told otherwise, as POV-Ray does without anti-aliasing. POV-Ray runs with the deterministic reference
 options of povray-model.md section 10 (+Fe -A -D), one thread. The RMSE (linear light, over all
 pixels and RGB channels) comes from `glint compare`; the script exits 1 when it exceeds the
 threshold, 2 when something could not be run. It also prints how much of the squared error
@@ -137,8 +138,9 @@ def main(argv=None):
     ap.add_argument("--threshold", type=float, required=True, help="largest acceptable RMSE (linear)")
     ap.add_argument("--resolution", default="160x120", help="WxH (default 160x120)")
     ap.add_argument("--keep", help="keep the .pov, both EXRs and the difference image in this folder")
-    ap.add_argument("--spp", type=int, help="glint samples per pixel (default: the scene's); for thin_lens "
-                                            "scenes, whose POV-Ray twin uses stochastic focal blur")
+    ap.add_argument("--spp", type=int, default=1,
+                    help="glint samples per pixel (default 1: pixel centres, as POV-Ray without "
+                         "anti-aliasing); raise it for thin_lens scenes, whose twin uses stochastic focal blur")
     ap.add_argument("--povray", default="povray", help="POV-Ray 3.7 binary (default: povray)")
     ap.add_argument("--outlier", type=float, default=0.05,
                     help="a pixel differing by more than this in some channel counts as an outlier "
@@ -170,7 +172,7 @@ def main(argv=None):
 
         # 1. glint
         run([args.glint, "render", args.scene, "-o", glint_dir, "--resolution", f"{width}x{height}",
-             "--format", "exr", "--quiet"] + (["--spp", str(args.spp)] if args.spp else []), "glint render")
+             "--format", "exr", "--quiet", "--spp", str(args.spp)], "glint render")
         shutil.move(os.path.join(glint_dir, f"{stem}.exr"), glint_exr)
 
         # 2. export and POV-Ray (a private HOME: no user configuration file, no warning about it)
