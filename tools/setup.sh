@@ -9,6 +9,7 @@ packages=(
   libembree-dev libopenimageio-dev libopencolorio-dev libtbb-dev libglm-dev
   libtinygltf-dev nlohmann-json3-dev libstb-dev libosd-dev libgtest-dev
   povray
+  clang libclang-rt-14-dev  # the sanitizer build and the libFuzzer targets
 )
 
 missing=()
@@ -27,7 +28,7 @@ else
   echo "setup: Debian packages present"
 fi
 
-# Python tools (the POV-Ray exporter and comparison scripts use the standard library plus numpy).
+# Python tools from PyPI (the mesh generator uses numpy), pinned in tools/requirements.txt.
 if ! python3 -c "import numpy" 2>/dev/null; then
   python3 -m pip install -q -r "$here/requirements.txt"
 fi

@@ -1,12 +1,25 @@
 #!/usr/bin/env bash
-# The one command that tests: sets up and builds glint, then runs the whole test suite with ctest.
-# Tests labelled "slow" run only with --all.
+# The one command that tests: sets up and builds glint, then runs the whole test suite with ctest,
+# twice: a Release build, and a build under AddressSanitizer and UndefinedBehaviorSanitizer that
+# also runs the libFuzzer targets for 30 s each.
+#   tools/test.sh            # both builds (what CI runs)
+#   tools/test.sh --quick    # the Release build only
+#   tools/test.sh --all      # both, plus the tests labelled "slow"
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+mode=${1:-}
+exclude=(-LE slow)
+[[ $mode == --all ]] && exclude=()
+
 bash "$root/tools/build.sh"
-cd "$root/build"
-if [[ ${1:-} == --all ]]; then
-  ctest --output-on-failure -j2
-else
-  ctest --output-on-failure -j2 -LE slow
-fi
+echo "== tests: Release build =="
+(cd "$root/build" && ctest --output-on-failure -j2 "${exclude[@]}")
+
+[[ $mode == --quick ]] && exit 0
+echo "== tests: AddressSanitizer + UndefinedBehaviorSanitizer build =="
+CXX=clang++ cmake -S "$root" -B "$root/build-asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DGLINT_SANITIZE=ON -DGLINT_FUZZ=ON >/dev/null
+cmake --build "$root/build-asan"
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+(cd "$root/build-asan" && ctest --output-on-failure -j2 "${exclude[@]}")

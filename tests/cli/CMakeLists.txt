@@ -7,3 +7,9 @@ foreach(_case Batch Errors Output Commands OutOfTreePlugin)
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(cli.${_case} PROPERTIES ENVIRONMENT "${_cli_env}" TIMEOUT 300)
 endforeach()
+
+# Every bundled scene renders (small, so this also runs quickly under the sanitizers).
+add_test(NAME render.bundled_scenes
+         COMMAND glint_app render ${PROJECT_SOURCE_DIR}/scenes -o ${CMAKE_CURRENT_BINARY_DIR}/bundled
+                 --resolution 96x72 --spp 2 --quiet)
+set_tests_properties(render.bundled_scenes PROPERTIES TIMEOUT 600)

@@ -12,7 +12,7 @@ foreach(_target scene_fuzzer gltf_fuzzer)
   add_dependencies(${_target} camera_pinhole camera_thin_lens shape_sphere shape_quadric shape_mesh material_phong
                    material_mirror material_glass texture_checker light_point light_directional integrator_whitted)
 endforeach()
-# A short run as a test: the seed corpus (every bundled scene) plus 20 s of mutation each.
-add_test(NAME fuzz.scene COMMAND ${PROJECT_SOURCE_DIR}/tools/fuzz.sh $<TARGET_FILE:scene_fuzzer> 20)
-add_test(NAME fuzz.gltf COMMAND ${PROJECT_SOURCE_DIR}/tools/fuzz.sh $<TARGET_FILE:gltf_fuzzer> 20)
+# A short run as a test: the seed corpus (every bundled scene) plus 30 s of mutation each.
+add_test(NAME fuzz.scene COMMAND ${PROJECT_SOURCE_DIR}/tools/fuzz.sh $<TARGET_FILE:scene_fuzzer> 30)
+add_test(NAME fuzz.gltf COMMAND ${PROJECT_SOURCE_DIR}/tools/fuzz.sh $<TARGET_FILE:gltf_fuzzer> 30)
 set_tests_properties(fuzz.scene fuzz.gltf PROPERTIES TIMEOUT 300 LABELS fuzz)
