@@ -333,7 +333,9 @@ Transform parse_transform(const Node& node) {
       const Node s{&step, node.document};
       if (!step.is_object() || step.size() != 1)
         s.fail("each transform step is an object with one key: translate, scale, rotate or matrix");
-      const auto& [op, arg] = *step.items().begin();
+      const auto first = step.begin();
+      const std::string op = first.key();
+      const Json& arg = first.value();
       const Node a{&arg, node.document};
       Transform m;
       if (op == "translate") m = Transform::translate(vec3(a, op));
