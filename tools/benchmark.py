@@ -15,7 +15,9 @@ For each run: the whole process's wall time, the render phase (glint's "render Y
 Trace Time, the peer's ray-casting phase), rays/s where the ray count is known, and peak RSS
 (/usr/bin/time -v, else wait4's rusage). Every command runs on the same thread count. Each figure
 is the fastest of --repeat runs (after --warmup untimed ones): on a shared machine the least
-disturbed run is the best estimate; the JSON also has every run and the median.
+disturbed run is the best estimate; the JSON also has every run and the median. A run during which
+other processes took a noticeable share of the CPUs (from /proc/stat) is run again (--retries), and
+--wait-idle waits for a quiet machine before each run.
 """
 from __future__ import annotations
 
@@ -282,6 +284,18 @@ def print_ratios(ratios: list[dict]) -> None:
 # ----------------------------------------------------------------------------------------------
 
 
+def git_state() -> dict:
+    """The commit the benchmarked tree is at, and whether it had uncommitted changes."""
+    try:
+        head = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "HEAD"], capture_output=True, text=True,
+                              timeout=10).stdout.strip()
+        dirty = subprocess.run(["git", "-C", str(ROOT), "status", "--porcelain", "--untracked-files=no"],
+                               capture_output=True, text=True, timeout=10).stdout.strip()
+        return {"commit": head or None, "uncommitted_changes": bool(dirty)}
+    except (OSError, subprocess.SubprocessError):
+        return {"commit": None, "uncommitted_changes": None}
+
+
 def find_build(build: Path) -> tuple[Path, Path]:
     glint = build / "bin" / "glint"
     peer = build / "bin" / "glint_embree_raycast"
@@ -456,6 +470,7 @@ def main(argv: list[str] | None = None) -> int:
                        "whitted_resolution": whitted_res, "aa_spp": args.aa_spp, "repeat": repeat, "warmup": warmup,
                        "wait_idle_s": WAIT_IDLE_S, "retries": RETRIES},
             "machine": {"cores": os.cpu_count(), "load_average": os.getloadavg(), "platform": platform.platform()},
+            "source": git_state(),
             "rows": [{**r, "rays_per_s": ratio(r.get("rays"), r.get("render_s"))} for r in rows],
             "ratios": ratios,
             "notes": notes,

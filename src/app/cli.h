@@ -39,5 +39,7 @@ int render(int argc, char** argv);
 int info(int argc, char** argv);
 int compare(int argc, char** argv);
 int plugins(int argc, char** argv);
+int merge(int argc, char** argv);
+int farm(int argc, char** argv);
 
 }  // namespace glint::cli

@@ -12,6 +12,10 @@ const char* kUsage = R"(glint: a ray tracer built on Embree
 usage:
   glint render PATH... [-o OUTDIR] [--spp N] [--threads N] [--seed S] [--resolution WxH]
                        [--set KEY=VALUE]... [--display D] [--view V] [--format LIST]
+                       [--tile I/N] [--spp-range A:B] [--resume] [--quiet]
+  glint merge PARTS... -o OUT [--format LIST]
+  glint farm DIR|SCENE [--tiles N | --passes N] [--local WORKERS | --scheduler ADDRESS]
+                       [-o OUTDIR] [--emit-commands]
   glint info SCENE|IMAGE
   glint compare A B [--diff OUT] [--threshold RMSE]
   glint plugins [--describe NAME] [--markdown]
@@ -34,6 +38,8 @@ int main(int argc, char** argv) {
     if (command == "info") return glint::cli::info(argc, argv);
     if (command == "compare") return glint::cli::compare(argc, argv);
     if (command == "plugins") return glint::cli::plugins(argc, argv);
+    if (command == "merge") return glint::cli::merge(argc, argv);
+    if (command == "farm") return glint::cli::farm(argc, argv);
     std::fprintf(stderr, "glint: unknown command \"%s\"\n\n%s", command.c_str(), kUsage);
     return glint::cli::kExitUsage;
   } catch (const glint::cli::UsageError& e) {

@@ -4,6 +4,7 @@
 
 #include "glint/builder.h"
 #include "glint/color.h"
+#include "glint/film_parts.h"
 #include "glint/image_io.h"
 #include "glint/scene.h"
 
@@ -73,6 +74,72 @@ class Progress {
   std::mutex mutex_;
 };
 
+// What one render command covers of each scene's image: a tile of rows, a range of samples.
+struct Part {
+  int tile = -1, tiles = 0;  // --tile I/N
+  int sample_begin = -1, sample_end = -1;  // --spp-range A:B
+  bool partial() const { return tiles > 0 || sample_begin >= 0; }
+  std::string suffix() const {
+    std::string s;
+    if (tiles > 0) s += ".tile-" + std::to_string(tile) + "-of-" + std::to_string(tiles);
+    if (sample_begin >= 0) s += ".spp-" + std::to_string(sample_begin) + "-" + std::to_string(sample_end);
+    return s;
+  }
+  std::string label() const {
+    std::string s;
+    if (tiles > 0) s = "tile " + std::to_string(tile) + "/" + std::to_string(tiles);
+    if (sample_begin >= 0) s += (s.empty() ? "" : ", ") + std::string("samples ") + std::to_string(sample_begin) + "-" +
+                                std::to_string(sample_end - 1);
+    return s;
+  }
+  FilmRegion region(const FilmSettings& film) const {
+    FilmRegion r = tiles > 0 ? tile_region(film, tile, tiles) : Film::whole(film);
+    if (sample_begin >= 0) {
+      if (sample_end > film.spp)
+        throw std::runtime_error("--spp-range " + std::to_string(sample_begin) + ":" + std::to_string(sample_end) +
+                                 " goes past the scene's " + std::to_string(film.spp) + " samples per pixel");
+      r.sample_begin = sample_begin;
+      r.sample_end = sample_end;
+    }
+    return r;
+  }
+};
+
+Part parse_part(const std::optional<std::string>& tile, const std::optional<std::string>& range) {
+  Part p;
+  if (tile) {
+    const auto slash = tile->find('/');
+    if (slash == std::string::npos) throw UsageError("--tile takes I/N, e.g. 0/4 (tiles are numbered from 0)");
+    p.tiles = parse_int("--tile", tile->substr(slash + 1), 1, 32768);
+    p.tile = parse_int("--tile", tile->substr(0, slash), 0, p.tiles - 1);
+  }
+  if (range) {
+    const auto colon = range->find(':');
+    if (colon == std::string::npos) throw UsageError("--spp-range takes A:B, samples A to B-1");
+    p.sample_begin = parse_int("--spp-range", range->substr(0, colon), 0, (1 << 20) - 1);
+    p.sample_end = parse_int("--spp-range", range->substr(colon + 1), p.sample_begin + 1, 1 << 20);
+  }
+  return p;
+}
+
+// A scene's outputs are up to date when each exists and is newer than every file the render
+// that wrote it read (listed in its glint:inputs), and was written with the same settings.
+bool up_to_date(const std::vector<fs::path>& outputs, const std::string& settings) {
+  std::error_code ec;
+  fs::file_time_type oldest = fs::file_time_type::max();
+  for (const auto& out : outputs) {
+    if (!fs::is_regular_file(out, ec)) return false;
+    oldest = std::min(oldest, fs::last_write_time(out, ec));
+  }
+  if (read_image_attribute(outputs[0], "glint:settings") != settings) return false;
+  const std::string inputs = read_image_attribute(outputs[0], "glint:inputs");
+  if (inputs.empty()) return false;
+  std::stringstream list(inputs);
+  for (std::string input; std::getline(list, input);)
+    if (!fs::exists(input, ec) || fs::last_write_time(input, ec) > oldest) return false;
+  return true;
+}
+
 std::vector<std::string> split(const std::string& s, char sep) {
   std::vector<std::string> out;
   std::string item;
@@ -103,6 +170,8 @@ int render(int argc, char** argv) {
   const std::string view = args.value("--view").value_or("");
   const auto formats = split(args.value("--format").value_or("exr,png"), ',');
   const bool quiet = args.flag("--quiet");
+  const bool resume = args.flag("--resume");
+  const Part part = parse_part(args.value("--tile"), args.value("--spp-range"));
   const auto paths = args.positional();
   if (paths.empty()) throw UsageError("render needs a scene file or folder");
 
@@ -119,14 +188,30 @@ int render(int argc, char** argv) {
   std::vector<std::pair<fs::path, std::string>> failures;
   const bool tty = isatty(STDERR_FILENO) && !quiet;
 
+  // What decides the image besides the files: the command line's overrides.
+  std::string settings;
+  for (const auto& a : assignments) settings += "--set " + a + " ";
+  if (overrides.spp) settings += "--spp " + std::to_string(*overrides.spp) + " ";
+  if (overrides.width) settings += "--resolution " + std::to_string(*overrides.width) + "x" + std::to_string(*overrides.height) + " ";
+  if (overrides.seed) settings += "--seed " + std::to_string(*overrides.seed) + " ";
+  size_t skipped = 0;
+
   for (const auto& job : jobs) {
     const auto start = Clock::now();
+    std::vector<fs::path> outputs;
+    for (const auto& format : part.partial() ? std::vector<std::string>{"exr"} : formats)
+      outputs.push_back(fs::path(job.output_stem.string() + part.suffix() + "." + format));
+    if (resume && up_to_date(outputs, settings)) {
+      ++skipped;
+      if (!quiet) std::fprintf(stderr, "glint: %s: up to date, skipped\n", job.scene.c_str());
+      continue;
+    }
     try {
       std::vector<std::string> warnings;
       auto scene = load_scene(job.scene, reg, assignments, overrides, &warnings);
       for (const auto& w : warnings) std::fprintf(stderr, "%s\n", w.c_str());
       const auto loaded = Clock::now();
-      Film film(scene->film);
+      Film film(scene->film, part.region(scene->film));
       Progress progress(job.scene.string(), tty);
       RenderOptions options;
       options.seed = scene->seed;
@@ -142,17 +227,19 @@ int render(int argc, char** argv) {
         std::fprintf(stderr, "%s: warning: %s\n", job.scene.c_str(), nan.c_str());
       const auto rendered = Clock::now();
       fs::create_directories(job.output_stem.parent_path());
+      std::string inputs;
+      for (const auto& input : scene->inputs) inputs += fs::absolute(input).string() + "\n";
+      const Metadata metadata{{"glint:scene_hash", scene->hash}, {"glint:inputs", inputs}, {"glint:settings", settings}};
       std::string written;
-      for (const auto& format : formats) {
-        fs::path out = job.output_stem;
-        out += "." + format;
-        write_film(film, out, colors, display, view);
+      for (const auto& out : outputs) {
+        if (part.partial()) write_film_part({scene->hash, scene->seed, part.label(), std::move(film)}, out, metadata);
+        else write_film(film, out, colors, display, view, metadata);
         written += (written.empty() ? "" : ", ") + out.string();
       }
       const auto secs = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
       if (!quiet)
         std::fprintf(stderr, "glint: %s -> %s (%dx%d, %d spp, %s; load %.2fs, render %.2fs)\n",
-                     job.scene.c_str(), written.c_str(), film.width(), film.height(), scene->film.spp,
+                     job.scene.c_str(), written.c_str(), scene->film.width, scene->film.height, scene->film.spp,
                      scene->integrator().name().c_str(), secs(start, loaded), secs(loaded, rendered));
     } catch (const std::exception& e) {
       std::string message = e.what();
@@ -163,7 +250,8 @@ int render(int argc, char** argv) {
   }
 
   if (jobs.size() > 1 || !failures.empty()) {
-    std::fprintf(stderr, "glint: rendered %zu of %zu scenes", jobs.size() - failures.size(), jobs.size());
+    std::fprintf(stderr, "glint: rendered %zu of %zu scenes", jobs.size() - failures.size() - skipped, jobs.size());
+    if (skipped) std::fprintf(stderr, " (%zu up to date)", skipped);
     if (failures.empty()) std::fprintf(stderr, "\n");
     else {
       std::fprintf(stderr, "; failed:\n");

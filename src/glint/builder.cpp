@@ -183,6 +183,19 @@ std::unique_ptr<Scene> build_scene(const SceneDescription& d, const Registry& re
   if (d.lights.empty()) context.warn(d.camera.location(), "the scene has no lights");
 
   scene->finalize();
+  // FNV-1a over the canonical text of every document: equal for equal scenes, whatever the
+  // formatting of the files, different after any --set.
+  uint64_t hash = 0xcbf29ce484222325ULL;
+  auto mix = [&](const Document& doc) {
+    for (unsigned char c : doc.root().dump()) hash = (hash ^ c) * 0x100000001b3ULL;
+    scene->inputs.push_back(doc.name());
+  };
+  mix(*d.document);
+  for (const auto& doc : d.included) mix(*doc);
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  scene->hash = hex;
+  scene->inputs.insert(scene->inputs.end(), context.inputs.begin(), context.inputs.end());
   if (warnings) *warnings = context.warnings();
   return scene;
 }

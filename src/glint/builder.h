@@ -45,6 +45,9 @@ class BuildContext {
 
   const FilmSettings& film() const { return film_; }
   const Registry& registry() const { return registry_; }
+  // Every file a plugin reads (meshes, images): what a render's output depends on.
+  void note_input(const std::filesystem::path& p) { inputs.push_back(p); }
+  std::vector<std::filesystem::path> inputs;
   void warn(const SourceLocation& where, const std::string& message) {
     warnings_.push_back(where.str() + ": warning: " + message);
   }

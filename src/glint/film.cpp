@@ -27,8 +27,54 @@ Vec2 sample_filter_offset(PixelFilter filter, const Vec2& u) {
   return Vec2(0.0);
 }
 
-Film::Film(const FilmSettings& settings)
-    : settings_(settings), pixels_(size_t(settings.width) * size_t(settings.height)) {}
+void PixelSum::add(const Color& radiance, const Color& surface_albedo) {
+  for (int c = 0; c < 3; ++c) {
+    rgb[c] += to_fixed(radiance[c]);
+    albedo[c] += to_fixed(surface_albedo[c]);
+  }
+  ++count;
+}
+
+void PixelSum::merge(const PixelSum& other) {
+  for (int c = 0; c < 3; ++c) {
+    rgb[c] += other.rgb[c];
+    albedo[c] += other.albedo[c];
+  }
+  count += other.count;
+  if (other.has_first) {
+    has_first = true;
+    depth = other.depth;
+    std::copy(other.normal, other.normal + 3, normal);
+  }
+}
+
+PixelValue PixelSum::value() const {
+  PixelValue v;
+  if (count > 0)
+    for (int c = 0; c < 3; ++c) {
+      v.rgb[c] = double(rgb[c]) / kScale / count;
+      v.albedo[c] = double(albedo[c]) / kScale / count;
+    }
+  v.depth = depth;
+  v.normal = Vec3(normal[0], normal[1], normal[2]);
+  return v;
+}
+
+FilmRegion Film::whole(const FilmSettings& s) { return {0, 0, s.width, s.height, 0, s.spp}; }
+
+Film::Film(const FilmSettings& settings) : Film(settings, whole(settings)) {}
+
+Film::Film(const FilmSettings& settings, const FilmRegion& region)
+    : settings_(settings), region_(region), pixels_(size_t(region.width()) * size_t(region.height())) {}
+
+void Film::set(int x, int y, const PixelValue& v) {
+  PixelSum& s = sum(x, y);
+  s = PixelSum{};
+  s.add(v.rgb, v.albedo);
+  s.has_first = true;
+  s.depth = float(v.depth);
+  for (int c = 0; c < 3; ++c) s.normal[c] = float(v.normal[c]);
+}
 
 void Film::report_nonfinite(int x, int y, uint64_t count) {
   log_->samples += count;

@@ -36,29 +36,68 @@ struct PixelValue {
   Color albedo{0.0};
 };
 
+// One pixel's samples, summed in fixed point (32 fractional bits, 128-bit integers). Integer
+// addition is associative, so however a pixel's samples are split into passes or machines, the
+// parts' sums merge to exactly the bits one render gives.
+struct PixelSum {
+  static constexpr double kScale = 4294967296.0;  // 2^32
+  static constexpr double kLimit = 2147483648.0;  // radiance per sample is clamped to 2^31
+
+  __int128 rgb[3] = {0, 0, 0};
+  __int128 albedo[3] = {0, 0, 0};
+  uint32_t count = 0;         // finite samples
+  bool has_first = false;     // holds sample 0, whose depth and normal are the AOVs
+  float depth = INFINITY;
+  float normal[3] = {0, 0, 0};
+
+  static __int128 to_fixed(double v) { return __int128(std::llround(std::clamp(v, -kLimit, kLimit) * kScale)); }
+  void add(const Color& radiance, const Color& surface_albedo);
+  void merge(const PixelSum& other);
+  PixelValue value() const;
+};
+
+// What part of the image a film holds: a window of pixels and a range of sample indices. A whole
+// render covers [0, width) x [0, height) and samples [0, spp).
+struct FilmRegion {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  int sample_begin = 0, sample_end = 0;
+  bool operator==(const FilmRegion&) const = default;
+  int width() const { return x1 - x0; }
+  int height() const { return y1 - y0; }
+};
+
 class Film {
  public:
-  explicit Film(const FilmSettings& settings);
+  explicit Film(const FilmSettings& settings);  // the whole image, every sample
+  Film(const FilmSettings& settings, const FilmRegion& region);
 
   const FilmSettings& settings() const { return settings_; }
+  const FilmRegion& region() const { return region_; }
+  bool is_whole() const { return region_ == whole(settings_); }
+  static FilmRegion whole(const FilmSettings& settings);
   int width() const { return settings_.width; }
   int height() const { return settings_.height; }
 
-  void set(int x, int y, const PixelValue& v) { pixels_[size_t(y) * width() + x] = v; }
-  const PixelValue& at(int x, int y) const { return pixels_[size_t(y) * width() + x]; }
+  // Pixels in image coordinates, inside the region's window.
+  PixelSum& sum(int x, int y) { return pixels_[index(x, y)]; }
+  const PixelSum& sum(int x, int y) const { return pixels_[index(x, y)]; }
+  PixelValue at(int x, int y) const { return sum(x, y).value(); }
+  void set(int x, int y, const PixelValue& v);  // one sample of value v (tests, synthetic films)
 
   void report_nonfinite(int x, int y, uint64_t count);
   uint64_t nonfinite_samples() const { return log_->samples.load(); }
   std::string nonfinite_summary() const;  // "" when there were none
 
  private:
+  size_t index(int x, int y) const { return size_t(y - region_.y0) * region_.width() + size_t(x - region_.x0); }
   struct NonFiniteLog {
     std::atomic<uint64_t> samples{0}, pixels{0};
     std::mutex mutex;
     int first_x = -1, first_y = -1;
   };
   FilmSettings settings_;
-  std::vector<PixelValue> pixels_;
+  FilmRegion region_;
+  std::vector<PixelSum> pixels_;
   std::unique_ptr<NonFiniteLog> log_ = std::make_unique<NonFiniteLog>();
 };
 

@@ -36,7 +36,7 @@ void remove_stale_temporaries(const std::filesystem::path& dir, const std::files
 // Writes through a temporary file in the same folder, then renames it into place.
 void write_atomically(const std::filesystem::path& path, int width, int height,
                       const std::vector<std::string>& names, OIIO::TypeDesc format, const void* data,
-                      OIIO::TypeDesc data_type) {
+                      OIIO::TypeDesc data_type, const Metadata& metadata = {}) {
   static std::atomic<int> counter{0};
   const auto dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
   if (!std::filesystem::is_directory(dir))
@@ -49,6 +49,7 @@ void write_atomically(const std::filesystem::path& path, int width, int height,
   OIIO::ImageSpec spec(width, height, int(names.size()), format);
   spec.channelnames = names;
   spec.attribute("Software", "glint");
+  for (const auto& [key, value] : metadata) spec.attribute(key, value);
   if (format == OIIO::TypeDesc::FLOAT) spec.attribute("compression", "zip");
   bool ok = out->open(tmp.string(), spec) && out->write_image(data_type, data) && out->close();
   if (!ok) {
@@ -73,7 +74,7 @@ bool is_linear_format(const std::filesystem::path& path) {
 }
 
 void write_film(const Film& film, const std::filesystem::path& path, const ColorManager& colors,
-                const std::string& display, const std::string& view) {
+                const std::string& display, const std::string& view, const Metadata& metadata) {
   const int w = film.width(), h = film.height();
   const FilmSettings& fs = film.settings();
   const bool linear = is_linear_format(path);
@@ -97,14 +98,14 @@ void write_film(const Film& film, const std::filesystem::path& path, const Color
         for (int k = 0; k < 3; ++k) d[c++] = float(p.albedo[k]);
     }
   if (linear) {
-    write_atomically(path, w, h, names, OIIO::TypeDesc::FLOAT, data.data(), OIIO::TypeDesc::FLOAT);
+    write_atomically(path, w, h, names, OIIO::TypeDesc::FLOAT, data.data(), OIIO::TypeDesc::FLOAT, metadata);
     return;
   }
   colors.to_display(data, display, view);
   std::vector<uint8_t> bytes(data.size());
   for (size_t i = 0; i < data.size(); ++i)
     bytes[i] = uint8_t(std::lround(std::clamp(std::isfinite(data[i]) ? data[i] : 0.f, 0.f, 1.f) * 255.f));
-  write_atomically(path, w, h, names, OIIO::TypeDesc::UINT8, bytes.data(), OIIO::TypeDesc::UINT8);
+  write_atomically(path, w, h, names, OIIO::TypeDesc::UINT8, bytes.data(), OIIO::TypeDesc::UINT8, metadata);
 }
 
 void write_image(const Image& image, const std::filesystem::path& path) {
@@ -130,6 +131,15 @@ Image read_image(const std::filesystem::path& path) {
   if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data()))
     throw std::runtime_error("cannot read " + path.string() + ": " + in->geterror());
   return image;
+}
+
+std::string read_image_attribute(const std::filesystem::path& path, const std::string& name) {
+  auto in = OIIO::ImageInput::open(path.string());
+  if (!in) {
+    OIIO::geterror();  // clear it
+    return "";
+  }
+  return in->spec().get_string_attribute(name);
 }
 
 }  // namespace glint

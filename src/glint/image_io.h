@@ -22,10 +22,13 @@ struct Image {
 // Linear formats (exr, hdr, pfm, float tiff) get the scene-linear film with its AOVs as extra
 // channels; display formats (png, jpg, ...) get the film through the OCIO display/view.
 bool is_linear_format(const std::filesystem::path& path);
+using Metadata = std::vector<std::pair<std::string, std::string>>;
 void write_film(const Film& film, const std::filesystem::path& path, const ColorManager& colors,
-                const std::string& display = "", const std::string& view = "");
+                const std::string& display = "", const std::string& view = "", const Metadata& metadata = {});
 void write_image(const Image& image, const std::filesystem::path& path);
 // Throws std::runtime_error with OIIO's message.
 Image read_image(const std::filesystem::path& path);
+// A string attribute of an image's header ("" when absent or unreadable).
+std::string read_image_attribute(const std::filesystem::path& path, const std::string& name);
 
 }  // namespace glint

@@ -288,6 +288,7 @@ std::filesystem::path Params::get_path(std::string_view name) const {
   const Node v = value(name);
   std::filesystem::path p = v.json->get<std::string>();
   if (p.is_relative() && v.document) p = v.document->base_dir() / p;
+  if (context_) context_->note_input(p);
   return p;
 }
 

@@ -12,9 +12,12 @@
 namespace glint {
 
 void SamplingIntegrator::render(const Scene& scene, Film& film, const RenderOptions& options) const {
+  const FilmRegion& region = film.region();
   const int w = film.width(), h = film.height();
-  const int tiles_x = (w + kTileSize - 1) / kTileSize, tiles_y = (h + kTileSize - 1) / kTileSize;
+  const int tiles_x = (region.width() + kTileSize - 1) / kTileSize;
+  const int tiles_y = (region.height() + kTileSize - 1) / kTileSize;
   const int tile_count = tiles_x * tiles_y;
+  // The filter offset depends on the scene's sample count, not on the range this film renders.
   const int spp = std::max(1, options.spp);
   const FilmSettings& fs = film.settings();
   const Camera& camera = scene.camera();
@@ -24,14 +27,12 @@ void SamplingIntegrator::render(const Scene& scene, Film& film, const RenderOpti
     enable_fast_float_mode();
     for (int tile = range.begin(); tile != range.end(); ++tile) {
       if (options.cancel && options.cancel->load()) return;
-      const int x0 = (tile % tiles_x) * kTileSize, y0 = (tile / tiles_x) * kTileSize;
-      for (int y = y0; y < std::min(y0 + kTileSize, h); ++y)
-        for (int x = x0; x < std::min(x0 + kTileSize, w); ++x) {
-          PixelValue pixel;
-          Color sum(0.0), albedo_sum(0.0);
-          Vec3 normal_sum(0.0);
-          uint64_t good = 0, bad = 0;
-          for (int s = 0; s < spp; ++s) {
+      const int x0 = region.x0 + (tile % tiles_x) * kTileSize, y0 = region.y0 + (tile / tiles_x) * kTileSize;
+      for (int y = y0; y < std::min(y0 + kTileSize, region.y1); ++y)
+        for (int x = x0; x < std::min(x0 + kTileSize, region.x1); ++x) {
+          PixelSum& pixel = film.sum(x, y);
+          uint64_t bad = 0;
+          for (int s = region.sample_begin; s < region.sample_end; ++s) {
             Sampler sampler(options.seed, x, y, uint32_t(s), uint32_t(spp));
             // One sample per pixel looks through the pixel centre (as POV-Ray does without
             // anti-aliasing); more are spread over the filter.
@@ -43,22 +44,18 @@ void SamplingIntegrator::render(const Scene& scene, Film& film, const RenderOpti
             const Ray ray = camera.generate_ray(cs);
             AovSample aov;
             const Color L = li(scene, ray, sampler, &aov);
+            if (s == 0) {
+              pixel.has_first = true;
+              pixel.depth = float(aov.depth);
+              for (int c = 0; c < 3; ++c) pixel.normal[c] = float(aov.normal[c]);
+            }
             if (!is_finite(L)) {
               ++bad;
               continue;
             }
-            sum += L;
-            ++good;
-            if (s == 0) {
-              pixel.depth = aov.depth;
-              pixel.normal = aov.normal;
-            }
-            albedo_sum += aov.albedo;
+            pixel.add(L, aov.albedo);
           }
           if (bad) film.report_nonfinite(x, y, bad);
-          pixel.rgb = good ? sum / double(good) : Color(0.0);
-          pixel.albedo = albedo_sum / double(spp);
-          film.set(x, y, pixel);
         }
       const int finished = ++done;
       if (options.progress) options.progress(double(finished) / tile_count);

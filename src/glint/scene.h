@@ -10,6 +10,7 @@
 #include "glint/material.h"
 #include "glint/shape.h"
 
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
@@ -44,6 +45,8 @@ class Scene {
   Color ambient_light{1.0};
   uint64_t seed = 0;
   std::string source;  // the scene file
+  std::string hash;    // of the scene's text after --set, and of every file it includes
+  std::vector<std::filesystem::path> inputs;  // the files it was built from, for --resume
 
   void set_camera(std::shared_ptr<const Camera> c) { camera_ = std::move(c); }
   void set_integrator(std::shared_ptr<const Integrator> i) { integrator_ = std::move(i); }

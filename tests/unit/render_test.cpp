@@ -51,9 +51,9 @@ TEST(Render, ShadowsThroughGlassAreFilteredLikePovRay) {
   const Color ambient(0.1);
   const Color direct = a.at(8, 8).rgb - ambient;
   const Color through = b.at(8, 8).rgb - ambient;
-  EXPECT_NEAR(through.x / direct.x, 1.0, 1e-9);
-  EXPECT_NEAR(through.y / direct.y, 0.25, 1e-9);
-  EXPECT_NEAR(through.z / direct.z, 0.0625, 1e-9);
+  EXPECT_NEAR(through.x / direct.x, 1.0, 1e-8);
+  EXPECT_NEAR(through.y / direct.y, 0.25, 1e-8);
+  EXPECT_NEAR(through.z / direct.z, 0.0625, 1e-8);
 }
 
 TEST(Render, MaxDepthReturnsBlackLikePovRay) {
@@ -70,7 +70,7 @@ TEST(Render, MaxDepthReturnsBlackLikePovRay) {
     return render(*scene_from_json(s)).at(2, 2).rgb.x;
   };
   EXPECT_EQ(with_depth(1), 0.0);
-  EXPECT_NEAR(with_depth(2), 0.8 * 0.5, 1e-12);  // the reflected ray escapes to the background
+  EXPECT_NEAR(with_depth(2), 0.8 * 0.5, 1e-9);  // the film sums in 2^-32 steps  // the reflected ray escapes to the background
 }
 
 TEST(Render, ImageDoesNotDependOnThreadCount) {

@@ -1,0 +1,42 @@
+// glint merge: partial renders (--tile, --spp-range) of one scene into the whole image, bit for
+// bit what a single render gives.
+#include "cli.h"
+
+#include "glint/color.h"
+#include "glint/film_parts.h"
+#include "glint/image_io.h"
+
+#include <cstdio>
+#include <sstream>
+
+namespace glint::cli {
+
+int merge(int argc, char** argv) {
+  Args args(argc, argv, 2);
+  const auto output = args.value("--output", "-o");
+  const std::string formats = args.value("--format").value_or("exr,png");
+  const std::string display = args.value("--display").value_or("");
+  const std::string view = args.value("--view").value_or("");
+  const auto parts = args.positional();
+  if (!output) throw UsageError("merge needs -o OUT (a file, or a stem for --format)");
+  if (parts.empty()) throw UsageError("merge needs the parts to merge");
+  std::vector<std::filesystem::path> paths(parts.begin(), parts.end());
+  const Film film = merge_film_parts(paths);
+  const ColorManager colors;
+  std::vector<std::filesystem::path> outputs;
+  if (std::filesystem::path(*output).has_extension()) outputs.emplace_back(*output);
+  else
+    for (std::stringstream list(formats); !list.eof();) {
+      std::string f;
+      std::getline(list, f, ',');
+      if (!f.empty()) outputs.emplace_back(*output + "." + f);
+    }
+  for (const auto& out : outputs) {
+    if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
+    write_film(film, out, colors, display, view);
+    std::fprintf(stderr, "glint: merged %zu parts -> %s\n", parts.size(), out.c_str());
+  }
+  return kExitOk;
+}
+
+}  // namespace glint::cli
