@@ -5,3 +5,7 @@ set_target_properties(glint_app PROPERTIES OUTPUT_NAME glint INSTALL_RPATH "$ORI
 target_link_libraries(glint_app PRIVATE glint TBB::tbb)
 target_compile_options(glint_app PRIVATE -Wall -Wextra)
 install(TARGETS glint_app RUNTIME DESTINATION bin)
+
+# The farm driver `glint farm` runs, found beside libglint in share/glint.
+configure_file(${PROJECT_SOURCE_DIR}/tools/farm.py ${CMAKE_BINARY_DIR}/share/glint/farm.py COPYONLY)
+install(FILES ${PROJECT_SOURCE_DIR}/tools/farm.py DESTINATION share/glint)

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 namespace glint::cli {
 
@@ -33,6 +34,13 @@ int compare(int argc, char** argv) {
   const double rmse = std::sqrt(sum / (double(a.width) * a.height * 3));
   const double psnr = rmse > 0 ? 20 * std::log10(1.0 / rmse) : INFINITY;
   std::printf("rmse %.6g\npsnr %.2f dB\nmax_abs %.6g\n", rmse, psnr, worst);
+  // With the same channels, also count the values that differ in any bit (AOVs included).
+  if (a.channel_names == b.channel_names) {
+    size_t differing = 0;
+    for (size_t i = 0; i < a.pixels.size(); ++i)
+      differing += std::memcmp(&a.pixels[i], &b.pixels[i], sizeof(float)) != 0;
+    std::printf("channels %d\nvalues_differing %zu\n", a.channels, differing);
+  }
   if (diff_path) write_image(diff, *diff_path);
   if (threshold) {
     const double t = std::stod(*threshold);
