@@ -1,6 +1,8 @@
 // A sphere, intersected analytically in double precision.
 #include "glint/plugin.h"
 
+#include <cstdio>
+
 namespace glint {
 namespace {
 
@@ -49,7 +51,9 @@ class Sphere final : public AnalyticShape {
   }
 
   std::string summary() const override {
-    return "sphere radius " + std::to_string(radius_);
+    char text[64];
+    std::snprintf(text, sizeof text, "sphere radius %g", radius_);
+    return text;
   }
 
  private:

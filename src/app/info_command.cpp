@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <set>
 
 namespace glint::cli {
 
@@ -53,10 +54,10 @@ int info(int argc, char** argv) {
   const auto& f = scene->film;
   std::printf("scene: %s\n", scene->source.c_str());
   std::printf("film: %dx%d, %d spp, seed %llu\n", f.width, f.height, f.spp, (unsigned long long)scene->seed);
-  std::printf("integrator: %s\n", scene->integrator().name().c_str());
-  std::printf("camera: at %s\n", vec(scene->camera().position()).c_str());
+  std::printf("integrator: %s\n", scene->integrator().plugin_name().c_str());
+  std::printf("camera: %s at %s\n", scene->camera().plugin_name().c_str(), vec(scene->camera().position()).c_str());
   std::printf("materials: %zu named\n", scene->materials.size());
-  for (const auto& [name, m] : scene->materials) std::printf("  %s\n", name.c_str());
+  for (const auto& [name, m] : scene->materials) std::printf("  %s: %s\n", name.c_str(), m->plugin_name().c_str());
   size_t triangles = 0;
   std::printf("shapes: %zu\n", scene->shapes().size());
   for (const auto& s : scene->shapes()) {
@@ -67,11 +68,21 @@ int info(int argc, char** argv) {
   }
   std::printf("lights: %zu\n", scene->lights().size());
   for (const auto& l : scene->lights())
-    std::printf("  %s at %s\n", l->is_delta() ? "delta light" : "area light", vec(l->position()).c_str());
+    std::printf("  %s (%s) at %s\n", l->plugin_name().c_str(), l->is_delta() ? "delta" : "area",
+                vec(l->position()).c_str());
   const Bounds3 b = scene->bounds();
   std::printf("bounds: %s - %s\n", vec(b.lo).c_str(), vec(b.hi).c_str());
   std::printf("triangles: %zu\n", triangles);
   std::printf("acceleration: %s\n", embree_description().c_str());
+  std::printf("plugins used:\n");
+  std::vector<const Object*> used{&scene->camera(), &scene->integrator()};
+  for (const auto& s : scene->shapes()) used.push_back(s.get());
+  for (const auto& l : scene->lights()) used.push_back(l.get());
+  for (const auto& [name, m] : scene->materials) used.push_back(m.get());
+  std::set<std::pair<std::string, std::string>> seen;
+  for (const Object* o : used)
+    if (seen.insert({o->plugin_name(), o->plugin_library()}).second)
+      std::printf("  %-12s %s\n", o->plugin_name().c_str(), o->plugin_library().c_str());
   return kExitOk;
 }
 

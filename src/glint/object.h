@@ -1,6 +1,7 @@
 // The base of every object a plugin creates, so the registry can check what kind it made.
 #pragma once
 
+#include <string>
 #include <string_view>
 
 namespace glint {
@@ -12,6 +13,16 @@ std::string_view to_string(PluginKind kind);
 class Object {
  public:
   virtual ~Object() = default;
+  // The plugin that made it ("pinhole") and the file it came from; set by the registry.
+  const std::string& plugin_name() const { return plugin_name_; }
+  const std::string& plugin_library() const { return plugin_library_; }
+  void set_plugin(std::string name, std::string library) {
+    plugin_name_ = std::move(name);
+    plugin_library_ = std::move(library);
+  }
+
+ private:
+  std::string plugin_name_, plugin_library_;
 };
 
 }  // namespace glint

@@ -65,7 +65,9 @@ std::unique_ptr<Object> Registry::create_object(PluginKind kind, const Node& nod
   }
   const Params params(entry->schema, node, context);
   try {
-    return entry->create(params);
+    auto object = entry->create(params);
+    object->set_plugin(name, entry->library);
+    return object;
   } catch (const SceneError&) {
     throw;
   } catch (const std::exception& e) {

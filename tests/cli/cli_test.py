@@ -158,7 +158,9 @@ class Commands(TempDirTest):
         out = glint("info", path)
         self.assertEqual(out.returncode, 0, out.stderr)
         self.assertIn("film: 24x16, 1 spp", out.stdout)
-        self.assertIn("sphere radius 0.5", out.stdout)
+        self.assertIn("sphere radius 0.5, bounds", out.stdout)
+        self.assertIn("camera: pinhole at (0, 1, 4)", out.stdout)
+        self.assertRegex(out.stdout, r"plugins used:\n  pinhole +\S+camera_pinhole.so")
         self.assertIn("bounds: (-0.5, 0, -0.5) - (0.5, 1, 0.5)", out.stdout)
 
     def test_plugins_list_and_describe(self):
