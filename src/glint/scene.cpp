@@ -27,7 +27,10 @@ bool Scene::occluded(const Ray& ray) const { return accel_.occluded(ray); }
 
 Color Scene::transmittance(const Hit& from, const LightSample& light) const {
   Ray ray = light.infinite ? from.spawn(light.wi) : from.spawn_to(light.position);
-  if (!has_transparency_) return occluded(ray) ? Color(0.0) : Color(1.0);
+  // Most shadow rays reach their light: one occlusion query settles them. Only blocked rays in
+  // scenes with transparent surfaces walk from surface to surface.
+  if (!occluded(ray)) return Color(1.0);
+  if (!has_transparency_) return Color(0.0);
   Color t(1.0);
   for (int crossings = 0; crossings < 256; ++crossings) {
     Hit hit;
