@@ -45,7 +45,7 @@ TEST(Params, NaNAndInfinityAreRejected) {
 
 TEST(Params, UnknownPluginAndWrongKind) {
   EXPECT_EQ(shape_error(R"({"type": "spehre"})").substr(0, 60),
-            std::string("test.json:4: unknown shape type \"spehre\" (known: mesh, quadr").substr(0, 60));
+            std::string("test.json:4: unknown shape type \"spehre\" (known: box, disc, mesh").substr(0, 60));
   EXPECT_EQ(shape_error(R"({"type": "point"})"), "test.json:4: \"point\" is a light, not a shape");
 }
 
