@@ -7,15 +7,12 @@
 namespace glint {
 namespace {
 
-class Glass final : public Material {
+class Glass final : public SpecularMaterial {
  public:
   explicit Glass(const Params& p)
       : ior_(p.get_float("ior")), tint_(p.get_texture("tint")), absorption_(p.get_color("absorption")) {}
 
   unsigned lobes() const override { return kLobeSpecular | kLobeReflection | kLobeTransmission; }
-  Color eval(const Hit&, const Vec3&, const Vec3&, unsigned) const override { return Color(0.0); }
-  std::optional<ScatterSample> sample(const Hit&, const Vec3&, const Vec2&) const override { return std::nullopt; }
-  double pdf(const Hit&, const Vec3&, const Vec3&) const override { return 0; }
 
   int specular_branches(const Hit& hit, const Vec3& wo, SpecularBranch* out) const override {
     const Vec3 n = hit.facing_normal();

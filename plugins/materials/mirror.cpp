@@ -6,15 +6,12 @@
 namespace glint {
 namespace {
 
-class Mirror final : public Material {
+class Mirror final : public SpecularMaterial {
  public:
   explicit Mirror(const Params& p)
       : tint_(p.get_texture("tint")), fresnel_(p.get_bool("fresnel")), ior_(p.get_float("ior")) {}
 
   unsigned lobes() const override { return kLobeSpecular | kLobeReflection; }
-  Color eval(const Hit&, const Vec3&, const Vec3&, unsigned) const override { return Color(0.0); }
-  std::optional<ScatterSample> sample(const Hit&, const Vec3&, const Vec2&) const override { return std::nullopt; }
-  double pdf(const Hit&, const Vec3&, const Vec3&) const override { return 0; }
 
   int specular_branches(const Hit& hit, const Vec3& wo, SpecularBranch* out) const override {
     const Vec3 n = hit.facing_normal();

@@ -29,12 +29,13 @@ RTCDevice shared_device() {
 // The intersection context: Embree's, followed by the double-precision ray and the best
 // analytic hit so far (Embree only keeps float).
 struct Context {
+  explicit Context(const Ray& r) : ray(&r) { rtcInitIntersectContext(&embree); }
   RTCIntersectContext embree;
   const Ray* ray;
-  double best_t;
-  unsigned best_geometry;
-  unsigned best_primitive;
-  Vec2 best_uv;
+  double best_t = kInfinity;
+  unsigned best_geometry = RTC_INVALID_GEOMETRY_ID;
+  unsigned best_primitive = 0;
+  Vec2 best_uv{0.0};
 };
 
 RTCRay to_embree(const Ray& r) {
@@ -160,13 +161,7 @@ unsigned Accel::add_user_geometry(const UserGeometry* geometry, const Shape* own
 void Accel::commit() { rtcCommitScene(impl_->scene); }
 
 bool Accel::intersect(const Ray& ray, RawHit& out) const {
-  Context ctx;
-  rtcInitIntersectContext(&ctx.embree);
-  ctx.ray = &ray;
-  ctx.best_t = kInfinity;
-  ctx.best_geometry = RTC_INVALID_GEOMETRY_ID;
-  ctx.best_primitive = 0;
-  ctx.best_uv = Vec2(0.0);
+  Context ctx(ray);
   RTCRayHit rh;
   rh.ray = to_embree(ray);
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
@@ -187,11 +182,7 @@ bool Accel::intersect(const Ray& ray, RawHit& out) const {
 }
 
 bool Accel::occluded(const Ray& ray) const {
-  Context ctx;
-  rtcInitIntersectContext(&ctx.embree);
-  ctx.ray = &ray;
-  ctx.best_t = kInfinity;
-  ctx.best_geometry = RTC_INVALID_GEOMETRY_ID;
+  Context ctx(ray);
   RTCRay r = to_embree(ray);
   rtcOccluded1(impl_->scene, &ctx.embree, &r);
   return r.tfar == -std::numeric_limits<float>::infinity();

@@ -65,4 +65,13 @@ class Material : public Object {
   virtual Color albedo(const Hit&) const { return Color(0.0); }
 };
 
+// A material with delta lobes only (mirrors, clear dielectrics): nothing to evaluate or sample
+// outside its specular branches.
+class SpecularMaterial : public Material {
+ public:
+  Color eval(const Hit&, const Vec3&, const Vec3&, unsigned) const override { return Color(0.0); }
+  std::optional<ScatterSample> sample(const Hit&, const Vec3&, const Vec2&) const override { return std::nullopt; }
+  double pdf(const Hit&, const Vec3&, const Vec3&) const override { return 0; }
+};
+
 }  // namespace glint

@@ -6,13 +6,6 @@
 namespace glint::test {
 namespace {
 
-Ray ray(Vec3 o, Vec3 d) {
-  Ray r;
-  r.origin = o;
-  r.direction = d;
-  return r;
-}
-
 TEST(Plane, HitsAtTheAnalyticDistanceAndIsOneSidedOnRequest) {
   auto two = single_shape(R"({"type": "plane", "normal": [0, 2, 0], "offset": -1})");
   Hit h;

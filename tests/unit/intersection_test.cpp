@@ -6,13 +6,6 @@
 namespace glint::test {
 namespace {
 
-Ray ray(Vec3 o, Vec3 d) {
-  Ray r;
-  r.origin = o;
-  r.direction = d;
-  return r;
-}
-
 TEST(Sphere, HitPointDistanceAndNormalAreAnalytic) {
   auto scene = single_shape(R"({"type": "sphere", "center": [1, 2, 3], "radius": 2, "material": "white"})");
   Pcg32 rng(7);

@@ -10,13 +10,6 @@
 namespace glint::test {
 namespace {
 
-Ray ray(Vec3 o, Vec3 d) {
-  Ray r;
-  r.origin = o;
-  r.direction = d;
-  return r;
-}
-
 // An octahedron subdivided `levels` times and pushed onto the unit sphere: a closed, convex mesh
 // with many shared edges and vertices.
 void sphere_mesh(int levels, std::vector<Vec3>& v, std::vector<uint32_t>& f) {

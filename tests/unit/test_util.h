@@ -20,6 +20,14 @@ std::unique_ptr<Scene> scene_from_json(const std::string& json, std::vector<std:
 // The message of the SceneError that building this JSON throws ("" when it builds).
 std::string scene_error(const std::string& json);
 
+// A ray from o along d (d need not be unit length).
+inline Ray ray(const Vec3& o, const Vec3& d) {
+  Ray r;
+  r.origin = o;
+  r.direction = d;
+  return r;
+}
+
 // A scene with one shape (JSON object text) and a pinhole camera, no lights.
 std::unique_ptr<Scene> single_shape(const std::string& shape_json);
 
