@@ -15,5 +15,10 @@ case $(basename "$fuzzer") in
   scene_fuzzer) find "$root/scenes" "$root/tests/bad" -name '*.json' -exec cp -t "$corpus" {} + ;;
   gltf_fuzzer) find "$root/scenes" "$root/tests/bad" \( -name '*.glb' -o -name '*.gltf' \) -exec cp -t "$corpus" {} + ;;
 esac
+log="$artifacts/$(basename "$fuzzer").log"
+status=0
 "$fuzzer" "$corpus" -max_total_time="$seconds" -max_len=65536 -timeout=20 -rss_limit_mb=4096 \
-  -artifact_prefix="$artifacts/" -print_final_stats=1 2>&1 | tail -25
+  -artifact_prefix="$artifacts/" -print_final_stats=1 >"$log" 2>&1 || status=$?
+# The last coverage line and the final statistics; the whole log on failure.
+if ((status)); then cat "$log"; else grep -a -E '^#[0-9]+' "$log" | tail -1; grep -a '^stat::' "$log"; fi
+exit "$status"
