@@ -23,4 +23,6 @@ cmake --build "$root/build-asan"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/tests/sanitizers/lsan.supp}
-(cd "$root/build-asan" && ctest --output-on-failure -j2 "${exclude[@]}")
+# The kill -9 test exercises process deaths, not memory; the Release run covers it.
+asan_exclude=(-LE "kill${exclude[1]:+|${exclude[1]}}")
+(cd "$root/build-asan" && ctest --output-on-failure -j2 "${asan_exclude[@]}")

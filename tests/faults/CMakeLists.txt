@@ -8,3 +8,5 @@ foreach(_case KillDuringBatch FullAndReadOnlyDisk FailingPlugins)
   set_tests_properties(faults.${_case} PROPERTIES TIMEOUT 600 ENVIRONMENT
     "GLINT=$<TARGET_FILE:glint_app>;GLINT_FAULT_PLUGINS=${CMAKE_CURRENT_BINARY_DIR}/plugins")
 endforeach()
+# Twenty kills test process deaths, not memory: the sanitizer build leaves them out.
+set_tests_properties(faults.KillDuringBatch PROPERTIES LABELS kill)
