@@ -366,7 +366,16 @@ int main(int argc, char** argv) {
               // integrator's test for a light in front of the surface.
               const uint32_t* tri = &indices[size_t(rh.hit.primID) * 3];
               const Vec3 v0 = vertex(tri[0]), v1 = vertex(tri[1]), v2 = vertex(tri[2]);
-              const double b1 = rh.hit.u, b2 = rh.hit.v, b0 = 1.0 - b1 - b2;
+              // mesh.cpp solves the hit again in double (Moller-Trumbore) from the double ray.
+              const Vec3 o0 = camera.position;
+              double b1 = rh.hit.u, b2 = rh.hit.v;
+              const Vec3 e1 = v1 - v0, e2 = v2 - v0, pv = glm::cross(d, e2);
+              if (const double det = glm::dot(e1, pv); det != 0) {
+                const Vec3 tv = o0 - v0, qv = glm::cross(tv, e1);
+                const double u = glm::dot(tv, pv) / det, v = glm::dot(d, qv) / det;
+                if (u >= 0 && v >= 0 && u + v <= 1) b1 = u, b2 = v;
+              }
+              const double b0 = 1.0 - b1 - b2;
               const Vec3 p = b0 * v0 + b1 * v1 + b2 * v2;
               const double magnitude = std::max({max_component(glm::abs(v0)), max_component(glm::abs(v1)),
                                                  max_component(glm::abs(v2)), max_component(glm::abs(p))});

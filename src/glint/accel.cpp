@@ -160,10 +160,18 @@ unsigned Accel::add_user_geometry(const UserGeometry* geometry, const Shape* own
 
 void Accel::commit() { rtcCommitScene(impl_->scene); }
 
+// Embree requires finite float rays; a ray that does not fit in float hits nothing.
+bool traceable(const RTCRay& r) {
+  return std::isfinite(r.org_x) && std::isfinite(r.org_y) && std::isfinite(r.org_z) && std::isfinite(r.dir_x) &&
+         std::isfinite(r.dir_y) && std::isfinite(r.dir_z) && r.tnear >= 0 && !(r.tnear > r.tfar) &&
+         (r.dir_x != 0 || r.dir_y != 0 || r.dir_z != 0);
+}
+
 bool Accel::intersect(const Ray& ray, RawHit& out) const {
   Context ctx(ray);
   RTCRayHit rh;
   rh.ray = to_embree(ray);
+  if (!traceable(rh.ray)) return false;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(impl_->scene, &ctx.embree, &rh);
@@ -184,6 +192,7 @@ bool Accel::intersect(const Ray& ray, RawHit& out) const {
 bool Accel::occluded(const Ray& ray) const {
   Context ctx(ray);
   RTCRay r = to_embree(ray);
+  if (!traceable(r)) return false;
   rtcOccluded1(impl_->scene, &ctx.embree, &r);
   return r.tfar == -std::numeric_limits<float>::infinity();
 }

@@ -174,6 +174,10 @@ void Params::validate(const ParamSpec& p, const Node& v) const {
     for (const auto& e : j) {
       if (!is_number(e)) type_error(what);
       check_range(Node{&e, v.document});
+      // Embree traces in float: a coordinate past its range cannot be intersected.
+      if (std::abs(e.get<double>()) > kMaxCoordinate)
+        Node{&e, v.document}.fail(key + " has " + format_number(e.get<double>()) +
+                                  ", beyond the coordinates glint can trace (magnitude up to 1e30)");
     }
   };
   switch (p.type) {

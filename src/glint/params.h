@@ -37,6 +37,10 @@ enum class ParamType {
 
 std::string_view to_string(ParamType type);
 
+// The largest coordinate a scene may hold: rays are traced in float (up to 3.4e38), and there
+// must be room left for transforms and ray offsets.
+inline constexpr double kMaxCoordinate = 1e30;
+
 struct Range {
   double lo = -kInfinity, hi = kInfinity;
   bool lo_open = false, hi_open = false;
