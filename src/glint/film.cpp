@@ -27,14 +27,6 @@ Vec2 sample_filter_offset(PixelFilter filter, const Vec2& u) {
   return Vec2(0.0);
 }
 
-void PixelSum::add(const Color& radiance, const Color& surface_albedo) {
-  for (int c = 0; c < 3; ++c) {
-    rgb[c] += to_fixed(radiance[c]);
-    albedo[c] += to_fixed(surface_albedo[c]);
-  }
-  ++count;
-}
-
 void PixelSum::merge(const PixelSum& other) {
   for (int c = 0; c < 3; ++c) {
     rgb[c] += other.rgb[c];
@@ -55,8 +47,10 @@ PixelValue PixelSum::value() const {
       v.rgb[c] = double(rgb[c]) / kScale / count;
       v.albedo[c] = double(albedo[c]) / kScale / count;
     }
-  v.depth = depth;
-  v.normal = Vec3(normal[0], normal[1], normal[2]);
+  if (has_first) {
+    v.depth = depth;
+    v.normal = Vec3(normal[0], normal[1], normal[2]);
+  }
   return v;
 }
 
@@ -64,13 +58,18 @@ FilmRegion Film::whole(const FilmSettings& s) { return {0, 0, s.width, s.height,
 
 Film::Film(const FilmSettings& settings) : Film(settings, whole(settings)) {}
 
-Film::Film(const FilmSettings& settings, const FilmRegion& region)
-    : settings_(settings), region_(region), pixels_(size_t(region.width()) * size_t(region.height())) {}
+Film::Film(const FilmSettings& settings, const FilmRegion& region) : settings_(settings), region_(region) {
+  // calloc: large zeroed blocks come straight from the kernel, zeroed when first touched.
+  const size_t n = std::max<size_t>(1, size_t(region.width()) * size_t(region.height()));
+  pixels_.reset(static_cast<PixelSum*>(std::calloc(n, sizeof(PixelSum))));
+  if (!pixels_) throw std::bad_alloc();
+}
 
 void Film::set(int x, int y, const PixelValue& v) {
   PixelSum& s = sum(x, y);
   s = PixelSum{};
-  s.add(v.rgb, v.albedo);
+  s.add(v.rgb);
+  s.add_albedo(v.albedo);
   s.has_first = true;
   s.depth = float(v.depth);
   for (int c = 0; c < 3; ++c) s.normal[c] = float(v.normal[c]);

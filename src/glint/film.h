@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <cstdlib>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -38,20 +39,28 @@ struct PixelValue {
 
 // One pixel's samples, summed in fixed point (32 fractional bits, 128-bit integers). Integer
 // addition is associative, so however a pixel's samples are split into passes or machines, the
-// parts' sums merge to exactly the bits one render gives.
+// parts' sums merge to exactly the bits one render gives. All-zero bytes are an empty pixel, so
+// a film's pixels can come from zeroed pages the tiles touch first.
 struct PixelSum {
   static constexpr double kScale = 4294967296.0;  // 2^32
-  static constexpr double kLimit = 2147483648.0;  // radiance per sample is clamped to 2^31
+  static constexpr double kLimit = 1073741824.0;  // radiance per sample is clamped to 2^30
 
-  __int128 rgb[3] = {0, 0, 0};
-  __int128 albedo[3] = {0, 0, 0};
-  uint32_t count = 0;         // finite samples
-  bool has_first = false;     // holds sample 0, whose depth and normal are the AOVs
-  float depth = INFINITY;
-  float normal[3] = {0, 0, 0};
+  __int128 rgb[3];
+  __int128 albedo[3];
+  uint32_t count;        // finite samples
+  bool has_first;        // holds sample 0, whose depth and normal are the AOVs
+  float depth;           // meaningful when has_first
+  float normal[3];
 
-  static __int128 to_fixed(double v) { return __int128(std::llround(std::clamp(v, -kLimit, kLimit) * kScale)); }
-  void add(const Color& radiance, const Color& surface_albedo);
+  // One instruction: the product fits in 62 bits.
+  static int64_t to_fixed(double v) { return int64_t(std::clamp(v, -kLimit, kLimit) * kScale); }
+  void add(const Color& radiance) {
+    for (int c = 0; c < 3; ++c) rgb[c] += to_fixed(radiance[c]);
+    ++count;
+  }
+  void add_albedo(const Color& a) {
+    for (int c = 0; c < 3; ++c) albedo[c] += to_fixed(a[c]);
+  }
   void merge(const PixelSum& other);
   PixelValue value() const;
 };
@@ -97,7 +106,10 @@ class Film {
   };
   FilmSettings settings_;
   FilmRegion region_;
-  std::vector<PixelSum> pixels_;
+  struct Free {
+    void operator()(PixelSum* p) const { std::free(p); }
+  };
+  std::unique_ptr<PixelSum[], Free> pixels_;
   std::unique_ptr<NonFiniteLog> log_ = std::make_unique<NonFiniteLog>();
 };
 

@@ -21,6 +21,7 @@ void SamplingIntegrator::render(const Scene& scene, Film& film, const RenderOpti
   const int spp = std::max(1, options.spp);
   const FilmSettings& fs = film.settings();
   const Camera& camera = scene.camera();
+  const bool want_albedo = fs.aov_albedo;
   std::atomic<int> done{0};
 
   tbb::parallel_for(tbb::blocked_range<int>(0, tile_count, 1), [&](const tbb::blocked_range<int>& range) {
@@ -30,7 +31,7 @@ void SamplingIntegrator::render(const Scene& scene, Film& film, const RenderOpti
       const int x0 = region.x0 + (tile % tiles_x) * kTileSize, y0 = region.y0 + (tile / tiles_x) * kTileSize;
       for (int y = y0; y < std::min(y0 + kTileSize, region.y1); ++y)
         for (int x = x0; x < std::min(x0 + kTileSize, region.x1); ++x) {
-          PixelSum& pixel = film.sum(x, y);
+          PixelSum pixel = film.sum(x, y);  // accumulated on the stack, stored once
           uint64_t bad = 0;
           for (int s = region.sample_begin; s < region.sample_end; ++s) {
             Sampler sampler(options.seed, x, y, uint32_t(s), uint32_t(spp));
@@ -53,8 +54,10 @@ void SamplingIntegrator::render(const Scene& scene, Film& film, const RenderOpti
               ++bad;
               continue;
             }
-            pixel.add(L, aov.albedo);
+            pixel.add(L);
+            if (want_albedo) pixel.add_albedo(aov.albedo);
           }
+          film.sum(x, y) = pixel;
           if (bad) film.report_nonfinite(x, y, bad);
         }
       const int finished = ++done;
