@@ -13,6 +13,10 @@ option(GLINT_BUILD_TESTS "Build the test suite" ON)
 option(GLINT_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GLINT_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
+if(GLINT_FUZZ)
+  # Coverage feedback from the library and plugins too, not only from the fuzzer's own file.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 if(GLINT_SANITIZE)
   # UB is an error, not a warning: the first report fails the test that found it.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
