@@ -16,6 +16,7 @@ option(GLINT_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 if(GLINT_FUZZ)
   # Coverage feedback from the library and plugins too, not only from the fuzzer's own file.
   add_compile_options(-fsanitize=fuzzer-no-link)
+  add_link_options(-fsanitize=fuzzer-no-link)
 endif()
 if(GLINT_SANITIZE)
   # UB is an error, not a warning: the first report fails the test that found it.
