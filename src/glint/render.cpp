@@ -22,6 +22,8 @@ void SamplingIntegrator::render(const Scene& scene, Film& film, const RenderOpti
   const FilmSettings& fs = film.settings();
   const Camera& camera = scene.camera();
   const bool want_albedo = fs.aov_albedo;
+  const bool want_aovs = fs.aov_depth || fs.aov_normal || fs.aov_albedo;
+  const bool lens = camera.has_lens();
   std::atomic<int> done{0};
 
   tbb::parallel_for(tbb::blocked_range<int>(0, tile_count, 1), [&](const tbb::blocked_range<int>& range) {
@@ -40,11 +42,10 @@ void SamplingIntegrator::render(const Scene& scene, Film& film, const RenderOpti
             const Vec2 offset = spp == 1 ? Vec2(0.0) : sample_filter_offset(fs.filter, sampler.get_2d());
             CameraSample cs;
             cs.film = Vec2((x + 0.5 + offset.x) / w, (y + 0.5 + offset.y) / h);
-            cs.lens = sampler.get_2d();
-            cs.time = sampler.get_1d();
+            cs.lens = lens ? sampler.get_2d() : Vec2(0.5);
             const Ray ray = camera.generate_ray(cs);
             AovSample aov;
-            const Color L = li(scene, ray, sampler, &aov);
+            const Color L = li(scene, ray, sampler, want_aovs ? &aov : nullptr);
             if (s == 0) {
               pixel.has_first = true;
               pixel.depth = float(aov.depth);
