@@ -1,0 +1,97 @@
+#include "render_plan.h"
+
+#include "cli.h"
+
+#include "glint/film_parts.h"
+#include "glint/image_io.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace glint::cli {
+
+namespace fs = std::filesystem;
+
+std::vector<Job> collect_jobs(const std::vector<std::string>& paths, const fs::path& outdir) {
+  std::vector<Job> jobs;
+  for (const auto& p : paths) {
+    const fs::path path(p);
+    std::error_code ec;
+    if (fs::is_directory(path, ec)) {
+      std::vector<fs::path> found;
+      for (auto it = fs::recursive_directory_iterator(path, fs::directory_options::skip_permission_denied, ec);
+           it != fs::recursive_directory_iterator(); it.increment(ec)) {
+        if (ec) break;
+        if (it->is_regular_file(ec) && it->path().extension() == ".json") found.push_back(it->path());
+      }
+      std::sort(found.begin(), found.end());
+      for (const auto& f : found) jobs.push_back({f, outdir / fs::relative(f, path).replace_extension()});
+    } else {
+      jobs.push_back({path, outdir / path.stem()});
+    }
+  }
+  return jobs;
+}
+
+std::string Part::suffix() const {
+  std::string s;
+  if (tiles > 0) s += ".tile-" + std::to_string(tile) + "-of-" + std::to_string(tiles);
+  if (sample_begin >= 0) s += ".spp-" + std::to_string(sample_begin) + "-" + std::to_string(sample_end);
+  return s;
+}
+
+std::string Part::label() const {
+  std::string s;
+  if (tiles > 0) s = "tile " + std::to_string(tile) + "/" + std::to_string(tiles);
+  if (sample_begin >= 0)
+    s += (s.empty() ? "" : ", ") + std::string("samples ") + std::to_string(sample_begin) + "-" +
+         std::to_string(sample_end - 1);
+  return s;
+}
+
+FilmRegion Part::region(const FilmSettings& film) const {
+  FilmRegion r = tiles > 0 ? tile_region(film, tile, tiles) : Film::whole(film);
+  if (sample_begin >= 0) {
+    if (sample_end > film.spp)
+      throw std::runtime_error("--spp-range " + std::to_string(sample_begin) + ":" + std::to_string(sample_end) +
+                               " goes past the scene's " + std::to_string(film.spp) + " samples per pixel");
+    r.sample_begin = sample_begin;
+    r.sample_end = sample_end;
+  }
+  return r;
+}
+
+Part parse_part(const std::optional<std::string>& tile, const std::optional<std::string>& range) {
+  Part p;
+  if (tile) {
+    const auto slash = tile->find('/');
+    if (slash == std::string::npos) throw UsageError("--tile takes I/N, e.g. 0/4 (tiles are numbered from 0)");
+    p.tiles = parse_int("--tile", tile->substr(slash + 1), 1, 32768);
+    p.tile = parse_int("--tile", tile->substr(0, slash), 0, p.tiles - 1);
+  }
+  if (range) {
+    const auto colon = range->find(':');
+    if (colon == std::string::npos) throw UsageError("--spp-range takes A:B, samples A to B-1");
+    p.sample_begin = parse_int("--spp-range", range->substr(0, colon), 0, (1 << 20) - 1);
+    p.sample_end = parse_int("--spp-range", range->substr(colon + 1), p.sample_begin + 1, 1 << 20);
+  }
+  return p;
+}
+
+bool up_to_date(const std::vector<fs::path>& outputs, const std::string& settings) {
+  std::error_code ec;
+  fs::file_time_type oldest = fs::file_time_type::max();
+  for (const auto& out : outputs) {
+    if (!fs::is_regular_file(out, ec)) return false;
+    oldest = std::min(oldest, fs::last_write_time(out, ec));
+  }
+  if (read_image_attribute(outputs[0], "glint:settings") != settings) return false;
+  const std::string inputs = read_image_attribute(outputs[0], "glint:inputs");
+  if (inputs.empty()) return false;
+  std::stringstream list(inputs);
+  for (std::string input; std::getline(list, input);)
+    if (!fs::exists(input, ec) || fs::last_write_time(input, ec) > oldest) return false;
+  return true;
+}
+
+}  // namespace glint::cli

@@ -1,0 +1,38 @@
+// What a render command does to each scene: the scene files a command line names, the part of
+// each image it renders (--tile, --spp-range), and whether its outputs are up to date (--resume).
+#pragma once
+
+#include "glint/film.h"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace glint::cli {
+
+struct Job {
+  std::filesystem::path scene;
+  std::filesystem::path output_stem;  // OUTDIR/<path relative to the folder given, without extension>
+};
+
+// Every scene file named, and every *.json under a folder named (sorted), with its output stem.
+std::vector<Job> collect_jobs(const std::vector<std::string>& paths, const std::filesystem::path& outdir);
+
+// What one render command covers of each scene's image: a tile of rows, a range of samples.
+struct Part {
+  int tile = -1, tiles = 0;                // --tile I/N
+  int sample_begin = -1, sample_end = -1;  // --spp-range A:B
+  bool partial() const { return tiles > 0 || sample_begin >= 0; }
+  std::string suffix() const;  // ".tile-I-of-N", ".spp-A-B"
+  std::string label() const;   // "tile I/N", "samples A-B"
+  FilmRegion region(const FilmSettings& film) const;
+};
+
+Part parse_part(const std::optional<std::string>& tile, const std::optional<std::string>& range);
+
+// A scene's outputs are up to date when each exists and is newer than every file the render that
+// wrote it read (listed in its glint:inputs), and was written with the same settings.
+bool up_to_date(const std::vector<std::filesystem::path>& outputs, const std::string& settings);
+
+}  // namespace glint::cli
