@@ -213,6 +213,10 @@ SCHEMAS = {
     ("shape", "sphere"): {"center": [0, 0, 0], "radius": 1.0, "transform": None},
     ("shape", "quadric"): {"Q": None, "coefficients": None, "bounds_min": [-1, -1, -1],
                            "bounds_max": [1, 1, 1], "transform": None},
+    ("shape", "plane"): {"normal": [0, 1, 0], "offset": 0.0, "two_sided": True, "transform": None},
+    ("shape", "disc"): {"center": [0, 0, 0], "normal": [0, 1, 0], "radius": 1.0, "inner_radius": 0.0,
+                        "transform": None},
+    ("shape", "box"): {"min": [-1, -1, -1], "max": [1, 1, 1], "transform": None},
     ("shape", "mesh"): {"file": None, "positions": None, "indices": None, "normals": None, "uvs": None,
                         "smooth": False, "transform": None},
     ("texture", "checker"): {"color1": [0, 0, 1], "color2": [0, 1, 0], "size": 1.0},
@@ -232,6 +236,7 @@ RANGES = {
     ("mirror", "tint"): NON_NEG, ("mirror", "ior"): POS,
     ("glass", "ior"): POS, ("glass", "tint"): UNIT, ("glass", "absorption"): NON_NEG,
     ("sphere", "radius"): POS, ("mesh", "indices"): NON_NEG,
+    ("disc", "radius"): POS, ("disc", "inner_radius"): NON_NEG,
     ("checker", "color1"): NON_NEG, ("checker", "color2"): NON_NEG, ("checker", "size"): POS,
 }
 
@@ -968,6 +973,29 @@ def shape_text(obj, where, scene_dir, materials):
         # clipped_by keeps the open surface inside the box (both sides visible), like glint.
         return (f"{header}\nquadric {{ {vec([A, B, C])}, {vec([D, E, F])}, {vec([G, H, I])}, {num(J)}\n"
                 f"  clipped_by {{ box {{ {vec(blo)}, {vec(bhi)} }} }}\n  {mat}{tail}\n}}")
+    if p.type == "plane":
+        n = p.vec3("normal")
+        if length(n) == 0:
+            fail(p.at("normal"), "has zero length")
+        if not p.bool("two_sided"):
+            warn(f"{where}: POV-Ray planes are two-sided; a one-sided plane exports as two-sided")
+        return f"{header}\nplane {{ {vec(mirror(normalize(n)))}, {num(p.float('offset'))}\n  {mat}{tail}\n}}"
+    if p.type == "disc":
+        n = p.vec3("normal")
+        if length(n) == 0:
+            fail(p.at("normal"), "has zero length")
+        r, hole = p.float("radius", positive=True), p.float("inner_radius", non_negative=True)
+        if hole >= r:
+            fail(p.at("inner_radius"), "must be smaller than radius")
+        return (f"{header}\ndisc {{ {vec(mirror(p.vec3('center')))}, {vec(mirror(normalize(n)))}, {num(r)}, "
+                f"{num(hole)}\n  {mat}{tail}\n}}")
+    if p.type == "box":
+        a, b = p.vec3("min"), p.vec3("max")
+        lo = [min(a[i], b[i]) for i in range(3)]
+        hi = [max(a[i], b[i]) for i in range(3)]
+        if any(lo[i] == hi[i] for i in range(3)):
+            fail(p.at("max"), "the box has no volume (min and max share a coordinate)")
+        return f"{header}\nbox {{ {vec([lo[0], lo[1], -hi[2]])}, {vec([hi[0], hi[1], -lo[2]])}\n  {mat}{tail}\n}}"
     raise AssertionError(p.type)
 
 
