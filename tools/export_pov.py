@@ -217,6 +217,7 @@ SCHEMAS = {
     ("shape", "disc"): {"center": [0, 0, 0], "normal": [0, 1, 0], "radius": 1.0, "inner_radius": 0.0,
                         "transform": None},
     ("shape", "box"): {"min": [-1, -1, -1], "max": [1, 1, 1], "transform": None},
+    ("shape", "torus"): {"major_radius": 1.0, "minor_radius": 0.25, "transform": None},
     ("shape", "mesh"): {"file": None, "positions": None, "indices": None, "normals": None, "uvs": None,
                         "smooth": False, "transform": None},
     ("texture", "checker"): {"color1": [0, 0, 1], "color2": [0, 1, 0], "size": 1.0},
@@ -237,6 +238,7 @@ RANGES = {
     ("glass", "ior"): POS, ("glass", "tint"): UNIT, ("glass", "absorption"): NON_NEG,
     ("sphere", "radius"): POS, ("mesh", "indices"): NON_NEG,
     ("disc", "radius"): POS, ("disc", "inner_radius"): NON_NEG,
+    ("torus", "major_radius"): POS, ("torus", "minor_radius"): POS,
     ("checker", "color1"): NON_NEG, ("checker", "color2"): NON_NEG, ("checker", "size"): POS,
 }
 
@@ -989,6 +991,9 @@ def shape_text(obj, where, scene_dir, materials):
             fail(p.at("inner_radius"), "must be smaller than radius")
         return (f"{header}\ndisc {{ {vec(mirror(p.vec3('center')))}, {vec(mirror(normalize(n)))}, {num(r)}, "
                 f"{num(hole)}\n  {mat}{tail}\n}}")
+    if p.type == "torus":  # around y, symmetric in z: the mirror leaves it as it is
+        R, r = p.float("major_radius", positive=True), p.float("minor_radius", positive=True)
+        return f"{header}\ntorus {{ {num(R)}, {num(r)}\n  {mat}{tail}\n}}"
     if p.type == "box":
         a, b = p.vec3("min"), p.vec3("max")
         lo = [min(a[i], b[i]) for i in range(3)]
