@@ -218,6 +218,7 @@ SCHEMAS = {
                         "transform": None},
     ("shape", "box"): {"min": [-1, -1, -1], "max": [1, 1, 1], "transform": None},
     ("shape", "torus"): {"major_radius": 1.0, "minor_radius": 0.25, "transform": None},
+    ("shape", "polygon"): {"points": REQUIRED, "holes": None, "hole_sizes": None, "transform": None},
     ("shape", "mesh"): {"file": None, "positions": None, "indices": None, "normals": None, "uvs": None,
                         "smooth": False, "transform": None},
     ("texture", "checker"): {"color1": [0, 0, 1], "color2": [0, 1, 0], "size": 1.0},
@@ -994,6 +995,25 @@ def shape_text(obj, where, scene_dir, materials):
     if p.type == "torus":  # around y, symmetric in z: the mirror leaves it as it is
         R, r = p.float("major_radius", positive=True), p.float("minor_radius", positive=True)
         return f"{header}\ntorus {{ {num(R)}, {num(r)}\n  {mat}{tail}\n}}"
+    if p.type == "polygon":  # POV-Ray closes each loop by repeating its first point
+        def points(key):
+            flat = p.floats(key)
+            if len(flat) % 3 or len(flat) < 9:
+                fail(p.at(key), "needs at least 3 points, x y z each")
+            return [flat[i:i + 3] for i in range(0, len(flat), 3)]
+        loops = [points("points")]
+        if p.has("holes"):
+            hole = points("holes")
+            sizes = p.ints("hole_sizes") if p.has("hole_sizes") else [len(hole)]
+            if sum(sizes) != len(hole) or min(sizes) < 3:
+                fail(p.at("hole_sizes"), "the sizes must add up to the points in \"holes\"")
+            at = 0
+            for n in sizes:
+                loops.append(hole[at:at + n])
+                at += n
+        pts = [q for loop in loops for q in loop + [loop[0]]]
+        body = ", ".join(vec(mirror(q)) for q in pts)
+        return f"{header}\npolygon {{ {len(pts)}, {body}\n  {mat}{tail}\n}}"
     if p.type == "box":
         a, b = p.vec3("min"), p.vec3("max")
         lo = [min(a[i], b[i]) for i in range(3)]

@@ -9,7 +9,7 @@ foreach(_target scene_fuzzer gltf_fuzzer)
   target_link_libraries(${_target} PRIVATE glint)
   target_compile_options(${_target} PRIVATE -fsanitize=fuzzer)
   target_link_options(${_target} PRIVATE -fsanitize=fuzzer)
-  add_dependencies(${_target} camera_pinhole camera_thin_lens shape_sphere shape_quadric shape_mesh shape_plane shape_disc shape_box shape_torus material_phong
+  add_dependencies(${_target} camera_pinhole camera_thin_lens shape_sphere shape_quadric shape_mesh shape_plane shape_disc shape_box shape_torus shape_polygon material_phong
                    material_mirror material_glass texture_checker light_point light_directional integrator_whitted)
 endforeach()
 # A short run as a test: the seed corpus (every bundled scene) plus 30 s of mutation each.

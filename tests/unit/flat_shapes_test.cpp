@@ -59,5 +59,32 @@ TEST(Box, SlabsGiveEntryAndExitWithFaceNormals) {
   }
 }
 
+TEST(Polygon, ConcaveOutlineWithAHoleFollowsTheEvenOddRule) {
+  // An L-shaped outline in the z = 1 plane (the notch is x > 1, y > 1) with a square hole.
+  auto scene = single_shape(R"({"type": "polygon", "points": [0,0,1, 2,0,1, 2,1,1, 1,1,1, 1,2,1, 0,2,1],
+                                "holes": [0.2,0.2,1, 0.6,0.2,1, 0.6,0.6,1, 0.2,0.6,1]})");
+  auto hits = [&](double x, double y) {
+    Hit h;
+    const bool hit = scene->intersect(ray(Vec3(x, y, 5), Vec3(0, 0, -1)), h);
+    if (hit) {
+      EXPECT_NEAR(h.t, 4, 1e-14);
+      EXPECT_EQ(h.ng, Vec3(0, 0, 1));
+    }
+    return hit;
+  };
+  EXPECT_TRUE(hits(1.5, 0.5));   // the foot of the L
+  EXPECT_TRUE(hits(0.5, 1.5));   // its stem
+  EXPECT_FALSE(hits(1.5, 1.5));  // the notch
+  EXPECT_FALSE(hits(0.4, 0.4));  // the hole
+  EXPECT_TRUE(hits(0.8, 0.4));   // between hole and edge
+  EXPECT_FALSE(hits(2.5, 0.5));  // outside
+}
+
+TEST(Polygon, RejectsPointsOutOfPlane) {
+  EXPECT_EQ(scene_error(R"({"camera": {"type": "pinhole"},
+    "shapes": [{"type": "polygon", "points": [0,0,0, 1,0,0, 1,1,0.5, 0,1,0]}]})"),
+            "test.json:2: \"points\": the points are not in one plane");
+}
+
 }  // namespace
 }  // namespace glint::test
