@@ -11,16 +11,22 @@ namespace {
 
 class Whitted final : public SamplingIntegrator {
  public:
-  explicit Whitted(const Params& p) : max_depth_(p.get_int("max_depth")), cutoff_(p.get_float("cutoff")) {}
+  explicit Whitted(const Params& p)
+      : max_depth_(p.get_int("max_depth")), cutoff_(p.get_float("cutoff")), max_rays_(p.get_int("max_rays")) {}
 
   Color li(const Scene& scene, const Ray& ray, Sampler& sampler, AovSample* aov) const override {
-    return trace(scene, ray, 0, 1.0, sampler, aov);
+    int budget = max_rays_;
+    return trace(scene, ray, 0, 1.0, budget, sampler, aov);
   }
   std::string name() const override { return "whitted"; }
 
  private:
-  Color trace(const Scene& scene, const Ray& ray, int depth, double weight, Sampler& sampler, AovSample* aov) const {
-    if (depth >= max_depth_ || weight < cutoff_) return Color(0.0);
+  // `budget` counts the rays this camera sample may still trace: a ray tree branches at every
+  // dielectric, so with a zero cut-off and a deep limit it would grow as 2^depth.
+  Color trace(const Scene& scene, const Ray& ray, int depth, double weight, int& budget, Sampler& sampler,
+              AovSample* aov) const {
+    if (depth >= max_depth_ || weight < cutoff_ || budget <= 0) return Color(0.0);
+    --budget;
     Hit hit;
     if (!scene.intersect(ray, hit)) return scene.background;
     const Material* m = hit.material;
@@ -55,13 +61,15 @@ class Whitted final : public SamplingIntegrator {
       const double w = weight * max_component(b.weight);
       if (w < cutoff_) continue;
       const bool faded = fade && ((b.lobe & kLobeTransmission) || b.total_internal_reflection);
-      L += (faded ? inside : Color(1.0)) * b.weight * trace(scene, hit.spawn(b.direction), depth + 1, w, sampler, nullptr);
+      L += (faded ? inside : Color(1.0)) * b.weight *
+           trace(scene, hit.spawn(b.direction), depth + 1, w, budget, sampler, nullptr);
     }
     return L;
   }
 
   int max_depth_;
   double cutoff_;
+  int max_rays_;
 };
 
 }  // namespace
@@ -77,6 +85,8 @@ GLINT_PLUGIN(registry) {
                   Range::closed(1, 256)},
                  {"cutoff", ParamType::Float, 1.0 / 255, "Rays weighing less return black (POV-Ray adc_bailout)",
                   Range::closed(0, 1)},
+                 {"max_rays", ParamType::Int, 10000, "Most rays one camera sample's ray tree may trace",
+                  Range::closed(1, 1 << 24)},
              }},
       [](const Params& p) { return std::make_unique<Whitted>(p); });
 }

@@ -37,7 +37,8 @@ GLINT_PLUGIN(registry) {
   registry.add<Material>(
       Schema{"material", "mirror", "A perfect mirror with an optional tint and Fresnel falloff.",
              {
-                 {"tint", ParamType::Texture, 1.0, "Reflected colour", Range::non_negative()},
+                 {"tint", ParamType::Texture, 1.0, "Reflected colour (a mirror reflects at most what arrives)",
+                  Range::closed(0, 1)},
                  {"fresnel", ParamType::Bool, false, "Weight reflection by the dielectric Fresnel reflectance"},
                  {"ior", ParamType::Float, 1.5, "Index of refraction for the Fresnel term", Range::positive()},
              }},

@@ -86,7 +86,7 @@ GLINT_PLUGIN(registry) {
                  {"phong_size", ParamType::Float, 40.0, "Phong exponent", Range::non_negative()},
                  {"specular", ParamType::Float, 0.0, "Blinn highlight strength", Range::non_negative()},
                  {"roughness", ParamType::Float, 0.05, "Blinn roughness (exponent 1/roughness)", Range::positive()},
-                 {"reflection", ParamType::Color, 0.0, "Mirror reflection colour", Range::non_negative()},
+                 {"reflection", ParamType::Color, 0.0, "Mirror reflection colour", Range::closed(0, 1)},
              }},
       [](const Params& p) { return std::make_unique<Phong>(p); });
 }

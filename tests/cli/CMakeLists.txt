@@ -13,3 +13,10 @@ add_test(NAME render.bundled_scenes
          COMMAND glint_app render ${PROJECT_SOURCE_DIR}/scenes -o ${CMAKE_CURRENT_BINARY_DIR}/bundled
                  --resolution 96x72 --spp 2 --quiet)
 set_tests_properties(render.bundled_scenes PROPERTIES TIMEOUT 600)
+
+# A ray tree that would branch 2^64 times ends within the per-sample ray budget (the time limit
+# fails the test if it does not).
+add_test(NAME render.ray_tree_budget
+         COMMAND glint_app render ${CMAKE_CURRENT_SOURCE_DIR}/scenes/ray_tree_explosion.json
+                 -o ${CMAKE_CURRENT_BINARY_DIR}/budget --quiet)
+set_tests_properties(render.ray_tree_budget PROPERTIES TIMEOUT 120)
