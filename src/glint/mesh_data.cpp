@@ -123,6 +123,37 @@ struct GltfReader {
   }
 };
 
+// File access for tinygltf's external buffers. Its defaults expand paths with wordexp (which
+// runs command substitutions written in a URI) and read a folder as a file of absurd size.
+bool file_exists(const std::string& path, void*) {
+  std::error_code ec;
+  return std::filesystem::is_regular_file(path, ec);
+}
+std::string expand_path(const std::string& path, void*) { return path; }
+bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    if (err) *err += "not a file: " + path + "\n";
+    return false;
+  }
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec || size > (uintmax_t(1) << 32)) {
+    if (err) *err += "cannot read " + path + "\n";
+    return false;
+  }
+  std::ifstream in(path, std::ios::binary);
+  out->resize(size_t(size));
+  if (size > 0 && !in.read(reinterpret_cast<char*>(out->data()), std::streamsize(size))) {
+    if (err) *err += "cannot read " + path + "\n";
+    return false;
+  }
+  return true;
+}
+bool write_whole_file(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+  if (err) *err += "glint does not write glTF files\n";
+  return false;
+}
+
 }  // namespace
 
 MeshData parse_gltf_meshes(const uint8_t* data, size_t size, const std::string& name,
@@ -132,6 +163,7 @@ MeshData parse_gltf_meshes(const uint8_t* data, size_t size, const std::string& 
   loader.SetImageLoader([](tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*,
                            int, void*) { return true; },
                         nullptr);
+  loader.SetFsCallbacks(tinygltf::FsCallbacks{file_exists, expand_path, read_whole_file, write_whole_file, nullptr});
   tinygltf::Model model;
   std::string err, warn;
   if (size > std::numeric_limits<unsigned int>::max()) throw std::runtime_error(name + ": larger than 4 GiB");
