@@ -58,12 +58,8 @@ FilmRegion Film::whole(const FilmSettings& s) { return {0, 0, s.width, s.height,
 
 Film::Film(const FilmSettings& settings) : Film(settings, whole(settings)) {}
 
-Film::Film(const FilmSettings& settings, const FilmRegion& region) : settings_(settings), region_(region) {
-  // calloc: large zeroed blocks come straight from the kernel, zeroed when first touched.
-  const size_t n = std::max<size_t>(1, size_t(region.width()) * size_t(region.height()));
-  pixels_.reset(static_cast<PixelSum*>(std::calloc(n, sizeof(PixelSum))));
-  if (!pixels_) throw std::bad_alloc();
-}
+Film::Film(const FilmSettings& settings, const FilmRegion& region)
+    : settings_(settings), region_(region), pixels_(size_t(region.width()) * size_t(region.height())) {}
 
 void Film::set(int x, int y, const PixelValue& v) {
   PixelSum& s = sum(x, y);

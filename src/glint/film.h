@@ -39,8 +39,7 @@ struct PixelValue {
 
 // One pixel's samples, summed in fixed point (32 fractional bits, 128-bit integers). Integer
 // addition is associative, so however a pixel's samples are split into passes or machines, the
-// parts' sums merge to exactly the bits one render gives. All-zero bytes are an empty pixel, so
-// a film's pixels can come from zeroed pages the tiles touch first.
+// parts' sums merge to exactly the bits one render gives.
 struct PixelSum {
   static constexpr double kScale = 4294967296.0;  // 2^32
   static constexpr double kLimit = 1073741824.0;  // radiance per sample is clamped to 2^30
@@ -106,10 +105,7 @@ class Film {
   };
   FilmSettings settings_;
   FilmRegion region_;
-  struct Free {
-    void operator()(PixelSum* p) const { std::free(p); }
-  };
-  std::unique_ptr<PixelSum[], Free> pixels_;
+  std::vector<PixelSum> pixels_;
   std::unique_ptr<NonFiniteLog> log_ = std::make_unique<NonFiniteLog>();
 };
 
