@@ -1,5 +1,5 @@
 // An axis-aligned box in object space (any orientation through its transform), by the slab
-// method (Kay and Kajiya 1986).
+// method (glint::clip_to_box).
 #include "glint/plugin.h"
 
 namespace glint {
@@ -17,19 +17,8 @@ class Box final : public AnalyticShape {
   Bounds3 object_bounds() const override { return box_; }
 
   bool intersect_object(const Ray& ray, double tmax, double& t, Vec2& uv) const override {
-    double t0 = -kInfinity, t1 = kInfinity;
-    for (int a = 0; a < 3; ++a) {
-      const double inv = 1.0 / ray.direction[a];  // +-inf for a ray parallel to the slab
-      double ta = (box_.lo[a] - ray.origin[a]) * inv, tb = (box_.hi[a] - ray.origin[a]) * inv;
-      if (std::isnan(ta) || std::isnan(tb)) {  // parallel and on a slab plane: inside iff within
-        if (ray.origin[a] < box_.lo[a] || ray.origin[a] > box_.hi[a]) return false;
-        continue;
-      }
-      if (ta > tb) std::swap(ta, tb);
-      t0 = std::max(t0, ta);
-      t1 = std::min(t1, tb);
-    }
-    if (t0 > t1) return false;
+    double t0, t1;
+    if (!clip_to_box(ray, box_, t0, t1)) return false;
     uv = Vec2(0.0);
     if (t0 > ray.tmin && t0 < tmax) t = t0;
     else if (t1 > ray.tmin && t1 < tmax) t = t1;

@@ -78,18 +78,7 @@ class Torus final : public AnalyticShape {
     const Vec3 pad = 1e-6 * (b.hi - b.lo);
     b.lo -= pad;
     b.hi += pad;
-    t0 = -kInfinity, t1 = kInfinity;
-    for (int a = 0; a < 3; ++a) {
-      if (ray.direction[a] == 0) {
-        if (ray.origin[a] < b.lo[a] || ray.origin[a] > b.hi[a]) return false;
-        continue;
-      }
-      double ta = (b.lo[a] - ray.origin[a]) / ray.direction[a], tb = (b.hi[a] - ray.origin[a]) / ray.direction[a];
-      if (ta > tb) std::swap(ta, tb);
-      t0 = std::max(t0, ta);
-      t1 = std::min(t1, tb);
-    }
-    return t0 <= t1;
+    return clip_to_box(ray, b, t0, t1);
   }
 
   double major_, minor_;

@@ -15,6 +15,21 @@ Vec3 offset_ray_origin(const Vec3& p, const Vec3& p_error, const Vec3& ng, const
   return o;
 }
 
+bool clip_to_box(const Ray& ray, const Bounds3& box, double& t0, double& t1) {
+  t0 = -kInfinity, t1 = kInfinity;
+  for (int a = 0; a < 3; ++a) {
+    if (ray.direction[a] == 0) {  // parallel to the slab: inside it or not at all
+      if (ray.origin[a] < box.lo[a] || ray.origin[a] > box.hi[a]) return false;
+      continue;
+    }
+    double ta = (box.lo[a] - ray.origin[a]) / ray.direction[a], tb = (box.hi[a] - ray.origin[a]) / ray.direction[a];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  return t0 <= t1;
+}
+
 Ray Hit::spawn(const Vec3& d) const {
   Ray ray;
   ray.origin = offset_ray_origin(p, p_error, ng, d);

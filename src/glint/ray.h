@@ -52,4 +52,8 @@ struct Hit {
 
 Vec3 offset_ray_origin(const Vec3& p, const Vec3& p_error, const Vec3& ng, const Vec3& d);
 
+// The parameter interval [t0, t1] in which the ray's line is inside the box (slab method, Kay and
+// Kajiya 1986), whatever tmin and tmax say; false if it misses.
+bool clip_to_box(const Ray& ray, const Bounds3& box, double& t0, double& t1);
+
 }  // namespace glint
