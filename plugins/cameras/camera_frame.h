@@ -36,6 +36,11 @@ struct CameraFrame {
     pixel_dy = -up / double(film.height);
   }
 
+  // One pixel's height on the plane through p facing the camera (pixels are square).
+  double pixel_footprint(const Vec3& p) const {
+    return std::abs(glm::dot(p - position, forward)) * glm::length(pixel_dy);
+  }
+
   // Direction through a film position ((0,0) top left, (1,1) bottom right); not unit length.
   Vec3 direction(const Vec2& film) const { return forward + (film.x - 0.5) * right + (0.5 - film.y) * up; }
 };

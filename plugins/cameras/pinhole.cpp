@@ -23,6 +23,7 @@ class PinholeCamera final : public Camera {
     return ray;
   }
   Vec3 position() const override { return frame_.position; }
+  double pixel_footprint(const Vec3& p) const override { return frame_.pixel_footprint(p); }
 
  private:
   CameraFrame frame_;

@@ -36,6 +36,7 @@ class ThinLensCamera final : public Camera {
   }
   bool has_lens() const override { return aperture_radius_ > 0; }
   Vec3 position() const override { return frame_.position; }
+  double pixel_footprint(const Vec3& p) const override { return frame_.pixel_footprint(p); }
 
  private:
   CameraFrame frame_;

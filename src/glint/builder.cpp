@@ -59,6 +59,14 @@ std::shared_ptr<const Material> BuildContext::material(const Node& value) {
   return registry_.create<Material>(value, this);
 }
 
+std::shared_ptr<Shape> BuildContext::shape(const Node& value) {
+  auto shape = registry_.create<Shape>(value, this);
+  const Node material = value.member("material");
+  if (!material.json->is_null()) shape->set_material(this->material(material));
+  if (value.has("name")) shape->set_name(value.member("name").json->get<std::string>());
+  return shape;
+}
+
 namespace {
 
 void describe_into(SceneDescription& d, const std::shared_ptr<const Document>& document,
@@ -165,18 +173,18 @@ std::unique_ptr<Scene> build_scene(const SceneDescription& d, const Registry& re
     context.materials[name] = m;
     scene->materials[name] = m;
   }
-  scene->set_camera(registry.create<Camera>(d.camera, &context));
+  auto camera = registry.create<Camera>(d.camera, &context);
+  context.set_camera(camera.get());
+  scene->set_camera(std::move(camera));
 
   static const Json whitted = {{"type", "whitted"}};
   const Node integrator = d.integrator.json->is_null() ? Node{&whitted, nullptr} : d.integrator;
   scene->set_integrator(registry.create<Integrator>(integrator, &context));
 
   for (const Node& n : d.shapes) {
-    auto shape = registry.create<Shape>(n, &context);
-    const Node material = n.member("material");
-    if (!material.json->is_null()) shape->set_material(context.material(material));
-    else context.warn(n.location(), "shape has no \"material\"; it renders black");
-    if (n.has("name")) shape->set_name(n.member("name").json->get<std::string>());
+    auto shape = context.shape(n);
+    if (!shape->material() && !shape->has_part_materials())
+      context.warn(n.location(), "shape has no \"material\"; it renders black");
     scene->add_shape(std::move(shape));
   }
   for (const Node& n : d.lights) scene->add_light(registry.create<Light>(n, &context));

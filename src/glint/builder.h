@@ -42,6 +42,12 @@ class BuildContext {
   std::shared_ptr<const Texture> texture(const Node& value);
   // A name of the scene's "materials", or an inline material object.
   std::shared_ptr<const Material> material(const Node& value);
+  // A shape object with its "material" and "name" applied (top-level shapes and CSG operands).
+  std::shared_ptr<Shape> shape(const Node& value);
+
+  // The scene's camera, once built: shapes that tessellate read pixel footprints from it.
+  const Camera* camera() const { return camera_; }
+  void set_camera(const Camera* camera) { camera_ = camera; }
 
   const FilmSettings& film() const { return film_; }
   const Registry& registry() const { return registry_; }
@@ -57,6 +63,7 @@ class BuildContext {
  private:
   const Registry& registry_;
   FilmSettings film_;
+  const Camera* camera_ = nullptr;
   std::vector<std::string> warnings_;
 };
 

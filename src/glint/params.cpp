@@ -63,6 +63,9 @@ std::string_view to_string(ParamType type) {
     case ParamType::Texture: return "color|texture";
     case ParamType::Material: return "material";
     case ParamType::Path: return "path";
+    case ParamType::Shape: return "shape";
+    case ParamType::Shapes: return "shape[]";
+    case ParamType::Transforms: return "transform[]";
   }
   return "?";
 }
@@ -222,6 +225,18 @@ void Params::validate(const ParamSpec& p, const Node& v) const {
     case ParamType::Material:
       if (!j.is_string() && !j.is_object()) type_error("a material name or a material object");
       break;
+    case ParamType::Shape:
+      if (!j.is_object()) type_error("a shape object {\"type\": ...}");
+      break;
+    case ParamType::Shapes:
+      if (!j.is_array() || j.empty()) type_error("a non-empty array of shape objects");
+      for (const auto& e : j)
+        if (!e.is_object()) Node{&e, v.document}.fail(key + " must hold shape objects {\"type\": ...}");
+      break;
+    case ParamType::Transforms:
+      if (!j.is_array()) type_error("an array of transforms");
+      for (const auto& e : j) parse_transform(Node{&e, v.document});
+      break;
   }
 }
 
@@ -302,6 +317,22 @@ std::shared_ptr<const Texture> Params::get_texture(std::string_view name) const 
 
 std::shared_ptr<const Material> Params::get_material(std::string_view name) const {
   return context_->material(value(name));
+}
+
+std::shared_ptr<Shape> Params::get_shape(std::string_view name) const { return context_->shape(value(name)); }
+
+std::vector<std::shared_ptr<Shape>> Params::get_shapes(std::string_view name) const {
+  const Node list = value(name);
+  std::vector<std::shared_ptr<Shape>> shapes;
+  for (const auto& e : *list.json) shapes.push_back(context_->shape(Node{&e, list.document}));
+  return shapes;
+}
+
+std::vector<Transform> Params::get_transforms(std::string_view name) const {
+  const Node list = value(name);
+  std::vector<Transform> transforms;
+  for (const auto& e : *list.json) transforms.push_back(parse_transform(Node{&e, list.document}));
+  return transforms;
 }
 
 Transform parse_transform(const Node& node) {

@@ -18,6 +18,7 @@ namespace glint {
 
 class Texture;
 class Material;
+class Shape;
 class BuildContext;
 
 enum class ParamType {
@@ -33,6 +34,9 @@ enum class ParamType {
   Texture,    // a colour, or a texture object {"type": ...}
   Material,   // the name of a scene material, or an inline material object
   Path,       // a file path, relative to the scene file
+  Shape,      // a shape object {"type": ...}, e.g. what an instance places
+  Shapes,     // an array of shape objects, e.g. the operands of a CSG
+  Transforms, // an array of transforms
 };
 
 std::string_view to_string(ParamType type);
@@ -110,6 +114,9 @@ class Params {
   // A constant colour becomes a constant texture, so materials read every colour one way.
   std::shared_ptr<const Texture> get_texture(std::string_view name) const;
   std::shared_ptr<const Material> get_material(std::string_view name) const;
+  std::shared_ptr<Shape> get_shape(std::string_view name) const;
+  std::vector<std::shared_ptr<Shape>> get_shapes(std::string_view name) const;
+  std::vector<Transform> get_transforms(std::string_view name) const;
 
   bool has(std::string_view name) const;  // written in the scene (not defaulted)
   SourceLocation location(std::string_view name) const;

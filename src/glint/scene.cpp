@@ -5,7 +5,7 @@ namespace glint {
 void Scene::finalize() {
   for (const auto& shape : shapes_) {
     shape->build(accel_);
-    if (shape->material() && shape->material()->lobes() & kLobeTransmission) has_transparency_ = true;
+    if (shape->transparent()) has_transparency_ = true;
   }
   accel_.commit();
   for (const auto& light : lights_) light->preprocess(*this);
@@ -14,10 +14,11 @@ void Scene::finalize() {
 bool Scene::intersect(const Ray& ray, Hit& hit) const {
   RawHit raw;
   if (!accel_.intersect(ray, raw)) return false;
+  hit.material = nullptr;
   raw.shape->fill_hit(ray, raw, hit);
   hit.shape = raw.shape;
   hit.primitive = int(raw.primitive);
-  hit.material = raw.shape->material();
+  if (!hit.material) hit.material = raw.shape->material();  // a composite may name its part's
   hit.wo = -glm::normalize(ray.direction);
   hit.front_face = glm::dot(ray.direction, hit.ng) < 0;
   return true;

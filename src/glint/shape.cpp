@@ -1,5 +1,9 @@
 #include "glint/shape.h"
 
+#include "glint/material.h"
+
+#include <stdexcept>
+
 namespace glint {
 
 Ray AnalyticShape::to_object(const Ray& ray) const {
@@ -14,6 +18,28 @@ bool AnalyticShape::intersect(const Ray& ray, size_t, double tmax, double& t, Ve
   return intersect_object(to_object(ray), tmax, t, uv);
 }
 
+bool Shape::transparent() const { return material_ && material_->lobes() & kLobeTransmission; }
+
+void AnalyticShape::crossings_object(const Ray&, std::vector<Crossing>&) const {
+  throw std::logic_error("crossings_object called on an open shape");
+}
+
+void AnalyticShape::crossings(const Ray& ray, std::vector<Crossing>& out) const {
+  crossings_object(to_object(ray), out);
+}
+
+LocalSurface AnalyticShape::surface(const Ray& ray, double t, const Vec2& uv) const {
+  LocalSurface s = surface_object(to_object(ray), t, uv);
+  if (to_world_.is_identity()) return s;
+  LocalSurface w = s;
+  w.p = to_world_.point(s.p);
+  w.p_error = to_world_.point_error(s.p, s.p_error);
+  w.n = to_world_.normal(s.n);
+  w.dpdu = to_world_.vector(s.dpdu);
+  w.dpdv = to_world_.vector(s.dpdv);
+  return w;
+}
+
 void AnalyticShape::fill_hit(const Ray& ray, const RawHit& raw, Hit& hit) const {
   const LocalSurface s = surface_object(to_object(ray), raw.t, raw.uv);
   hit.t = raw.t;
@@ -25,6 +51,7 @@ void AnalyticShape::fill_hit(const Ray& ray, const RawHit& raw, Hit& hit) const 
   hit.dpdu = to_world_.vector(s.dpdu);
   hit.dpdv = to_world_.vector(s.dpdv);
   hit.uv = s.uv;
+  hit.material = s.material;
 }
 
 }  // namespace glint

@@ -8,6 +8,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace glint {
 
@@ -23,6 +24,10 @@ class Shape : public Object {
   virtual Bounds3 bounds() const = 0;
   virtual std::string summary() const = 0;  // one line for `glint info`
   virtual size_t triangle_count() const { return 0; }
+  // Whether any surface of the shape transmits light (shadow rays then walk through it).
+  virtual bool transparent() const;
+  // Composites whose parts carry their own materials need none of their own.
+  virtual bool has_part_materials() const { return false; }
 
   // Set by the scene builder from the parameters every shape has.
   void set_material(std::shared_ptr<const Material> m) { material_ = std::move(m); }
@@ -42,6 +47,15 @@ struct LocalSurface {
   Vec3 n{0.0};  // outward normal, any length
   Vec3 dpdu{0.0}, dpdv{0.0};
   Vec2 uv{0.0};
+  const Material* material = nullptr;  // set by composites whose parts have their own
+};
+
+// Where a ray's line crosses the surface of a closed shape, and which way. CSG walks these.
+struct Crossing {
+  double t = 0.0;
+  bool entering = true;  // the line goes from outside to inside
+  Vec2 uv{0.0};          // what surface_object needs besides t
+  int part = 0;          // for composites: which child made it
 };
 
 // A shape solved in its own frame: the ray is taken into object space (in double, so t is the
@@ -54,6 +68,15 @@ class AnalyticShape : public Shape, public UserGeometry {
   virtual Bounds3 object_bounds() const = 0;
   virtual bool intersect_object(const Ray& ray, double tmax, double& t, Vec2& uv) const = 0;
   virtual LocalSurface surface_object(const Ray& ray, double t, const Vec2& uv) const = 0;
+
+  // Closed shapes bound a solid and can be CSG operands: they list every crossing of the ray's
+  // whole line (any t, sorted by t) in object space. Open ones (disc, clipped quadric) cannot.
+  virtual bool closed() const { return false; }
+  virtual void crossings_object(const Ray& ray, std::vector<Crossing>& out) const;
+
+  // The same queries for a ray in the frame the shape is placed in (the world, or a parent CSG).
+  void crossings(const Ray& ray, std::vector<Crossing>& out) const;
+  LocalSurface surface(const Ray& ray, double t, const Vec2& uv) const;
 
   void build(Accel& accel) override { accel.add_user_geometry(this, this); }
   Bounds3 bounds() const override { return to_world_.bounds(object_bounds()); }

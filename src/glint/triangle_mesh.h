@@ -1,0 +1,38 @@
+// A triangle mesh shape, handed to Embree as native triangles: what the mesh, bezier_patch and
+// subdiv plugins all end in. Hit points are rebuilt in double from the barycentrics; the error
+// bound covers Embree's float arithmetic, so rays leaving the surface cannot hit it again.
+#pragma once
+
+#include "glint/mesh_data.h"
+#include "glint/params.h"
+#include "glint/shape.h"
+
+namespace glint {
+
+class TriangleMesh : public Shape {
+ public:
+  // Places data in the world; degenerate triangles are skipped with a warning, non-finite or
+  // out-of-range vertices are errors at the parameter `source`. smooth: vertex normals from the
+  // faces when data has none.
+  TriangleMesh(const MeshData& data, const Transform& to_world, const Params& p, const char* source,
+               bool smooth, std::string label = "mesh");
+
+  void build(Accel& accel) override;
+  void fill_hit(const Ray& ray, const RawHit& raw, Hit& hit) const override;
+  Bounds3 bounds() const override { return bounds_; }
+  size_t triangle_count() const override { return indices_.size() / 3; }
+  std::string summary() const override;
+
+ private:
+  Vec3 vertex(uint32_t i) const { return Vec3(positions_[3 * i], positions_[3 * i + 1], positions_[3 * i + 2]); }
+  std::vector<Vec3> smooth_normals(const MeshData& data) const;
+
+  std::string label_;
+  std::vector<float> positions_;  // world space, float: what Embree intersects
+  std::vector<uint32_t> indices_;
+  std::vector<Vec3> normals_;
+  std::vector<Vec2> uvs_;
+  Bounds3 bounds_;
+};
+
+}  // namespace glint
