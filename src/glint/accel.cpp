@@ -27,15 +27,29 @@ RTCDevice shared_device() {
 }
 
 // The intersection context: Embree's, followed by the double-precision ray and the best
-// analytic hit so far (Embree only keeps float).
+// analytic hit so far (Embree only keeps float). Inside an instance, analytic shapes get the
+// double ray in the prototype's frame.
 struct Context {
-  explicit Context(const Ray& r) : ray(&r) { rtcInitIntersectContext(&embree); }
+  using Placements = std::vector<const Transform*>;
+  Context(const Ray& r, const Placements& p) : ray(&r), placements(&p) { rtcInitIntersectContext(&embree); }
   RTCIntersectContext embree;
   const Ray* ray;
+  const Placements* placements;  // the instance transforms, by geometry id
   double best_t = kInfinity;
+  unsigned best_instance = RTC_INVALID_GEOMETRY_ID;
   unsigned best_geometry = RTC_INVALID_GEOMETRY_ID;
   unsigned best_primitive = 0;
   Vec2 best_uv{0.0};
+
+  // The double ray in the frame of the instance Embree is traversing (t is the same in both).
+  Ray local_ray(unsigned instance) const {
+    if (instance == RTC_INVALID_GEOMETRY_ID) return *ray;
+    const Transform& m = *(*placements)[instance];
+    Ray local = *ray;
+    local.origin = m.inverse_point(ray->origin);
+    local.direction = m.inverse_vector(ray->direction);
+    return local;
+  }
 };
 
 RTCRay to_embree(const Ray& r) {
@@ -78,12 +92,14 @@ void user_intersect(const RTCIntersectFunctionNArguments* args) {
   RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
   RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, args->N);
   const float tfar = RTCRayN_tfar(ray, args->N, 0);
-  const bool best_is_ours = RTCHitN_geomID(hit, args->N, 0) == ctx->best_geometry &&
-                            ctx->best_geometry != RTC_INVALID_GEOMETRY_ID;
+  const unsigned instance = args->context->instID[0];
+  const bool best_is_ours = ctx->best_geometry != RTC_INVALID_GEOMETRY_ID &&
+                            RTCHitN_geomID(hit, args->N, 0) == ctx->best_geometry &&
+                            RTCHitN_instID(hit, args->N, 0, 0) == ctx->best_instance;
   const double tmax = best_is_ours ? ctx->best_t : std::min(double(tfar), ctx->ray->tmax);
   double t;
   Vec2 uv;
-  if (!g->intersect(*ctx->ray, args->primID, tmax, t, uv)) return;
+  if (!g->intersect(ctx->local_ray(instance), args->primID, tmax, t, uv)) return;
   RTCRayN_tfar(ray, args->N, 0) = float(t);
   RTCHitN_Ng_x(hit, args->N, 0) = 0.f;
   RTCHitN_Ng_y(hit, args->N, 0) = 0.f;
@@ -92,8 +108,9 @@ void user_intersect(const RTCIntersectFunctionNArguments* args) {
   RTCHitN_v(hit, args->N, 0) = float(uv.y);
   RTCHitN_primID(hit, args->N, 0) = args->primID;
   RTCHitN_geomID(hit, args->N, 0) = args->geomID;
-  RTCHitN_instID(hit, args->N, 0, 0) = args->context->instID[0];
+  RTCHitN_instID(hit, args->N, 0, 0) = instance;
   ctx->best_t = t;
+  ctx->best_instance = instance;
   ctx->best_geometry = args->geomID;
   ctx->best_primitive = args->primID;
   ctx->best_uv = uv;
@@ -106,7 +123,7 @@ void user_occluded(const RTCOccludedFunctionNArguments* args) {
   const double tmax = std::min(double(RTCRayN_tfar(args->ray, args->N, 0)), ctx->ray->tmax);
   double t;
   Vec2 uv;
-  if (g->intersect(*ctx->ray, args->primID, tmax, t, uv))
+  if (g->intersect(ctx->local_ray(args->context->instID[0]), args->primID, tmax, t, uv))
     RTCRayN_tfar(args->ray, args->N, 0) = -std::numeric_limits<float>::infinity();
 }
 
@@ -114,6 +131,8 @@ void user_occluded(const RTCOccludedFunctionNArguments* args) {
 
 struct Accel::Impl {
   RTCScene scene = nullptr;
+  Context::Placements transforms;  // by geometry id; set for instances only
+  std::vector<unsigned> placements;   // which placement of its owner an instance is
 };
 
 Accel::Accel() : impl_(std::make_unique<Impl>()) {
@@ -158,6 +177,26 @@ unsigned Accel::add_user_geometry(const UserGeometry* geometry, const Shape* own
   return id;
 }
 
+unsigned Accel::add_instance(const Accel& prototype, const Transform& to_world, const Shape* owner,
+                             unsigned placement) {
+  RTCGeometry geom = rtcNewGeometry(shared_device(), RTC_GEOMETRY_TYPE_INSTANCE);
+  rtcSetGeometryInstancedScene(geom, prototype.impl_->scene);
+  float m[12];  // 3x4, column-major
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 3; ++r) m[3 * c + r] = float(to_world.matrix()[c][r]);
+  rtcSetGeometryTransform(geom, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, m);
+  rtcCommitGeometry(geom);
+  const unsigned id = rtcAttachGeometry(impl_->scene, geom);
+  rtcReleaseGeometry(geom);
+  if (owners_.size() <= id) owners_.resize(id + 1, nullptr);
+  owners_[id] = owner;
+  impl_->transforms.resize(owners_.size(), nullptr);
+  impl_->transforms[id] = &to_world;
+  impl_->placements.resize(owners_.size(), kNoGeometry);
+  impl_->placements[id] = placement;
+  return id;
+}
+
 void Accel::commit() { rtcCommitScene(impl_->scene); }
 
 // Embree requires finite float rays; a ray that does not fit in float hits nothing.
@@ -168,7 +207,7 @@ bool traceable(const RTCRay& r) {
 }
 
 bool Accel::intersect(const Ray& ray, RawHit& out) const {
-  Context ctx(ray);
+  Context ctx(ray, impl_->transforms);
   RTCRayHit rh;
   rh.ray = to_embree(ray);
   if (!traceable(rh.ray)) return false;
@@ -178,8 +217,15 @@ bool Accel::intersect(const Ray& ray, RawHit& out) const {
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
   out.geometry = rh.hit.geomID;
   out.primitive = rh.hit.primID;
-  out.shape = owners_[rh.hit.geomID];
-  if (rh.hit.geomID == ctx.best_geometry && rh.hit.primID == ctx.best_primitive) {
+  if (const unsigned inst = rh.hit.instID[0]; inst != RTC_INVALID_GEOMETRY_ID) {
+    out.shape = owners_[inst];
+    out.instance = impl_->placements[inst];
+  } else {
+    out.shape = owners_[rh.hit.geomID];
+    out.instance = kNoGeometry;
+  }
+  if (rh.hit.geomID == ctx.best_geometry && rh.hit.primID == ctx.best_primitive &&
+      rh.hit.instID[0] == ctx.best_instance) {
     out.t = ctx.best_t;
     out.uv = ctx.best_uv;
   } else {
@@ -190,7 +236,7 @@ bool Accel::intersect(const Ray& ray, RawHit& out) const {
 }
 
 bool Accel::occluded(const Ray& ray) const {
-  Context ctx(ray);
+  Context ctx(ray, impl_->transforms);
   RTCRay r = to_embree(ray);
   if (!traceable(r)) return false;
   rtcOccluded1(impl_->scene, &ctx.embree, &r);

@@ -5,6 +5,7 @@
 
 #include "glint/math.h"
 #include "glint/ray.h"
+#include "glint/transform.h"
 
 #include <cstdint>
 #include <memory>
@@ -21,7 +22,9 @@ struct RawHit {
   unsigned primitive = 0;
   double t = kInfinity;
   Vec2 uv{0.0};  // barycentrics for triangles; the shape's own for analytic ones
-  const Shape* shape = nullptr;
+  const Shape* shape = nullptr;  // for a hit inside an instance: the instancing shape
+  unsigned instance = kNoGeometry;  // which placement of that shape; geometry and primitive are
+                                    // then the prototype's
 };
 
 // What an analytic shape gives the acceleration layer: bounds and a ray query per primitive.
@@ -46,6 +49,10 @@ class Accel {
   unsigned add_triangles(const std::vector<float>& positions, size_t vertex_count,
                          const std::vector<uint32_t>& indices, const Shape* owner);
   unsigned add_user_geometry(const UserGeometry* geometry, const Shape* owner);
+  // Places a committed prototype (another Accel) by to_world; hits report owner and placement.
+  // Instances hold references, not copies (thousands cost little more memory than one), so
+  // prototype and to_world must outlive this Accel.
+  unsigned add_instance(const Accel& prototype, const Transform& to_world, const Shape* owner, unsigned placement);
   void commit();
 
   bool intersect(const Ray& ray, RawHit& hit) const;
