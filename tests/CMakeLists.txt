@@ -10,6 +10,12 @@ if(GLINT_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
+# Instancing: 10,000 placements of a 100k-triangle mesh in about one copy's memory.
+add_test(NAME instances.memory
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/instances/instance_memory.py
+                 --glint $<TARGET_FILE:glint_app> --copies 10000 --limit 1.25)
+set_tests_properties(instances.memory PROPERTIES TIMEOUT 300)
+
 # The corpus of broken inputs: every one must fail with its exact message and exit status 2.
 add_test(NAME bad_input_corpus COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bad/run_corpus.py)
 set_tests_properties(bad_input_corpus PROPERTIES TIMEOUT 600 ENVIRONMENT
