@@ -22,3 +22,24 @@ endif()
 if(NOT TARGET TinyGLTF::TinyGLTF)
   find_dependency(TinyGLTF)
 endif()
+
+# OpenSubdiv 3.5 (Far and Sdc, for the subdiv plugin only). Debian's OpenSubdivConfig.cmake names
+# a static libosdCPU.a that libosd-dev does not ship, so find_package(OpenSubdiv) fails: find the
+# header and the shared library directly. 3.5 is the first with PrimvarRefinerReal<double>.
+if(NOT TARGET OpenSubdiv::osdCPU)
+  find_path(OPENSUBDIV_INCLUDE_DIR opensubdiv/far/topologyRefinerFactory.h)
+  find_library(OPENSUBDIV_CPU_LIBRARY osdCPU)
+  if(NOT OPENSUBDIV_INCLUDE_DIR OR NOT OPENSUBDIV_CPU_LIBRARY)
+    message(FATAL_ERROR "OpenSubdiv 3.5 not found (opensubdiv/far/topologyRefinerFactory.h and libosdCPU): "
+                        "install Debian's libosd-dev (tools/setup.sh does), or set OPENSUBDIV_INCLUDE_DIR and "
+                        "OPENSUBDIV_CPU_LIBRARY")
+  endif()
+  file(STRINGS ${OPENSUBDIV_INCLUDE_DIR}/opensubdiv/version.h _osd_version REGEX "define OPENSUBDIV_VERSION_NUMBER")
+  string(REGEX MATCH "[0-9]+" _osd_version "${_osd_version}")
+  if(_osd_version LESS 30500)
+    message(FATAL_ERROR "OpenSubdiv ${_osd_version} in ${OPENSUBDIV_INCLUDE_DIR} is older than 3.5 (30500)")
+  endif()
+  add_library(OpenSubdiv::osdCPU SHARED IMPORTED GLOBAL)
+  set_target_properties(OpenSubdiv::osdCPU PROPERTIES IMPORTED_LOCATION ${OPENSUBDIV_CPU_LIBRARY}
+                        INTERFACE_INCLUDE_DIRECTORIES ${OPENSUBDIV_INCLUDE_DIR})
+endif()

@@ -9,6 +9,8 @@ glint_add_plugin(shape_disc shapes/disc.cpp)
 glint_add_plugin(shape_box shapes/box.cpp)
 glint_add_plugin(shape_torus shapes/torus.cpp)
 glint_add_plugin(shape_polygon shapes/polygon.cpp)
+glint_add_plugin(shape_subdiv shapes/subdiv.cpp)
+target_link_libraries(shape_subdiv PRIVATE OpenSubdiv::osdCPU)  # the one plugin that needs it
 glint_add_plugin(shape_bezier_patch shapes/bezier_patch.cpp shapes/bezier_tessellation.cpp)
 glint_add_plugin(shape_instance shapes/instance.cpp)
 glint_add_plugin(material_phong materials/phong.cpp)
