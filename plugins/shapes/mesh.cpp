@@ -34,10 +34,14 @@ MeshData inline_data(const Params& p) {
 std::unique_ptr<Shape> make_mesh(const Params& p) {
   if (p.has("file") == p.has("positions"))
     p.fail(p.has("file") ? "positions" : "file", "give either \"file\" (glTF) or inline \"positions\" and \"indices\"");
+  if (p.has("primitive") && !p.has("mesh")) p.fail("primitive", "needs \"mesh\" too");
+  if (p.has("mesh") && !p.has("file")) p.fail("mesh", "selects a mesh of a glTF \"file\"");
   MeshData data;
   if (p.has("file")) {
     try {
-      data = load_gltf_meshes(p.get_path("file"));
+      data = p.has("mesh") ? load_gltf_mesh(p.get_path("file"), int(p.get_int("mesh")),
+                                            p.has("primitive") ? int(p.get_int("primitive")) : -1)
+                           : load_gltf_meshes(p.get_path("file"));
     } catch (const std::exception& e) {
       p.fail("file", e.what());
     }
@@ -57,6 +61,10 @@ GLINT_PLUGIN(registry) {
       Schema{"shape", "mesh", "A triangle mesh from a glTF 2.0 file (.gltf/.glb) or inline arrays.",
              {
                  {"file", ParamType::Path, Default::none(), "glTF 2.0 file; every mesh of its default scene"},
+                 {"mesh", ParamType::Int, Default::none(),
+                  "Only this mesh of the file (index), in its own frame: no node transform", Range::non_negative()},
+                 {"primitive", ParamType::Int, Default::none(), "Only this primitive (index) of \"mesh\"",
+                  Range::non_negative()},
                  {"positions", ParamType::Floats, Default::none(), "Inline vertex positions, x y z per vertex"},
                  {"indices", ParamType::Ints, Default::none(), "Inline triangle indices, three per triangle",
                   Range::non_negative()},

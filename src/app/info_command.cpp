@@ -3,6 +3,7 @@
 
 #include "glint/accel.h"
 #include "glint/builder.h"
+#include "glint/gltf_scene.h"
 #include "glint/image_io.h"
 #include "glint/scene.h"
 
@@ -45,7 +46,8 @@ int info(int argc, char** argv) {
   const auto plugin_paths = args.values("--plugin-path");
   const auto paths = args.positional();
   if (paths.size() != 1) throw UsageError("info needs one scene or image file");
-  if (std::filesystem::path(paths[0]).extension() != ".json") return image_info(paths[0]);
+  const std::filesystem::path path(paths[0]);
+  if (path.extension() != ".json" && !is_gltf_path(path)) return image_info(paths[0]);
   Registry& reg = registry(plugin_paths);
   std::vector<std::string> warnings;
   auto scene = load_scene(paths[0], reg, assignments, {}, &warnings);

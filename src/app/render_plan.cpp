@@ -3,6 +3,7 @@
 #include "cli.h"
 
 #include "glint/film_parts.h"
+#include "glint/gltf_scene.h"
 #include "glint/image_io.h"
 
 #include <algorithm>
@@ -22,7 +23,10 @@ std::vector<Job> collect_jobs(const std::vector<std::string>& paths, const fs::p
       for (auto it = fs::recursive_directory_iterator(path, fs::directory_options::skip_permission_denied, ec);
            it != fs::recursive_directory_iterator(); it.increment(ec)) {
         if (ec) break;
-        if (it->is_regular_file(ec) && it->path().extension() == ".json") found.push_back(it->path());
+        if (!it->is_regular_file(ec)) continue;
+        // A glTF file without a camera is an asset that scenes use (a mesh), not a scene.
+        if (it->path().extension() == ".json" || (is_gltf_path(it->path()) && gltf_has_camera(it->path())))
+          found.push_back(it->path());
       }
       std::sort(found.begin(), found.end());
       for (const auto& f : found) jobs.push_back({f, outdir / fs::relative(f, path).replace_extension()});

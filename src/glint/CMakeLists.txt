@@ -1,6 +1,7 @@
 # libglint: the core, and the only library plugins link against.
 add_library(glint SHARED
-  accel.cpp builder.cpp color.cpp document.cpp film.cpp film_parts.cpp image_io.cpp material.cpp mesh_data.cpp
+  accel.cpp builder.cpp color.cpp document.cpp film.cpp film_parts.cpp gltf_scene.cpp image_io.cpp material.cpp
+  mesh_data.cpp
   params.cpp plugin.cpp polynomial.cpp ray.cpp render.cpp sampling.cpp scene.cpp shape.cpp transform.cpp
   triangle_mesh.cpp)
 add_library(glint::glint ALIAS glint)

@@ -1,5 +1,6 @@
 #include "glint/builder.h"
 
+#include "glint/gltf_scene.h"
 #include "glint/plugin.h"
 
 namespace glint {
@@ -211,6 +212,13 @@ std::unique_ptr<Scene> build_scene(const SceneDescription& d, const Registry& re
 std::unique_ptr<Scene> load_scene(const std::filesystem::path& file, const Registry& registry,
                                   const std::vector<std::string>& assignments,
                                   const BuildOverrides& overrides, std::vector<std::string>* warnings) {
+  if (is_gltf_path(file)) {
+    GltfScene gltf = translate_gltf_scene(file);  // holds the parsed file while its meshes build
+    for (const auto& a : assignments) gltf.document->apply_override(a);
+    auto scene = build_scene(describe_json_scene(gltf.document), registry, overrides, warnings);
+    if (warnings) warnings->insert(warnings->begin(), gltf.warnings.begin(), gltf.warnings.end());
+    return scene;
+  }
   auto document = Document::parse_file(file);
   for (const auto& a : assignments) document->apply_override(a);
   return build_scene(describe_json_scene(std::move(document)), registry, overrides, warnings);

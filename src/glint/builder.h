@@ -76,7 +76,8 @@ FilmSettings read_film(const SceneDescription& d, const BuildOverrides& override
 // The builder. Throws SceneError on the first problem; warnings go to *warnings.
 std::unique_ptr<Scene> build_scene(const SceneDescription& d, const Registry& registry,
                                    const BuildOverrides& overrides, std::vector<std::string>* warnings);
-// Parse, apply --set assignments, build.
+// Parse (a .gltf/.glb file through the glTF front end, anything else as JSON), apply --set
+// assignments, build.
 std::unique_ptr<Scene> load_scene(const std::filesystem::path& file, const Registry& registry,
                                   const std::vector<std::string>& assignments,
                                   const BuildOverrides& overrides, std::vector<std::string>* warnings);

@@ -176,6 +176,27 @@ std::shared_ptr<Document> Document::parse_string(const std::string& text, const 
   return doc;
 }
 
+std::shared_ptr<Document> Document::from_json(Json root, const std::string& name,
+                                              const std::filesystem::path& base_dir) {
+  auto doc = std::make_shared<Document>();
+  doc->name_ = name;
+  doc->base_dir_ = base_dir;
+  doc->root_ = std::move(root);
+  if (!doc->root_.is_object()) throw SceneError({name, 0}, "a scene must be one JSON object");
+  return doc;
+}
+
+void Document::locate(const Json& node, const SourceLocation& where) {
+  std::vector<const Json*> todo{&node};
+  while (!todo.empty()) {
+    const Json* n = todo.back();
+    todo.pop_back();
+    locations_[n] = where;
+    if (n->is_structured())
+      for (const auto& child : *n) todo.push_back(&child);
+  }
+}
+
 std::shared_ptr<Document> Document::parse_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SceneError({path.string(), 0}, "cannot open scene file: " + std::string(std::strerror(errno)));
@@ -218,15 +239,7 @@ void Document::apply_override(const std::string& assignment) {
     if (i + 1 < parts.size() && node->is_null()) *node = Json::object();
   }
   *node = std::move(value);
-  // The new node and any it holds are located at the command line.
-  std::vector<const Json*> todo{node};
-  while (!todo.empty()) {
-    const Json* n = todo.back();
-    todo.pop_back();
-    locations_[n] = where;
-    if (n->is_structured())
-      for (const auto& child : *n) todo.push_back(&child);
-  }
+  locate(*node, where);  // the new node and any it holds are located at the command line
 }
 
 const Node Node::member(const std::string& key) const {

@@ -39,6 +39,10 @@ class Document {
   static std::shared_ptr<Document> parse_file(const std::filesystem::path& path);
   static std::shared_ptr<Document> parse_string(const std::string& text, const std::string& name,
                                                 const std::filesystem::path& base_dir = ".");
+  // A document another front end built in memory (glTF): every value is located at `name`
+  // until locate() says more precisely where it came from.
+  static std::shared_ptr<Document> from_json(Json root, const std::string& name,
+                                             const std::filesystem::path& base_dir = ".");
 
   const Json& root() const { return root_; }
   const std::filesystem::path& base_dir() const { return base_dir_; }
@@ -47,6 +51,8 @@ class Document {
 
   // Applies "a.b.c=value" from the command line; value is JSON, or a bare string.
   void apply_override(const std::string& assignment);
+  // Locates node and every value inside it at `where` (a node of this document's tree).
+  void locate(const Json& node, const SourceLocation& where);
 
  private:
   friend class LocatingParser;

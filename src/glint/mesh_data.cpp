@@ -1,5 +1,7 @@
 #include "glint/mesh_data.h"
 
+#include "glint/gltf_file.h"
+
 #include <tiny_gltf.h>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -9,6 +11,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <mutex>
 #include <stdexcept>
 
 namespace glint {
@@ -100,21 +103,11 @@ struct GltfReader {
     return m;
   }
 
-  Transform node_transform(const tinygltf::Node& node) const {
-    if (node.matrix.size() == 16) return Transform(glm::make_mat4(node.matrix.data()));
-    Mat4 m(1.0);
-    if (node.translation.size() == 3) m = glm::translate(m, Vec3(node.translation[0], node.translation[1], node.translation[2]));
-    if (node.rotation.size() == 4)
-      m *= glm::mat4_cast(glm::dquat(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]));
-    if (node.scale.size() == 3) m = glm::scale(m, Vec3(node.scale[0], node.scale[1], node.scale[2]));
-    return Transform(m);
-  }
-
   void visit(int index, const Transform& parent, MeshData& out, int depth) const {
     if (index < 0 || size_t(index) >= model.nodes.size()) fail("node " + std::to_string(index) + " does not exist");
     if (depth > 256) fail("the node hierarchy is deeper than 256 (a cycle?)");
     const auto& node = model.nodes[index];
-    const Transform t = parent * node_transform(node);
+    const Transform t = parent * Transform(gltf_local_matrix(node));
     if (node.mesh >= 0) {
       if (size_t(node.mesh) >= model.meshes.size()) fail("node " + std::to_string(index) + " names a missing mesh");
       for (const auto& prim : model.meshes[node.mesh].primitives) out.append(primitive(prim), t);
@@ -156,15 +149,15 @@ bool write_whole_file(std::string* err, const std::string&, const std::vector<un
 
 }  // namespace
 
-MeshData parse_gltf_meshes(const uint8_t* data, size_t size, const std::string& name,
-                           const std::filesystem::path& base_dir) {
+std::shared_ptr<const tinygltf::Model> parse_gltf_model(const uint8_t* data, size_t size, const std::string& name,
+                                                        const std::filesystem::path& base_dir) {
   tinygltf::TinyGLTF loader;
   // Meshes only: leave images undecoded (textures are read through OpenImageIO).
   loader.SetImageLoader([](tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*,
                            int, void*) { return true; },
                         nullptr);
   loader.SetFsCallbacks(tinygltf::FsCallbacks{file_exists, expand_path, read_whole_file, write_whole_file, nullptr});
-  tinygltf::Model model;
+  auto model = std::make_shared<tinygltf::Model>();
   std::string err, warn;
   if (size > std::numeric_limits<unsigned int>::max()) throw std::runtime_error(name + ": larger than 4 GiB");
   const bool binary = size >= 4 && std::memcmp(data, "glTF", 4) == 0;
@@ -172,8 +165,8 @@ MeshData parse_gltf_meshes(const uint8_t* data, size_t size, const std::string& 
   while (first < size && std::isspace(data[first])) ++first;
   if (!binary && (first == size || data[first] != '{'))
     throw std::runtime_error(name + ": not a glTF file (neither a binary glTF header nor JSON)");
-  const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, data, unsigned(size), base_dir.string())
-                         : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(data),
+  const bool ok = binary ? loader.LoadBinaryFromMemory(model.get(), &err, &warn, data, unsigned(size), base_dir.string())
+                         : loader.LoadASCIIFromString(model.get(), &err, &warn, reinterpret_cast<const char*>(data),
                                                       unsigned(size), base_dir.string());
   while (!err.empty() && std::isspace(static_cast<unsigned char>(err.back()))) err.pop_back();
   if (const auto bracket = err.find("[json.exception"); bracket != std::string::npos)  // nlohmann's tag
@@ -181,6 +174,13 @@ MeshData parse_gltf_meshes(const uint8_t* data, size_t size, const std::string& 
   for (char& c : err)
     if (static_cast<unsigned char>(c) >= 0x80 || (c < 0x20 && c != '\n')) c = '?';  // no raw bytes in messages
   if (!ok) throw std::runtime_error(name + ": cannot read glTF: " + (err.empty() ? "unknown error" : err));
+  return model;
+}
+
+MeshData parse_gltf_meshes(const uint8_t* data, size_t size, const std::string& name,
+                           const std::filesystem::path& base_dir) {
+  const auto model_ptr = parse_gltf_model(data, size, name, base_dir);
+  const tinygltf::Model& model = *model_ptr;
   GltfReader reader{model, name};
   MeshData out;
   try {
@@ -199,12 +199,79 @@ MeshData parse_gltf_meshes(const uint8_t* data, size_t size, const std::string& 
   return out;
 }
 
-MeshData load_gltf_meshes(const std::filesystem::path& path) {
+Mat4 gltf_local_matrix(const tinygltf::Node& node) {
+  if (node.matrix.size() == 16) return glm::make_mat4(node.matrix.data());  // column by column, as glm
+  Mat4 m(1.0);
+  if (node.translation.size() == 3) m = glm::translate(m, Vec3(node.translation[0], node.translation[1], node.translation[2]));
+  if (node.rotation.size() == 4)
+    m *= glm::mat4_cast(glm::dquat(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]));
+  if (node.scale.size() == 3) m = glm::scale(m, Vec3(node.scale[0], node.scale[1], node.scale[2]));
+  return m;
+}
+
+MeshData gltf_mesh_primitives(const tinygltf::Model& model, const std::string& name, int mesh, int primitive) {
+  GltfReader reader{model, name};
+  if (mesh < 0 || size_t(mesh) >= model.meshes.size())
+    reader.fail("there is no mesh " + std::to_string(mesh) + " (the file has " + std::to_string(model.meshes.size()) +
+                ")");
+  const auto& prims = model.meshes[size_t(mesh)].primitives;
+  if (primitive >= 0 && size_t(primitive) >= prims.size())
+    reader.fail("mesh " + std::to_string(mesh) + " has no primitive " + std::to_string(primitive) + " (it has " +
+                std::to_string(prims.size()) + ")");
+  MeshData out;
+  for (size_t i = 0; i < prims.size(); ++i)
+    if (primitive < 0 || size_t(primitive) == i) out.append(reader.primitive(prims[i]), Transform());
+  if (out.indices.empty())
+    reader.fail("mesh " + std::to_string(mesh) + (primitive >= 0 ? " primitive " + std::to_string(primitive) : "") +
+                " holds no triangles");
+  return out;
+}
+
+namespace {
+
+std::vector<uint8_t> read_bytes(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw std::runtime_error(path.string() + ": no such file");
   std::ifstream in(path, std::ios::binary);
   std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (!in.good() && !in.eof()) throw std::runtime_error(path.string() + ": cannot read the file");
+  return bytes;
+}
+
+}  // namespace
+
+std::shared_ptr<const tinygltf::Model> load_gltf_model(const std::filesystem::path& path) {
+  struct Cached {
+    std::filesystem::path path;
+    std::uintmax_t size = 0;
+    std::filesystem::file_time_type time;
+    std::weak_ptr<const tinygltf::Model> model;  // alive while a scene being built holds it
+  };
+  static std::mutex mutex;
+  static Cached cached;
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  const auto time = std::filesystem::last_write_time(path, ec);
+  {
+    std::lock_guard lock(mutex);
+    if (!ec && cached.path == path && cached.size == size && cached.time == time)
+      if (auto model = cached.model.lock()) return model;
+  }
+  const auto bytes = read_bytes(path);
+  auto model = parse_gltf_model(bytes.data(), bytes.size(), path.string(), path.parent_path());
+  if (!ec) {
+    std::lock_guard lock(mutex);
+    cached = {path, size, time, model};
+  }
+  return model;
+}
+
+MeshData load_gltf_mesh(const std::filesystem::path& path, int mesh, int primitive) {
+  return gltf_mesh_primitives(*load_gltf_model(path), path.string(), mesh, primitive);
+}
+
+MeshData load_gltf_meshes(const std::filesystem::path& path) {
+  const auto bytes = read_bytes(path);
   return parse_gltf_meshes(bytes.data(), bytes.size(), path.string(), path.parent_path());
 }
 

@@ -25,6 +25,9 @@ struct MeshData {
 // Every triangle primitive of every mesh in the default scene of a glTF 2.0 file (.gltf or
 // .glb), placed by the node hierarchy's transforms. Throws std::runtime_error naming the file.
 MeshData load_gltf_meshes(const std::filesystem::path& path);
+// One mesh of a glTF file in its own frame, without any node's transform: every triangle
+// primitive of mesh `mesh`, or only primitive `primitive` when it is >= 0.
+MeshData load_gltf_mesh(const std::filesystem::path& path, int mesh, int primitive = -1);
 // The same from bytes in memory; base_dir resolves external buffers.
 MeshData parse_gltf_meshes(const uint8_t* data, size_t size, const std::string& name,
                            const std::filesystem::path& base_dir = {});

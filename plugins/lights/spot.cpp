@@ -1,0 +1,80 @@
+// A spot light: a point light whose light is confined to a cone, with POV-Ray 3.7's spotlight
+// model (povray-model.md section 2). Full intensity inside inner_angle (POV-Ray's `radius`), none
+// outside outer_angle (`falloff`), and between them smoothstep(cos outer, cos inner, cos theta);
+// the whole cone is also weighted by cos(theta)^tightness (`tightness`). Colour and distance
+// falloff follow the point light: irradiance pi * colour, no 1/r^2 unless "inverse_square".
+#include "glint/plugin.h"
+
+namespace glint {
+namespace {
+
+class SpotLight final : public Light {
+ public:
+  explicit SpotLight(const Params& p)
+      : position_(p.get_vec3("position")),
+        color_(p.get_color("color")),
+        cos_inner_(std::cos(radians(p.get_float("inner_angle")))),
+        cos_outer_(std::cos(radians(p.get_float("outer_angle")))),
+        tightness_(p.get_float("tightness")),
+        inverse_square_(p.get_string("falloff") == "inverse_square"),
+        shadows_(p.get_bool("shadows")) {
+    if (glm::length(p.get_vec3("direction")) == 0) p.fail("direction", "has zero length");
+    axis_ = glm::normalize(p.get_vec3("direction"));
+    if (p.get_float("inner_angle") > p.get_float("outer_angle"))
+      p.fail("inner_angle", "is wider than \"outer_angle\" (" + std::to_string(p.get_float("outer_angle")) + ")");
+  }
+
+  // The fraction of the light that leaves along a direction at cos_theta from the axis.
+  double attenuation(double cos_theta) const {
+    if (cos_theta <= 0 || cos_theta <= cos_outer_) return 0;
+    double a = tightness_ > 0 ? std::pow(cos_theta, tightness_) : 1.0;
+    if (cos_theta < cos_inner_) {
+      const double u = (cos_theta - cos_outer_) / (cos_inner_ - cos_outer_);
+      a *= u * u * (3 - 2 * u);
+    }
+    return a;
+  }
+
+  LightSample sample(const Vec3& p, const Vec2&) const override {
+    LightSample s;
+    const Vec3 to_light = position_ - p;
+    const double d2 = glm::dot(to_light, to_light);
+    s.wi = to_light / std::sqrt(d2);
+    s.position = position_;
+    s.irradiance = kPi * color_ * attenuation(glm::dot(axis_, -s.wi)) * (inverse_square_ ? 1.0 / d2 : 1.0);
+    return s;
+  }
+  bool is_delta() const override { return true; }
+  bool casts_shadows() const override { return shadows_; }
+  Vec3 position() const override { return position_; }
+
+ private:
+  Vec3 position_, axis_;
+  Color color_;
+  double cos_inner_, cos_outer_, tightness_;
+  bool inverse_square_, shadows_;
+};
+
+}  // namespace
+}  // namespace glint
+
+GLINT_PLUGIN(registry) {
+  using namespace glint;
+  registry.add<Light>(
+      Schema{"light", "spot", "A spot light: a point light within a cone with a smooth edge (POV-Ray's spotlight).",
+             {
+                 {"position", ParamType::Vec3, Default::required(), "Position"},
+                 {"direction", ParamType::Vec3, Default::required(), "Axis of the cone, the way the light shines"},
+                 {"color", ParamType::Color, 1.0, "Colour on the axis: the radiance of a facing white diffuse surface",
+                  Range::non_negative()},
+                 {"inner_angle", ParamType::Float, 30.0, "Half-angle in degrees of full intensity (POV-Ray radius)",
+                  Range::closed(0, 90)},
+                 {"outer_angle", ParamType::Float, 45.0, "Half-angle in degrees where the light ends (POV-Ray falloff)",
+                  Range::closed(0, 90)},
+                 {"tightness", ParamType::Float, 0.0, "Exponent on the cosine to the axis (POV-Ray tightness)",
+                  Range::non_negative()},
+                 {"falloff", ParamType::String, "none", "Distance falloff", {}, {"none", "inverse_square"}},
+                 {"shadows", ParamType::Bool, true, "Cast shadows (false: POV-Ray's shadowless)"},
+             }},
+      [](const Params& p) { return std::make_unique<SpotLight>(p); });
+}
