@@ -219,6 +219,8 @@ SCHEMAS = {
     ("shape", "box"): {"min": [-1, -1, -1], "max": [1, 1, 1], "transform": None},
     ("shape", "torus"): {"major_radius": 1.0, "minor_radius": 0.25, "transform": None},
     ("shape", "polygon"): {"points": REQUIRED, "holes": None, "hole_sizes": None, "transform": None},
+    ("shape", "bezier_patch"): {"points": None, "file": None, "tolerance_pixels": 0.5, "subdivisions": None,
+                                 "transform": None},
     ("shape", "mesh"): {"file": None, "positions": None, "indices": None, "normals": None, "uvs": None,
                         "smooth": False, "transform": None},
     ("texture", "checker"): {"color1": [0, 0, 1], "color2": [0, 1, 0], "size": 1.0},
@@ -240,6 +242,7 @@ RANGES = {
     ("sphere", "radius"): POS, ("mesh", "indices"): NON_NEG,
     ("disc", "radius"): POS, ("disc", "inner_radius"): NON_NEG,
     ("torus", "major_radius"): POS, ("torus", "minor_radius"): POS,
+    ("bezier_patch", "tolerance_pixels"): POS, ("bezier_patch", "subdivisions"): (1, 256, False, False),
     ("checker", "color1"): NON_NEG, ("checker", "color2"): NON_NEG, ("checker", "size"): POS,
 }
 
@@ -911,6 +914,71 @@ def mesh_text(p, scene_dir, mat):
     return "\n".join(lines)
 
 
+def bezier_patches(p, scene_dir):
+    """The patches of a glint bezier_patch shape: 16 control points each, as listed."""
+    if p.has("file") == p.has("points"):
+        fail(p.at("file" if p.has("file") else "points"),
+             "give either \"points\" (16 x, y, z per patch) or a patch \"file\"")
+    if p.has("points"):
+        v = p.floats("points")
+        if not v or len(v) % 48:
+            fail(p.at("points"), "must hold 16 control points (x, y, z) per patch, a multiple of 48 numbers "
+                 f"({len(v)} numbers)")
+        pts = [v[i:i + 3] for i in range(0, len(v), 3)]
+        return [pts[i:i + 16] for i in range(0, len(pts), 16)], "points"
+    path = p.string("file")
+    if not os.path.isabs(path):
+        path = os.path.join(scene_dir, path)
+    if not os.path.isfile(path):
+        fail(p.at("file"), f"{path}: no such file")
+    data = read_json(path, p.at("file"))
+    verts, patches = (data.get("vertices"), data.get("patches")) if isinstance(data, dict) else (None, None)
+    if not isinstance(verts, list) or not isinstance(patches, list) or not patches:
+        fail(p.at("file"), f"{path}: a patch file is an object with \"vertices\" and \"patches\"")
+    for q in verts:
+        as_vec3(q, f"{path}: vertex")
+    out = []
+    for patch in patches:
+        if not isinstance(patch, list) or len(patch) != 16:
+            fail(p.at("file"), f"{path}: a patch must list 16 vertex indices")
+        for i in patch:
+            if isinstance(i, bool) or not isinstance(i, int) or not 0 <= i < len(verts):
+                fail(p.at("file"), f"{path}: patch index {i!r} is not a vertex (there are {len(verts)})")
+        out.append([[float(c) for c in verts[i]] for i in patch])
+    return out, "file"
+
+
+def bezier_patch_text(p, scene_dir, mat):
+    """POV-Ray's bicubic_patch type 1 with flatness 0 is a uniform grid of 2^steps cells per
+    direction, split along the (u0, v0)-(u1, v1) diagonal with the surface's normals interpolated:
+    glint's tessellation exactly when `subdivisions` is that power of two. Other counts (and the
+    adaptive default) get the next power of two up (at least 32 cells): a finer surface, which
+    differs from glint's by up to its tolerance at silhouettes."""
+    patches, source = bezier_patches(p, scene_dir)
+    m = parse_transform(p.raw("transform"), p.at("transform"))
+    if p.has("subdivisions"):
+        n = p.int("subdivisions")
+        steps = max(0, (n - 1).bit_length())
+        if 1 << steps != n:
+            warn(f"{p.where}: POV-Ray subdivides in powers of two; {n} steps become {1 << steps}")
+    else:
+        steps = 5
+        warn(f"{p.where}: glint's tessellation is adaptive; POV-Ray gets 32 x 32 cells per patch, "
+             "so silhouettes differ by up to tolerance_pixels")
+    lines = ["union {"]
+    for k, patch in enumerate(patches):
+        world = [mirror(xform_point(m, q)) for q in patch]
+        if not all(math.isfinite(c) and abs(c) <= 1e30 for q in world for c in q):
+            fail(p.at(source), f"patch {k} has a control point that is not finite or lies beyond 1e30")
+        rows = [", ".join(vec(q) for q in world[r * 4:r * 4 + 4]) for r in range(4)]
+        lines.append(f"  bicubic_patch {{ type 1 flatness 0 u_steps {steps} v_steps {steps}")
+        lines.extend(f"    {r}" + ("," if i < 3 else "") for i, r in enumerate(rows))
+        lines.append("  }")
+    lines.append(f"  {mat}")
+    lines.append("}")
+    return "\n".join(lines)
+
+
 def quadric_coefficients(p):
     if p.has("Q") == p.has("coefficients"):
         fail(p.at("coefficients" if p.has("Q") else "Q"),
@@ -959,6 +1027,8 @@ def shape_text(obj, where, scene_dir, materials):
     header = f"// {where}" + (f": {name}" if name else "") + f" ({p.type})"
     if p.type == "mesh":
         return header + "\n" + mesh_text(p, scene_dir, mat)
+    if p.type == "bezier_patch":
+        return header + "\n" + bezier_patch_text(p, scene_dir, mat)
     m = parse_transform(p.raw("transform"), p.at("transform"))
     tail = "" if is_identity(m) else "\n  " + pov_matrix(mirrored_matrix(m))
     if p.type == "sphere":
