@@ -21,7 +21,7 @@ class SpotLight final : public Light {
     if (glm::length(p.get_vec3("direction")) == 0) p.fail("direction", "has zero length");
     axis_ = glm::normalize(p.get_vec3("direction"));
     if (p.get_float("inner_angle") > p.get_float("outer_angle"))
-      p.fail("inner_angle", "is wider than \"outer_angle\" (" + std::to_string(p.get_float("outer_angle")) + ")");
+      p.fail("inner_angle", "must not be wider than \"outer_angle\"");
   }
 
   // The fraction of the light that leaves along a direction at cos_theta from the axis.

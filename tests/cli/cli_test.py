@@ -211,5 +211,46 @@ class OutOfTreePlugin(TempDirTest):
         self.assertIn('unknown texture type "gradient" (known: checker)', out.stderr)
 
 
+class Gltf(TempDirTest):
+    """glTF 2.0 files as scenes: rendered directly, errors that name them, assets in folders."""
+
+    def test_render_and_info(self):
+        scene = SOURCE / "scenes" / "gltf_scene.gltf"
+        out = glint("render", scene, "-o", self.dir, "--resolution", "64x48", "--format", "exr", "--quiet")
+        self.assertEqual(out.returncode, 0, out.stderr)
+        stats, size = image_stats(self.dir / "gltf_scene.exr")
+        self.assertEqual(size, (64, 48))
+        self.assertGreater(stats["R"][1], 0.05)  # lit, not black
+        info = glint("info", scene)
+        self.assertEqual(info.returncode, 0, info.stderr)
+        self.assertIn("film: 640x480", info.stdout)  # 480 high, aspectRatio 4/3
+        self.assertIn("gold_metal: mirror", info.stdout)
+        self.assertIn("clear_glass: glass", info.stdout)
+        self.assertIn("diffuse_white: phong", info.stdout)
+        self.assertIn("spot (delta) at (3.5, 6, 2.5)", info.stdout)
+        self.assertIn("camera: pinhole at (1.68232, 1.9, 6.27852)", info.stdout)  # (0, 1.9, 6.5) turned 15 deg
+
+    def test_malformed_gltf_names_the_file(self):
+        bad = self.write("broken.gltf", '{"asset": {"version": "2.0"}, "nodes": [')
+        out = glint("render", bad, "-o", self.dir / "out")
+        self.assertEqual(out.returncode, 2)
+        self.assertIn(f"{bad}: cannot read glTF", out.stderr)
+        nocam = self.dir / "nocam.glb"
+        shutil.copy(SOURCE / "scenes" / "assets" / "knot.glb", nocam)
+        out = glint("render", nocam, "-o", self.dir / "out")
+        self.assertEqual(out.returncode, 2)
+        self.assertIn(f"{nocam}: has no camera in its default scene", out.stderr)
+
+    def test_folder_skips_gltf_files_without_a_camera(self):
+        (self.dir / "scenes" / "assets").mkdir(parents=True)
+        for name in ("gltf_scene.gltf", "gltf_mesh.json", "assets/knot.glb"):
+            shutil.copy(SOURCE / "scenes" / name, self.dir / "scenes" / name)
+        out = glint("render", self.dir / "scenes", "-o", self.dir / "out", "--resolution", "32x24", "--format", "exr")
+        self.assertEqual(out.returncode, 0, out.stderr)
+        made = sorted(str(p.relative_to(self.dir / "out")) for p in (self.dir / "out").rglob("*.exr"))
+        self.assertEqual(made, ["gltf_mesh.exr", "gltf_scene.exr"])
+        self.assertNotIn("knot", out.stderr.replace("assets/knot.glb", ""))
+
+
 if __name__ == "__main__":
     unittest.main()
