@@ -16,3 +16,8 @@ add_library(test_plugin_wrong_abi MODULE bad_plugins/wrong_abi.cpp)
 add_library(test_plugin_not_a_plugin MODULE bad_plugins/not_a_plugin.cpp)
 set_target_properties(test_plugin_wrong_abi test_plugin_not_a_plugin PROPERTIES
   PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bad_plugins)
+
+# Bezier patches: the tessellation is tested directly as well as through the plugin.
+target_sources(glint_tests PRIVATE bezier_patch_test.cpp ${PROJECT_SOURCE_DIR}/plugins/shapes/bezier_tessellation.cpp)
+add_dependencies(glint_tests shape_bezier_patch)
+target_compile_definitions(glint_tests PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
