@@ -1,6 +1,7 @@
 """The glint command line as a user meets it: batches with bad scenes, exact error messages,
 exit statuses, atomic outputs, --set, plugins built outside the tree."""
 import json
+import math
 import os
 import re
 import shutil
@@ -229,6 +230,54 @@ class Gltf(TempDirTest):
         self.assertIn("diffuse_white: phong", info.stdout)
         self.assertIn("spot (delta) at (3.5, 6, 2.5)", info.stdout)
         self.assertIn("camera: pinhole at (1.68232, 1.9, 6.27852)", info.stdout)  # (0, 1.9, 6.5) turned 15 deg
+
+    def test_same_image_as_the_scene_written_by_hand(self):
+        """scenes/gltf_scene.gltf against its twin in glint's own terms: the node transforms as
+        glint transform steps, the camera and lights placed by hand, the documented material and
+        unit mapping (docs/gltf.md)."""
+        gltf = SOURCE / "scenes" / "gltf_scene.gltf"
+        s12, c12, s15, c15 = (f(math.radians(a)) for a, f in ((12, math.sin), (12, math.cos), (15, math.sin),
+                                                                (15, math.cos)))
+        eye = [6.5 * s15, 1.9, 6.5 * c15]  # the rig turns (0, 1.9, 6.5) by 15 degrees about y
+        forward = [-c12 * s15, -s12, -c12 * c15]  # -z tilted down 12 degrees, then turned
+        group = [{"scale": 1.25}, {"rotate": {"axis": [0, 1, 0], "angle": 30}}]
+
+        def phong(color, roughness):
+            alpha = max(roughness ** 2, 0.05)
+            n = (2 / alpha ** 2 - 2) / 4
+            return {"type": "phong", "color": color, "ambient": 0, "diffuse": 1, "phong": 0.04 * (n + 2) / 2,
+                    "phong_size": n}
+
+        def mesh(index, material, steps):
+            return {"type": "mesh", "file": str(gltf), "mesh": index, "primitive": 0, "material": material,
+                    "transform": steps}
+
+        scene = {
+            "camera": {"type": "pinhole", "position": eye, "look_at": [e + f for e, f in zip(eye, forward)],
+                       "up": [-s12 * s15, c12, -s12 * c15], "fov": 40},
+            "materials": {"floor": phong([0.8, 0.8, 0.75], 0.9), "red": phong([0.7, 0.12, 0.1], 0.4),
+                          "gold": {"type": "mirror", "tint": [0.95, 0.75, 0.35]},
+                          "glass": {"type": "glass", "ior": 1.45, "tint": [0.95, 1.0, 0.97]}},
+            "shapes": [mesh(0, "floor", []),
+                       mesh(1, "gold", [{"translate": [-1.1, 0.5, 0]}] + group),
+                       mesh(2, "glass", [{"translate": [1.1, 0.5, 0.3]}] + group),
+                       mesh(3, "red", [{"rotate": {"axis": [0, 1, 0], "angle": 20}}, {"translate": [0, 0.4, -1.3]}]
+                            + group)],
+            # Candela / pi, with 1/d^2 (docs/gltf.md, light units).
+            "lights": [{"type": "point", "position": [-3, 5, 4], "falloff": "inverse_square",
+                        "color": [c * 70 / math.pi for c in (1, 0.95, 0.9)]},
+                       {"type": "spot", "position": [3.5, 6, 2.5], "direction": [0.3 - 3.5, -6, -2.5],
+                        "inner_angle": 12, "outer_angle": 22, "falloff": "inverse_square",
+                        "color": [c * 120 / math.pi for c in (0.9, 0.95, 1)]}],
+        }
+        twin = self.write("twin.json", scene)
+        for path in (gltf, twin):
+            out = glint("render", path, "-o", self.dir, "--resolution", "160x120", "--spp", "2", "--format", "exr",
+                        "--quiet")
+            self.assertEqual(out.returncode, 0, out.stderr)
+        cmp = glint("compare", self.dir / "gltf_scene.exr", self.dir / "twin.exr", "--threshold", "1e-5")
+        self.assertEqual(cmp.returncode, 0, cmp.stdout + cmp.stderr)
+        print(cmp.stdout.strip())
 
     def test_malformed_gltf_names_the_file(self):
         bad = self.write("broken.gltf", '{"asset": {"version": "2.0"}, "nodes": [')
