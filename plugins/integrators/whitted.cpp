@@ -19,6 +19,9 @@ class Whitted final : public SamplingIntegrator {
     return trace(scene, ray, 0, 1.0, budget, sampler, aov);
   }
   std::string name() const override { return "whitted"; }
+  // E S* D L with delta lights; area lights are taken at their centre. Lens samples come from the
+  // render loop, so depth of field renders too when there are enough samples.
+  unsigned transport() const override { return kTransportDeltaLights | kTransportLens; }
 
  private:
   // `budget` counts the rays this camera sample may still trace: a ray tree branches at every

@@ -19,11 +19,26 @@ struct RenderOptions {
   const std::atomic<bool>* cancel = nullptr;
 };
 
+// The light transport a scene has and an integrator covers, as features of the scene (Heckbert's
+// path notation in comments). An integrator that lacks a feature the scene has misses paths.
+enum Transport : unsigned {
+  kTransportDeltaLights = 1u << 0,   // E S* D L with point, spot and directional lights
+  kTransportAreaLights = 1u << 1,    // soft shadows: L sampled over an area
+  kTransportGlossy = 1u << 2,        // G lobes (rough mirror and glass, highlights sampled)
+  kTransportLens = 1u << 3,          // depth of field
+  kTransportMotion = 1u << 4,        // motion blur
+  kTransportCaustics = 1u << 5,      // L S+ D: light focused by specular surfaces onto diffuse ones
+  kTransportInterreflection = 1u << 6,  // D D: diffuse surfaces lighting each other
+  kTransportEnvironment = 1u << 7,   // light from an environment map
+};
+
 class Integrator : public Object {
  public:
   static constexpr PluginKind kKind = PluginKind::Integrator;
   virtual void render(const Scene& scene, Film& film, const RenderOptions& options) const = 0;
   virtual std::string name() const = 0;
+  // The Transport features this integrator renders (a bit mask).
+  virtual unsigned transport() const { return kTransportDeltaLights; }
 };
 
 }  // namespace glint
