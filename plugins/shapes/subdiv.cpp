@@ -32,7 +32,8 @@ struct Cage {
   std::vector<int> face_counts, face_indices;
   std::vector<int> crease_vertices, corner_vertices;  // pairs, singles
   std::vector<float> crease_sharpness, corner_sharpness;
-  const char* source = "positions";  // the parameter errors about the cage point at
+  const char* source = "positions";  // the parameters that errors about vertices and faces name
+  const char* faces = "face_indices";
 };
 
 // What PrimvarRefiner interpolates: a point, in double.
@@ -57,7 +58,7 @@ void on_osd_warning(const char* message) { osd_message = message; }
 // every seam would subdivide as an open boundary.
 Cage cage_from_gltf(const MeshData& mesh) {
   Cage cage;
-  cage.source = "file";
+  cage.source = cage.faces = "file";
   std::map<std::array<double, 3>, int> index_of;
   std::vector<int> remap(mesh.positions.size());
   for (size_t i = 0; i < mesh.positions.size(); ++i) {
@@ -80,7 +81,7 @@ Cage cage_from_arrays(const Params& p) {
   if (p.has("indices") == p.has("face_indices"))
     p.fail(p.has("indices") ? "face_indices" : "positions",
            "give either \"indices\" (triangles) or \"face_counts\" and \"face_indices\"");
-  const char* indices_key = p.has("indices") ? "indices" : "face_indices";
+  const char* indices_key = cage.faces = p.has("indices") ? "indices" : "face_indices";
   for (int64_t i : p.get_ints(indices_key)) {
     if (size_t(i) >= cage.positions.size())
       p.fail(indices_key, "index " + std::to_string(i) + " is out of range (the cage has " +
@@ -121,7 +122,7 @@ std::set<std::pair<int, int>> check_faces(const Cage& cage, bool loop, const Par
       const int a = cage.face_indices[first + i], b = cage.face_indices[first + (i + 1) % n];
       for (int j = 0; j < i; ++j)
         if (cage.face_indices[first + j] == a)
-          p.fail(cage.source, "face " + std::to_string(f) + " uses vertex " + std::to_string(a) + " twice");
+          p.fail(cage.faces, "face " + std::to_string(f) + " uses vertex " + std::to_string(a) + " twice");
       edges.insert({std::min(a, b), std::max(a, b)});
     }
     first += size_t(n);
@@ -183,7 +184,7 @@ std::unique_ptr<Refiner> make_refiner(const Cage& cage, bool loop, const Params&
   osd_message.clear();
   std::unique_ptr<Refiner> refiner(
       osd::Far::TopologyRefinerFactory<Descriptor>::Create(d, {scheme, options}));
-  if (!refiner) p.fail(cage.source, "OpenSubdiv refused the cage: " + osd_message);
+  if (!refiner) p.fail(cage.faces, "OpenSubdiv refused the cage: " + osd_message);
   return refiner;
 }
 
@@ -324,7 +325,8 @@ std::unique_ptr<Shape> make_subdiv(const Params& p) {
     const double target = p.get_float("edge_pixels");
     while (level < kMaxLevel && pixels / std::ldexp(1.0, level) > target) ++level;
     level = std::max(level, min_level);
-    std::snprintf(why, sizeof why, "cage edges up to %.1f px", pixels);
+    std::snprintf(why, sizeof why, "cage edges up to %.1f px%s", pixels,
+                  pixels / std::ldexp(1.0, kMaxLevel) > target ? "; 8 is the highest level" : "");
   } else {
     level = std::max(kLevelWithoutCamera, min_level);
     std::snprintf(why, sizeof why, "the camera gives no pixel size");
@@ -345,7 +347,7 @@ std::unique_ptr<Shape> make_subdiv(const Params& p) {
   size_t non_manifold = 0;
   for (int e = 0; e < base.GetNumEdges(); ++e) non_manifold += base.IsEdgeNonManifold(e);
   if (non_manifold && context)
-    context->warn(p.location(cage.source), std::to_string(non_manifold) +
+    context->warn(p.location(cage.faces), std::to_string(non_manifold) +
                                                " cage edges are non-manifold (more than two faces, or faces wound "
                                                "against each other); OpenSubdiv makes them sharp");
 

@@ -5,7 +5,12 @@
 
 #include "glint/sampling.h"
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 namespace glint::test {
@@ -288,6 +293,67 @@ TEST(Subdiv, NonQuadCagesRefineOnceForCatmullClark) {
     "positions": [0,0,0, 1,0,0, 0,1,0, 2,0,0, 2,1,0, 1,1.5,0], "face_counts": [3, 5],
     "face_indices": [0,1,2, 1,3,4,5,2]})");
   EXPECT_EQ(scene->shapes()[0]->triangle_count(), 16u);
+}
+
+TEST(Subdiv, NonManifoldCagesWarn) {
+  // An edge shared by three triangles: OpenSubdiv makes it sharp, glint says so.
+  std::vector<std::string> warnings;
+  auto scene = scene_from_json(R"({"camera": {"type": "pinhole"}, "shapes": [{"type": "subdiv", "level": 2,
+    "positions": [0,0,0, 1,0,0, 0.5,1,0, 0.5,-1,0, 0.5,0,1], "indices": [0,1,2, 1,0,3, 0,1,4]}]})",
+                               &warnings);
+  const auto said = [&](const std::string& text) {
+    return std::count_if(warnings.begin(), warnings.end(), [&](const auto& w) { return w.find(text) != w.npos; });
+  };
+  EXPECT_EQ(said("test.json:2: warning: 1 cage edges are non-manifold"), 1);
+  EXPECT_EQ(said("non-manifold"), 1);
+  EXPECT_EQ(scene->shapes()[0]->triangle_count(), 3u * 16);
+}
+
+std::string base64(const std::vector<uint8_t>& bytes) {
+  static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (size_t i = 0; i < bytes.size(); i += 3) {
+    const uint32_t n = uint32_t(bytes[i]) << 16 | (i + 1 < bytes.size() ? bytes[i + 1] << 8 : 0) |
+                       (i + 2 < bytes.size() ? bytes[i + 2] : 0);
+    const size_t present = std::min<size_t>(3, bytes.size() - i);  // bytes in this group
+    for (size_t k = 0; k < 4; ++k) out += k <= present ? digits[(n >> (18 - 6 * k)) & 63] : '=';
+  }
+  return out;
+}
+
+TEST(Subdiv, GltfTrianglesAreWeldedIntoOneLoopCage) {
+  // A tetrahedron as glTF writes meshes with flat normals: three vertices of its own per face.
+  // Unwelded, each face would subdivide alone, a flat triangle held by its boundary corners.
+  const Vec3 c[4] = {Vec3(1, 1, 1), Vec3(1, -1, -1), Vec3(-1, 1, -1), Vec3(-1, -1, 1)};
+  const int faces[4][3] = {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}};
+  std::vector<float> pos;
+  for (const auto& f : faces)
+    for (int k : f) pos.insert(pos.end(), {float(c[k].x), float(c[k].y), float(c[k].z)});
+  std::vector<uint8_t> bytes(pos.size() * 4 + 12 * 2);
+  std::memcpy(bytes.data(), pos.data(), pos.size() * 4);
+  for (uint16_t i = 0; i < 12; ++i) std::memcpy(&bytes[pos.size() * 4 + 2 * i], &i, 2);
+  const auto dir = std::filesystem::temp_directory_path() / ("glint_subdiv_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "tetra.gltf") << R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+    "nodes": [{"mesh": 0}], "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+    "buffers": [{"byteLength": 168, "uri": "data:application/octet-stream;base64,)" + base64(bytes) + R"("}],
+    "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 144}, {"buffer": 0, "byteOffset": 144, "byteLength": 24}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 12, "type": "VEC3", "min": [-1, -1, -1], "max": [1, 1, 1]},
+                  {"bufferView": 1, "componentType": 5123, "count": 12, "type": "SCALAR"}]})";
+  auto scene = single_shape(R"({"type": "subdiv", "level": 4, "file": ")" + (dir / "tetra.gltf").string() + R"("})");
+  std::filesystem::remove_all(dir);
+  const Shape& shape = *scene->shapes()[0];
+  EXPECT_EQ(shape.summary(), "subdiv loop, level 4 (fixed), 4 cage faces -> 1,024 triangles");
+  // Loop's limit of a valence-3 vertex: (1 - 3 chi) v + chi (sum of its neighbours), chi = 1/5,
+  // and the neighbours sum to -v: the corner comes to v / 5. Unwelded faces keep their corners.
+  EXPECT_NEAR(glm::length(cast(*scene, Vec3(0.0), glm::normalize(Vec3(1.0))).p - Vec3(0.2)), 0, 1e-6);
+  Pcg32 rng(4);
+  for (int i = 0; i < 2000; ++i) {
+    const Vec3 d = glm::normalize(Vec3(rng.next_double() - 0.5, rng.next_double() - 0.5, rng.next_double() - 0.5));
+    Hit h;
+    ASSERT_TRUE(scene->intersect(ray(Vec3(0.0), d), h)) << "a gap";
+    EXPECT_GT(glm::dot(h.ns, d), 0);
+  }
 }
 
 TEST(Subdiv, BadCagesAreSceneErrors) {
