@@ -218,6 +218,10 @@ SCHEMAS = {
                         "transform": None},
     ("shape", "box"): {"min": [-1, -1, -1], "max": [1, 1, 1], "transform": None},
     ("shape", "torus"): {"major_radius": 1.0, "minor_radius": 0.25, "transform": None},
+    ("shape", "cylinder"): {"base": [0, 0, 0], "cap": [0, 1, 0], "radius": 1.0, "open": False, "transform": None},
+    ("shape", "cone"): {"base": [0, 0, 0], "base_radius": 1.0, "cap": [0, 1, 0], "cap_radius": 0.0, "open": False,
+                        "transform": None},
+    ("shape", "csg"): {"operation": REQUIRED, "shapes": REQUIRED, "inverse": False, "transform": None},
     ("shape", "polygon"): {"points": REQUIRED, "holes": None, "hole_sizes": None, "transform": None},
     ("shape", "bezier_patch"): {"points": None, "file": None, "tolerance_pixels": 0.5, "subdivisions": None,
                                  "transform": None},
@@ -242,6 +246,7 @@ RANGES = {
     ("sphere", "radius"): POS, ("mesh", "indices"): NON_NEG,
     ("disc", "radius"): POS, ("disc", "inner_radius"): NON_NEG,
     ("torus", "major_radius"): POS, ("torus", "minor_radius"): POS,
+    ("cylinder", "radius"): POS, ("cone", "base_radius"): NON_NEG, ("cone", "cap_radius"): NON_NEG,
     ("bezier_patch", "tolerance_pixels"): POS, ("bezier_patch", "subdivisions"): (1, 256, False, False),
     ("checker", "color1"): NON_NEG, ("checker", "color2"): NON_NEG, ("checker", "size"): POS,
 }
@@ -1005,13 +1010,45 @@ def quadric_coefficients(p):
     return k
 
 
-def shape_text(obj, where, scene_dir, materials):
+CSG_CLOSED = ("sphere", "box", "torus", "plane", "cylinder", "cone", "csg")
+
+
+def csg_parts_have_materials(obj):
+    """Whether every operand of a csg has a material of its own, as glint's has_part_materials."""
+    return all(isinstance(o, dict) and (o.get("material") is not None or
+                                        (o.get("type") == "csg" and csg_parts_have_materials(o)))
+               for o in obj.get("shapes") or [])
+
+
+def csg_text(p, header, mat, tail, scene_dir, materials):
+    """POV-Ray's CSG has glint's semantics; operands without a material take the csg's."""
+    op = p.string("operation")
+    if op not in ("union", "merge", "intersection", "difference"):
+        fail(p.at("operation"), f"must be one of union, merge, intersection, difference, not \"{op}\"")
+    shapes = p.raw("shapes")
+    if not isinstance(shapes, list) or not shapes:
+        fail(p.at("shapes"), "must be a non-empty array of shape objects")
+    parts = []
+    for i, o in enumerate(shapes):
+        w = f"{p.at('shapes')}[{i}]"
+        if isinstance(o, dict) and (o.get("type") not in CSG_CLOSED or o.get("open")):
+            fail(w, f"csg operand {i} is not a closed solid")
+        parts.append("  " + shape_text(o, w, scene_dir, materials, operand=True).replace("\n", "\n  "))
+    inverse = "\n  inverse" if p.bool("inverse") else ""
+    body = "\n".join(parts)
+    mat_line = f"\n  {mat}" if mat else ""
+    return f"{header}\n{op} {{\n{body}{inverse}{mat_line}{tail}\n}}"
+
+
+def shape_text(obj, where, scene_dir, materials, operand=False):
     p = Params("shape", obj, where, extra_keys=SHAPE_COMMON)
     name = obj.get("name")
     if name is not None and not isinstance(name, str):
         fail(f"{where}.name", "must be a string")
     mat_v = obj.get("material")
-    if mat_v is None:
+    if mat_v is None and (operand or (p.type == "csg" and csg_parts_have_materials(obj))):
+        mat = ""  # a csg operand takes its csg's material, as in glint
+    elif mat_v is None:
         warn(f"{where}: shape has no \"material\"; it renders black")
         mat = "texture { pigment { color rgb 0 } finish { ambient 0 diffuse 0 } }"
     elif isinstance(mat_v, str):
@@ -1062,6 +1099,23 @@ def shape_text(obj, where, scene_dir, materials):
             fail(p.at("inner_radius"), "must be smaller than radius")
         return (f"{header}\ndisc {{ {vec(mirror(p.vec3('center')))}, {vec(mirror(normalize(n)))}, {num(r)}, "
                 f"{num(hole)}\n  {mat}{tail}\n}}")
+    if p.type == "csg":
+        return csg_text(p, header, mat, tail, scene_dir, materials)
+    if p.type in ("cylinder", "cone"):
+        base, cap = p.vec3("base"), p.vec3("cap")
+        if length(sub(cap, base)) == 0:
+            fail(p.at("cap"), f"is the base point: the {p.type} has no height")
+        if p.type == "cylinder":
+            r = p.float("radius", positive=True)
+            text = f"cylinder {{ {vec(mirror(base))}, {vec(mirror(cap))}, {num(r)}"
+        else:
+            r0, r1 = p.float("base_radius", non_negative=True), p.float("cap_radius", non_negative=True)
+            if r0 == 0 and r1 == 0:
+                fail(p.at("cap_radius"), "and base_radius are both 0: the cone has no volume")
+            text = f"cone {{ {vec(mirror(base))}, {num(r0)}, {vec(mirror(cap))}, {num(r1)}"
+        if p.bool("open"):
+            text += " open"
+        return f"{header}\n{text}\n  {mat}{tail}\n}}"
     if p.type == "torus":  # around y, symmetric in z: the mirror leaves it as it is
         R, r = p.float("major_radius", positive=True), p.float("minor_radius", positive=True)
         return f"{header}\ntorus {{ {num(R)}, {num(r)}\n  {mat}{tail}\n}}"

@@ -26,6 +26,16 @@ class Box final : public AnalyticShape {
     return true;
   }
 
+  bool closed() const override { return true; }
+
+  // The slab interval: the line enters at t0 and leaves at t1.
+  void crossings_object(const Ray& ray, std::vector<Crossing>& out) const override {
+    double t0, t1;
+    if (!clip_to_box(ray, box_, t0, t1)) return;
+    out.push_back({t0, true, Vec2(0.0), 0});
+    out.push_back({t1, false, Vec2(0.0), 0});
+  }
+
   LocalSurface surface_object(const Ray& ray, double t, const Vec2&) const override {
     LocalSurface s;
     s.p = ray.at(t);

@@ -1,4 +1,5 @@
 // An infinite plane n . p = d, one- or two-sided. One-sided planes are invisible from behind.
+// As a CSG operand it is POV-Ray's half-space n . p <= d: the side the normal points to is outside.
 #include "glint/plugin.h"
 
 namespace glint {
@@ -33,6 +34,21 @@ class Plane final : public AnalyticShape {
     return t > ray.tmin && t < tmax && max_component(glm::abs(ray.at(t))) <= kExtent;
   }
 
+  bool closed() const override { return true; }
+
+  // One crossing where the line meets the plane. A line parallel to it lies wholly inside or
+  // outside; inside, it lists an entering crossing at -infinity so that the state before the
+  // first crossing is still "the opposite of the first crossing".
+  void crossings_object(const Ray& ray, std::vector<Crossing>& out) const override {
+    const double denom = glm::dot(normal_, ray.direction);
+    const double height = glm::dot(normal_, ray.origin) - offset_;
+    if (denom == 0) {
+      if (height < 0) out.push_back({-kInfinity, true, Vec2(0.0), 0});
+      return;
+    }
+    out.push_back({-height / denom, denom < 0, Vec2(0.0), 0});
+  }
+
   LocalSurface surface_object(const Ray& ray, double t, const Vec2&) const override {
     LocalSurface s;
     s.p = ray.at(t);
@@ -61,7 +77,7 @@ GLINT_PLUGIN(registry) {
                              {
                                  {"normal", ParamType::Vec3, Default::vec(0, 1, 0), "Normal; the outside it faces"},
                                  {"offset", ParamType::Float, 0.0, "Distance from the origin along the normal"},
-                                 {"two_sided", ParamType::Bool, true, "Visible from behind too"},
+                                 {"two_sided", ParamType::Bool, true, "Visible from behind too (ignored in a CSG, where the plane bounds a half-space)"},
                              }},
                       [](const Params& p) { return std::make_unique<Plane>(p); });
 }

@@ -14,23 +14,22 @@ class Sphere final : public AnalyticShape {
   Bounds3 object_bounds() const override { return {center_ - Vec3(radius_), center_ + Vec3(radius_)}; }
 
   bool intersect_object(const Ray& ray, double tmax, double& t, Vec2& uv) const override {
-    const Vec3 oc = ray.origin - center_;
-    const double a = glm::dot(ray.direction, ray.direction);
-    const double b = glm::dot(oc, ray.direction);  // half of the usual b
-    const double c = glm::dot(oc, oc) - radius_ * radius_;
-    // b^2 - ac computed as a(r^2 - |oc - (b/a) d|^2), which keeps its precision when the ray
-    // passes far from the centre relative to the radius (pbrt-v4, section 6.8.4).
-    const Vec3 f = oc - (b / a) * ray.direction;
-    const double disc = a * (radius_ * radius_ - glm::dot(f, f));
-    if (disc < 0) return false;
-    const double q = -(b + std::copysign(std::sqrt(disc), b));
-    double t0 = q / a, t1 = q != 0 ? c / q : t0;
-    if (t0 > t1) std::swap(t0, t1);
+    double t0, t1;
+    if (!roots(ray, t0, t1)) return false;
     if (t0 > ray.tmin && t0 < tmax) t = t0;
     else if (t1 > ray.tmin && t1 < tmax) t = t1;
     else return false;
     uv = Vec2(0.0);
     return true;
+  }
+
+  bool closed() const override { return true; }
+
+  void crossings_object(const Ray& ray, std::vector<Crossing>& out) const override {
+    double t0, t1;
+    if (!roots(ray, t0, t1)) return;
+    out.push_back({t0, true, Vec2(0.0), 0});
+    out.push_back({t1, false, Vec2(0.0), 0});
   }
 
   LocalSurface surface_object(const Ray& ray, double t, const Vec2&) const override {
@@ -57,6 +56,24 @@ class Sphere final : public AnalyticShape {
   }
 
  private:
+  // Both roots of the ray's line, t0 <= t1; false if it misses.
+  bool roots(const Ray& ray, double& t0, double& t1) const {
+    const Vec3 oc = ray.origin - center_;
+    const double a = glm::dot(ray.direction, ray.direction);
+    const double b = glm::dot(oc, ray.direction);  // half of the usual b
+    const double c = glm::dot(oc, oc) - radius_ * radius_;
+    // b^2 - ac computed as a(r^2 - |oc - (b/a) d|^2), which keeps its precision when the ray
+    // passes far from the centre relative to the radius (pbrt-v4, section 6.8.4).
+    const Vec3 f = oc - (b / a) * ray.direction;
+    const double disc = a * (radius_ * radius_ - glm::dot(f, f));
+    if (!(disc >= 0)) return false;
+    const double q = -(b + std::copysign(std::sqrt(disc), b));
+    t0 = q / a;
+    t1 = q != 0 ? c / q : t0;
+    if (t0 > t1) std::swap(t0, t1);
+    return true;
+  }
+
   Vec3 center_;
   double radius_;
 };

@@ -25,14 +25,7 @@ class Torus final : public AnalyticShape {
     t0 = std::max(t0, ray.tmin);
     t1 = std::min(t1, tmax);
     if (!(t0 < t1)) return false;
-    // Re-origin at the box entry: the quartic in s = t - t0 is well conditioned.
-    const Vec3 o = ray.at(t0), d = ray.direction;
-    const double R2 = major_ * major_, r2 = minor_ * minor_;
-    const double a = glm::dot(d, d), b = 2 * glm::dot(o, d), c = glm::dot(o, o) + R2 - r2;
-    const double dxz = d.x * d.x + d.z * d.z, oxz = o.x * o.x + o.z * o.z, odxz = o.x * d.x + o.z * d.z;
-    const std::vector<double> q{c * c - 4 * R2 * oxz, 2 * b * c - 8 * R2 * odxz, b * b + 2 * a * c - 4 * R2 * dxz,
-                                2 * a * b, a * a};
-    for (double s : polynomial_roots(q, 0.0, t1 - t0)) {
+    for (double s : polynomial_roots(quartic(ray, t0), 0.0, t1 - t0)) {
       const double candidate = t0 + s;
       if (candidate > ray.tmin && candidate < tmax) {
         t = candidate;
@@ -41,6 +34,25 @@ class Torus final : public AnalyticShape {
       }
     }
     return false;
+  }
+
+  bool closed() const override { return true; }
+
+  // Every real root inside the bounding box. Whether each one enters or leaves is read from the
+  // quartic's sign between roots (negative inside), so a tangent double root, found once or twice,
+  // changes nothing and is left out.
+  void crossings_object(const Ray& ray, std::vector<Crossing>& out) const override {
+    double t0, t1;
+    if (!clip_to_bounds(ray, t0, t1)) return;
+    const std::vector<double> q = quartic(ray, t0);
+    const std::vector<double> roots = polynomial_roots(q, 0.0, t1 - t0);
+    bool inside = false;  // the box entry is outside the torus
+    for (size_t i = 0; i < roots.size(); ++i) {
+      const bool after = i + 1 < roots.size() && polynomial_eval(q, 0.5 * (roots[i] + roots[i + 1])) < 0;
+      if (after == inside) continue;
+      out.push_back({t0 + roots[i], after, Vec2(0.0), 0});
+      inside = after;
+    }
   }
 
   LocalSurface surface_object(const Ray& ray, double t, const Vec2&) const override {
@@ -72,6 +84,16 @@ class Torus final : public AnalyticShape {
   }
 
  private:
+  // The ray-torus quartic in s = t - t0, re-origined at t0 (the box entry) so that its
+  // coefficients do not cancel when the ray starts far away.
+  std::vector<double> quartic(const Ray& ray, double t0) const {
+    const Vec3 o = ray.at(t0), d = ray.direction;
+    const double R2 = major_ * major_, r2 = minor_ * minor_;
+    const double a = glm::dot(d, d), b = 2 * glm::dot(o, d), c = glm::dot(o, o) + R2 - r2;
+    const double dxz = d.x * d.x + d.z * d.z, oxz = o.x * o.x + o.z * o.z, odxz = o.x * d.x + o.z * d.z;
+    return {c * c - 4 * R2 * oxz, 2 * b * c - 8 * R2 * odxz, b * b + 2 * a * c - 4 * R2 * dxz, 2 * a * b, a * a};
+  }
+
   bool clip_to_bounds(const Ray& ray, double& t0, double& t1) const {
     // Padded, so that a root on the box itself lies inside the interval searched.
     Bounds3 b = object_bounds();

@@ -268,6 +268,12 @@ SourceLocation Params::location(std::string_view name) const {
   return v.json->is_null() ? node_.location() : v.location();
 }
 
+SourceLocation Params::location(std::string_view name, size_t index) const {
+  const Node v = node_.member(std::string(name));
+  if (!v.json->is_array() || index >= v.json->size()) return location(name);
+  return Node{&(*v.json)[index], v.document}.location();
+}
+
 void Params::fail(std::string_view name, const std::string& message) const {
   throw SceneError(location(name), "\"" + std::string(name) + "\": " + message);
 }

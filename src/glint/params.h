@@ -120,6 +120,8 @@ class Params {
 
   bool has(std::string_view name) const;  // written in the scene (not defaulted)
   SourceLocation location(std::string_view name) const;
+  // Where element `index` of an array parameter was written, e.g. one operand of a CSG.
+  SourceLocation location(std::string_view name, size_t index) const;
   SourceLocation location() const { return node_.location(); }
   [[noreturn]] void fail(std::string_view name, const std::string& message) const;
   const Schema& schema() const { return schema_; }
