@@ -45,4 +45,31 @@ Ray Hit::spawn_to(const Vec3& target) const {
   return ray;
 }
 
+void Hit::compute_differentials(const Ray& ray) {
+  dpdx = dpdy = Vec3(0.0);
+  dudx = dvdx = dudy = dvdy = 0;
+  if (!ray.has_differentials) return;
+  // Where the neighbouring rays meet the tangent plane at p.
+  const double d = glm::dot(ng, p);
+  const double nx = glm::dot(ng, ray.rx_direction), ny = glm::dot(ng, ray.ry_direction);
+  if (nx == 0 || ny == 0) return;
+  const double tx = (d - glm::dot(ng, ray.rx_origin)) / nx, ty = (d - glm::dot(ng, ray.ry_origin)) / ny;
+  if (!std::isfinite(tx) || !std::isfinite(ty)) return;
+  dpdx = ray.rx_origin + tx * ray.rx_direction - p;
+  dpdy = ray.ry_origin + ty * ray.ry_direction - p;
+  // Least squares for (du, dv) with dp = du dpdu + dv dpdv (pbrt-v4, section 10.1.1).
+  const double ata00 = glm::dot(dpdu, dpdu), ata01 = glm::dot(dpdu, dpdv), ata11 = glm::dot(dpdv, dpdv);
+  const double det = ata00 * ata11 - ata01 * ata01;
+  if (!(std::abs(det) > 1e-300)) return;
+  const double inv = 1 / det;
+  const double atb0x = glm::dot(dpdu, dpdx), atb1x = glm::dot(dpdv, dpdx);
+  const double atb0y = glm::dot(dpdu, dpdy), atb1y = glm::dot(dpdv, dpdy);
+  dudx = (ata11 * atb0x - ata01 * atb1x) * inv;
+  dvdx = (ata00 * atb1x - ata01 * atb0x) * inv;
+  dudy = (ata11 * atb0y - ata01 * atb1y) * inv;
+  dvdy = (ata00 * atb1y - ata01 * atb0y) * inv;
+  // Huge footprints at grazing angles would blur the whole texture: clamp as pbrt does.
+  for (double* v : {&dudx, &dvdx, &dudy, &dvdy}) *v = std::isfinite(*v) ? std::clamp(*v, -1e8, 1e8) : 0.0;
+}
+
 }  // namespace glint

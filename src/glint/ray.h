@@ -33,6 +33,11 @@ struct Hit {
   Vec2 uv{0.0};
   Vec3 dpdu{0.0}, dpdv{0.0};
   Vec3 p_object{0.0};  // the hit in the shape's own frame, for solid textures
+  Vec3 dndu{0.0}, dndv{0.0};  // how the shading normal turns over the surface (0: flat, or unknown)
+  // The footprint of the pixel on the surface (pbrt-v4, after Igehy 1999): how p and uv change
+  // from this ray to its neighbours one pixel right (x) and down (y). Zero without differentials.
+  Vec3 dpdx{0.0}, dpdy{0.0};
+  double dudx = 0, dvdx = 0, dudy = 0, dvdy = 0;
   Vec3 wo{0.0};        // unit direction back along the incoming ray
   bool front_face = true;  // the ray arrived from the outside (against ng)
   const Shape* shape = nullptr;
@@ -48,6 +53,10 @@ struct Hit {
   Ray spawn(const Vec3& d) const;
   // A ray towards a point (a light); tmax stops it short of the target.
   Ray spawn_to(const Vec3& target) const;
+
+  // Fills dpdx, dpdy and the uv derivatives from the ray's differentials (the neighbouring rays
+  // meet the tangent plane at p); leaves them zero when the ray has none.
+  void compute_differentials(const Ray& ray);
 };
 
 Vec3 offset_ray_origin(const Vec3& p, const Vec3& p_error, const Vec3& ng, const Vec3& d);

@@ -1,5 +1,8 @@
 #include "glint/scene.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace glint {
 
 void Scene::finalize() {
@@ -9,6 +12,52 @@ void Scene::finalize() {
   }
   accel_.commit();
   for (const auto& light : lights_) light->preprocess(*this);
+  build_light_distribution();
+}
+
+void Scene::build_light_distribution() {
+  std::vector<double> weights;
+  bool all_finite = true;
+  for (const auto& light : lights_) {
+    const double p = light->power();
+    if (!(p > 0) || !std::isfinite(p)) all_finite = false;
+    weights.push_back(p);
+  }
+  if (!all_finite) std::fill(weights.begin(), weights.end(), 1.0);
+  double total = 0;
+  for (double w : weights) total += w;
+  light_cdf_.clear();
+  double running = 0;
+  for (double w : weights) light_cdf_.push_back((running += w) / total);
+  if (!light_cdf_.empty()) light_cdf_.back() = 1.0;
+}
+
+bool Scene::intersect_light(const Ray& ray, double tmax, double& t, Color& radiance, const Light** light) const {
+  bool found = false;
+  for (const auto& l : lights_) {
+    double lt;
+    Color lr;
+    if (l->intersect(ray, tmax, lt, lr) && lt < tmax) {
+      tmax = t = lt;
+      radiance = lr;
+      if (light) *light = l.get();
+      found = true;
+    }
+  }
+  return found;
+}
+
+Scene::LightChoice Scene::choose_light(double u) const {
+  if (light_cdf_.empty()) return {};
+  const size_t i = std::min(size_t(std::upper_bound(light_cdf_.begin(), light_cdf_.end(), u) - light_cdf_.begin()),
+                            light_cdf_.size() - 1);
+  return {lights_[i].get(), light_cdf_[i] - (i ? light_cdf_[i - 1] : 0.0)};
+}
+
+double Scene::light_probability(const Light* light) const {
+  for (size_t i = 0; i < lights_.size(); ++i)
+    if (lights_[i].get() == light) return light_cdf_[i] - (i ? light_cdf_[i - 1] : 0.0);
+  return 0.0;
 }
 
 bool Scene::intersect(const Ray& ray, Hit& hit) const {
@@ -21,6 +70,7 @@ bool Scene::intersect(const Ray& ray, Hit& hit) const {
   if (!hit.material) hit.material = raw.shape->material();  // a composite may name its part's
   hit.wo = -glm::normalize(ray.direction);
   hit.front_face = glm::dot(ray.direction, hit.ng) < 0;
+  hit.compute_differentials(ray);
   return true;
 }
 
