@@ -17,7 +17,8 @@
 // transformed control net is the net of the transformed surface, and the bound is in world units.
 //
 // A "file" holds {"vertices": [[x, y, z], ...], "patches": [[16 indices from 0], ...]} (any
-// other keys, such as a provenance note, are ignored); see scenes/assets/teapot.json.
+// other keys, such as a provenance note, are ignored), in JSON syntax; name it anything but .json so
+// that a folder render does not take it for a scene; see scenes/assets/teapot.patches.
 #include "bezier_tessellation.h"
 #include "glint/builder.h"
 #include "glint/plugin.h"

@@ -27,7 +27,7 @@ Patch graph_patch() {
 }
 
 std::vector<Patch> teapot() {
-  std::ifstream in(std::string(GLINT_SOURCE_DIR) + "/scenes/assets/teapot.json");
+  std::ifstream in(std::string(GLINT_SOURCE_DIR) + "/scenes/assets/teapot.patches");
   const Json doc = Json::parse(in);
   std::vector<Vec3> v;
   for (const Json& q : doc["vertices"]) v.emplace_back(q[0].get<double>(), q[1].get<double>(), q[2].get<double>());
@@ -217,7 +217,7 @@ std::string with_shape(const std::string& shape) {
 }
 
 TEST(BezierPatch, ThePluginTessellatesTheTeapotFileAndHitsItsSurface) {
-  const std::string file = std::string(GLINT_SOURCE_DIR) + "/scenes/assets/teapot.json";
+  const std::string file = std::string(GLINT_SOURCE_DIR) + "/scenes/assets/teapot.patches";
   auto scene = scene_from_json(with_shape(R"({"type": "bezier_patch", "material": "m", "file": ")" + file +
                                           R"(", "transform": [{"rotate": {"axis": [1, 0, 0], "angle": -90}}]})"));
   const Shape& s = *scene->shapes()[0];
