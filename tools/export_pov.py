@@ -1033,7 +1033,8 @@ def csg_text(p, header, mat, tail, scene_dir, materials):
         w = f"{p.at('shapes')}[{i}]"
         if isinstance(o, dict) and (o.get("type") not in CSG_CLOSED or o.get("open")):
             fail(w, f"csg operand {i} is not a closed solid")
-        parts.append("  " + shape_text(o, w, scene_dir, materials, operand=True).replace("\n", "\n  "))
+        text = shape_text(o, w, scene_dir, materials, operand=True)
+        parts.append("\n".join("  " + line for line in text.split("\n") if line.strip()))
     inverse = "\n  inverse" if p.bool("inverse") else ""
     body = "\n".join(parts)
     mat_line = f"\n  {mat}" if mat else ""
