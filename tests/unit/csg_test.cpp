@@ -427,7 +427,7 @@ TEST(Csg, BadOperandsAreErrorsThatNameTheirLine) {
       {"type": "sphere"},
       {"type": "disc"}]}]})");
   EXPECT_NE(e.find("test.json:4:"), std::string::npos) << e;
-  EXPECT_NE(e.find("not a closed solid"), std::string::npos) << e;
+  EXPECT_NE(e.find("is an open surface"), std::string::npos) << e;
   EXPECT_NE(scene_error(R"({"camera": {"type": "pinhole"}, "shapes": [{"type": "csg", "operation": "xor", "shapes": [{"type": "sphere"}]}]})")
                 .find("must be one of"),
             std::string::npos);
