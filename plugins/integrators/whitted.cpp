@@ -2,6 +2,7 @@
 // local shading from every light with shadow rays that pass through transparent surfaces,
 // plus recursion into each delta lobe, to a maximum depth and a contribution cut-off.
 // Covers light paths E S* D L with delta lights.
+#include "glint/differentials.h"
 #include "glint/plugin.h"
 #include "glint/render.h"
 #include "glint/scene.h"
@@ -64,8 +65,10 @@ class Whitted final : public SamplingIntegrator {
       const double w = weight * max_component(b.weight);
       if (w < cutoff_) continue;
       const bool faded = fade && ((b.lobe & kLobeTransmission) || b.total_internal_reflection);
-      L += (faded ? inside : Color(1.0)) * b.weight *
-           trace(scene, hit.spawn(b.direction), depth + 1, w, budget, sampler, nullptr);
+      // The branch carries the pixel footprint on (Igehy 1999), for filtered texture lookups.
+      const Ray next = (b.lobe & kLobeTransmission) ? spawn_refracted(hit, ray, b.direction, b.eta)
+                                                    : spawn_reflected(hit, ray, b.direction);
+      L += (faded ? inside : Color(1.0)) * b.weight * trace(scene, next, depth + 1, w, budget, sampler, nullptr);
     }
     return L;
   }

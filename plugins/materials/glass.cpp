@@ -31,6 +31,7 @@ class Glass final : public SpecularMaterial {
     out[1].direction = glm::normalize(*refracted);
     out[1].weight = tint_->evaluate(hit) * (1.0 - f);
     out[1].lobe = kLobeSpecular | kLobeTransmission;
+    out[1].eta = eta;
     return 2;
   }
 

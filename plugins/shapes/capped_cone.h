@@ -107,6 +107,7 @@ class CappedCone final : public AnalyticShape {
       s.uv = Vec2(phi / (2 * kPi), along / height_);
       s.dpdu = 2 * kPi * r * around;
       s.dpdv = height_ * axis_ + (r1_ - r0_) * out_dir;
+      s.dndu = 2 * kPi * around;  // n turns with out_dir around the axis, not along it
     } else {
       const bool end = face == kEndCap;
       const double r = end ? r1_ : r0_;

@@ -112,7 +112,7 @@ class Csg final : public AnalyticShape {
     for (const Crossing& c : list)
       if (c.part == sub && (!found || std::abs(c.t - t) < std::abs(found->t - t))) found = &c;
     LocalSurface s = operands_[k]->surface(ray, t, found ? found->uv : Vec2(0.0));
-    if (subtracted(k) != inverse_) s.n = -s.n;
+    if (subtracted(k) != inverse_) s.n = -s.n, s.dndu = -s.dndu, s.dndv = -s.dndv;
     if (!s.material) s.material = operands_[k]->material();
     return s;
   }

@@ -2,6 +2,7 @@
 // acceleration structure exist once, and each placement costs a transform (a few hundred bytes),
 // so ten thousand copies of a large mesh take little more memory than one.
 #include "glint/accel.h"
+#include "glint/differentials.h"
 #include "glint/material.h"
 #include "glint/plugin.h"
 #include "glint/sampling.h"
@@ -57,7 +58,10 @@ class Instance final : public Shape {
     hit.p_error = m.point_error(hit.p, hit.p_error);
     hit.p = m.point(hit.p);
     hit.ng = glm::normalize(m.normal(hit.ng));
-    hit.ns = glm::normalize(m.normal(hit.ns));
+    const Vec3 ns = m.normal(hit.ns);
+    hit.ns = glm::normalize(ns);
+    hit.dndu = unit_vector_derivative(ns, m.normal(hit.dndu));
+    hit.dndv = unit_vector_derivative(ns, m.normal(hit.dndv));
     hit.dpdu = m.vector(hit.dpdu);
     hit.dpdv = m.vector(hit.dpdv);
   }

@@ -95,6 +95,8 @@ class Quadric final : public AnalyticShape {
     const double dt = df > 0 ? f_error / df : 0;
     s.p_error = double_gamma(4) * (glm::abs(ray.origin) + glm::abs(t * ray.direction)) + glm::abs(ray.direction) * dt;
     orthonormal_basis(glm::normalize(s.n), s.dpdu, s.dpdv);
+    s.dndu = Vec3(mul(Vec4(s.dpdu, 0.0)));  // n = (Q p)_xyz is linear in p
+    s.dndv = Vec3(mul(Vec4(s.dpdv, 0.0)));
     const Vec3 extent = box_.hi - box_.lo;
     s.uv = Vec2((s.p.x - box_.lo.x) / extent.x, (s.p.z - box_.lo.z) / extent.z);
     return s;

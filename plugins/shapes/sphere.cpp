@@ -46,6 +46,8 @@ class Sphere final : public AnalyticShape {
     s.uv = Vec2(phi / (2 * kPi), theta / kPi);
     s.dpdu = Vec3(-2 * kPi * q.z, 0, 2 * kPi * q.x);
     s.dpdv = kPi * radius_ * Vec3(cos_theta * std::cos(phi), -sin_theta, cos_theta * std::sin(phi));
+    s.dndu = s.dpdu / radius_;
+    s.dndv = s.dpdv / radius_;
     return s;
   }
 

@@ -74,6 +74,10 @@ class Torus final : public AnalyticShape {
     s.dpdu = 2 * kPi * Vec3(-s.p.z, 0, s.p.x);
     const Vec3 radial = glm::normalize(Vec3(s.p.x, 0, s.p.z));
     s.dpdv = 2 * kPi * minor_ * (-std::sin(theta) * radial + std::cos(theta) * Vec3(0, 1, 0));
+    // n = g p - 2 R^2 (x, 0, z), differentiated along each tangent (dg = 2 p.dp).
+    const auto dn = [&](const Vec3& dp) { return 2 * glm::dot(s.p, dp) * s.p + g * dp - 2 * R2 * Vec3(dp.x, 0, dp.z); };
+    s.dndu = dn(s.dpdu);
+    s.dndv = dn(s.dpdv);
     return s;
   }
 

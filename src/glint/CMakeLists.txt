@@ -1,6 +1,6 @@
 # libglint: the core, and the only library plugins link against.
 add_library(glint SHARED
-  accel.cpp builder.cpp color.cpp document.cpp film.cpp film_parts.cpp gltf_scene.cpp image_io.cpp material.cpp
+  accel.cpp builder.cpp color.cpp differentials.cpp document.cpp film.cpp film_parts.cpp gltf_scene.cpp image_io.cpp material.cpp
   mesh_data.cpp
   params.cpp plugin.cpp polynomial.cpp ray.cpp render.cpp sampling.cpp scene.cpp shape.cpp transform.cpp
   triangle_mesh.cpp)

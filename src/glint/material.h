@@ -26,6 +26,7 @@ struct SpecularBranch {
   Color weight{0.0};
   unsigned lobe = kLobeSpecular;
   bool total_internal_reflection = false;
+  double eta = 1.0;  // refraction: n_incident / n_transmitted, which ray differentials need
 };
 
 struct ScatterSample {

@@ -1,5 +1,6 @@
 #include "glint/shape.h"
 
+#include "glint/differentials.h"
 #include "glint/material.h"
 
 #include <stdexcept>
@@ -37,6 +38,8 @@ LocalSurface AnalyticShape::surface(const Ray& ray, double t, const Vec2& uv) co
   w.n = to_world_.normal(s.n);
   w.dpdu = to_world_.vector(s.dpdu);
   w.dpdv = to_world_.vector(s.dpdv);
+  w.dndu = to_world_.normal(s.dndu);  // n is linear in the normal matrix, so are its derivatives
+  w.dndv = to_world_.normal(s.dndv);
   return w;
 }
 
@@ -46,8 +49,11 @@ void AnalyticShape::fill_hit(const Ray& ray, const RawHit& raw, Hit& hit) const 
   hit.p_object = s.p;
   hit.p = to_world_.point(s.p);
   hit.p_error = to_world_.point_error(s.p, s.p_error);
-  hit.ng = glm::normalize(to_world_.normal(s.n));
+  const Vec3 n = to_world_.normal(s.n);
+  hit.ng = glm::normalize(n);
   hit.ns = hit.ng;
+  hit.dndu = unit_vector_derivative(n, to_world_.normal(s.dndu));
+  hit.dndv = unit_vector_derivative(n, to_world_.normal(s.dndv));
   hit.dpdu = to_world_.vector(s.dpdu);
   hit.dpdv = to_world_.vector(s.dpdv);
   hit.uv = s.uv;

@@ -46,6 +46,7 @@ struct LocalSurface {
   Vec3 p_error{0.0};
   Vec3 n{0.0};  // outward normal, any length
   Vec3 dpdu{0.0}, dpdv{0.0};
+  Vec3 dndu{0.0}, dndv{0.0};  // derivatives of n as written (any length), 0 where it is constant
   Vec2 uv{0.0};
   const Material* material = nullptr;  // set by composites whose parts have their own
 };

@@ -1,6 +1,7 @@
 #include "glint/triangle_mesh.h"
 
 #include "glint/builder.h"
+#include "glint/differentials.h"
 
 namespace glint {
 
@@ -92,6 +93,23 @@ void TriangleMesh::fill_hit(const Ray& ray, const RawHit& raw, Hit& hit) const {
     hit.dpdv = (duv02.x * dp12 - duv12.x * dp02) / det;
   } else {
     orthonormal_basis(hit.ng, hit.dpdu, hit.dpdv);
+  }
+  if (!normals_.empty()) {
+    // How the interpolated normal turns along dp/du and dp/dv: each tangent in barycentric
+    // steps (db1, db2) along the edges e1, e2, then the same steps across the vertex normals.
+    const Vec3 n = b0 * vn[0] + b1 * vn[1] + b2 * vn[2];
+    const Vec3 dn1 = vn[1] - vn[0], dn2 = vn[2] - vn[0];
+    const double g11 = glm::dot(e1, e1), g12 = glm::dot(e1, e2), g22 = glm::dot(e2, e2), gram = g11 * g22 - g12 * g12;
+    const auto dn = [&](const Vec3& w) {
+      if (!(gram > 0)) return Vec3(0.0);
+      const double r1 = glm::dot(e1, w), r2 = glm::dot(e2, w);
+      const double db1 = (g22 * r1 - g12 * r2) / gram, db2 = (g11 * r2 - g12 * r1) / gram;
+      return unit_vector_derivative(n, db1 * dn1 + db2 * dn2);
+    };
+    hit.dndu = dn(hit.dpdu);
+    hit.dndv = dn(hit.dpdv);
+  } else {
+    hit.dndu = hit.dndv = Vec3(0.0);
   }
 }
 
