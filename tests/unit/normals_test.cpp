@@ -6,6 +6,8 @@
 
 #include "glint/sampling.h"
 
+#include <cstdio>
+
 namespace glint::test {
 namespace {
 
@@ -54,6 +56,8 @@ std::string sheared(const std::string& body) { return "{" + body + R"(, "transfo
 
 void expect_perpendicular(const std::string& shape, double tangent_tolerance = 1e-9) {
   const Stats s = check_normals(sheared(shape));
+  std::printf("  %d hits: |n . finite-difference tangent| <= %.2e, |n . dp/du| <= %.2e\n", s.samples, s.worst_normal,
+              s.worst_tangent);
   EXPECT_GE(s.samples, 100) << shape;
   EXPECT_LT(s.worst_normal, 1e-5) << shape;  // curvature over 1e-8 of the size, and rounding
   EXPECT_LT(s.worst_tangent, tangent_tolerance) << shape;
