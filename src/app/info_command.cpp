@@ -6,6 +6,7 @@
 #include "glint/gltf_scene.h"
 #include "glint/image_io.h"
 #include "glint/scene.h"
+#include "glint/signature.h"
 
 #include <cmath>
 #include <cstdio>
@@ -57,6 +58,7 @@ int info(int argc, char** argv) {
   std::printf("scene: %s\n", scene->source.c_str());
   std::printf("film: %dx%d, %d spp, seed %llu\n", f.width, f.height, f.spp, (unsigned long long)scene->seed);
   std::printf("integrator: %s\n", scene->integrator().plugin_name().c_str());
+  std::printf("signature: %s\n", transport_signature(*scene).describe().c_str());
   std::printf("camera: %s at %s\n", scene->camera().plugin_name().c_str(), vec(scene->camera().position()).c_str());
   std::printf("materials: %zu named\n", scene->materials.size());
   for (const auto& [name, m] : scene->materials) std::printf("  %s: %s\n", name.c_str(), m->plugin_name().c_str());

@@ -2,6 +2,7 @@
 
 #include "glint/gltf_scene.h"
 #include "glint/plugin.h"
+#include "glint/signature.h"
 
 namespace glint {
 namespace {
@@ -180,7 +181,8 @@ std::unique_ptr<Scene> build_scene(const SceneDescription& d, const Registry& re
 
   static const Json whitted = {{"type", "whitted"}};
   const Node integrator = d.integrator.json->is_null() ? Node{&whitted, nullptr} : d.integrator;
-  scene->set_integrator(registry.create<Integrator>(integrator, &context));
+  auto integrator_object = registry.create<Integrator>(integrator, &context);
+  scene->set_integrator(integrator_object);
 
   for (const Node& n : d.shapes) {
     auto shape = context.shape(n);
@@ -192,6 +194,19 @@ std::unique_ptr<Scene> build_scene(const SceneDescription& d, const Registry& re
   if (d.lights.empty()) context.warn(d.camera.location(), "the scene has no lights");
 
   scene->finalize();
+  const SourceLocation integrator_at =
+      integrator.document ? integrator.location() : SourceLocation{d.document->name(), 0};
+  integrator_object->prepare(*scene, context);
+  // One warning when the chosen method lacks paths the scene has (Whitted on a caustic scene).
+  const TransportSignature signature = transport_signature(*scene);
+  const std::string missed = missing_paths(signature, integrator_object->transport());
+  if (!missed.empty()) {
+    const std::string name = integrator_object->plugin_name();
+    std::string others;
+    for (const std::string& other : {std::string("auto"), cheapest_integrator(signature.features)})
+      if (other != name) others += (others.empty() ? "\"" : " or \"") + other + "\"";
+    context.warn(integrator_at, name + " misses " + missed + (others.empty() ? "" : "; try " + others));
+  }
   // FNV-1a over the canonical text of every document: equal for equal scenes, whatever the
   // formatting of the files, different after any --set.
   uint64_t hash = 0xcbf29ce484222325ULL;

@@ -57,6 +57,10 @@ class BuildContext {
   void warn(const SourceLocation& where, const std::string& message) {
     warnings_.push_back(where.str() + ": warning: " + message);
   }
+  // A line to report that is not a warning, e.g. the method the auto integrator chose and why.
+  void note(const SourceLocation& where, const std::string& message) {
+    warnings_.push_back(where.str() + ": " + message);
+  }
   const std::vector<std::string>& warnings() const { return warnings_; }
   std::map<std::string, std::shared_ptr<const Material>> materials;
 

@@ -11,6 +11,7 @@ namespace glint {
 
 class Scene;
 class Film;
+class BuildContext;
 
 struct RenderOptions {
   uint64_t seed = 0;
@@ -39,6 +40,10 @@ class Integrator : public Object {
   virtual std::string name() const = 0;
   // The Transport features this integrator renders (a bit mask).
   virtual unsigned transport() const { return kTransportDeltaLights; }
+  // Called once by the builder when the scene is complete (shapes and lights built, acceleration
+  // structure committed), before any render: an integrator that picks its method from the scene
+  // (auto) does it here, building what it needs through context.registry().
+  virtual void prepare(const Scene& /*scene*/, BuildContext& /*context*/) {}
 };
 
 }  // namespace glint

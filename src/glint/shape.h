@@ -28,6 +28,8 @@ class Shape : public Object {
   virtual bool transparent() const;
   // Composites whose parts carry their own materials need none of their own.
   virtual bool has_part_materials() const { return false; }
+  // Whether the shape moves while the shutter is open (motion blur).
+  virtual bool has_motion() const { return false; }
 
   // Set by the scene builder from the parameters every shape has.
   void set_material(std::shared_ptr<const Material> m) { material_ = std::move(m); }

@@ -20,3 +20,8 @@ add_test(NAME render.ray_tree_budget
          COMMAND glint_app render ${CMAKE_CURRENT_SOURCE_DIR}/scenes/ray_tree_explosion.json
                  -o ${CMAKE_CURRENT_BINARY_DIR}/budget --quiet)
 set_tests_properties(render.ray_tree_budget PROPERTIES TIMEOUT 120)
+
+# The light-transport signature: glint info, the warning for missed paths, the auto integrator.
+add_test(NAME cli.Signature COMMAND ${Python3_EXECUTABLE} -m unittest -v signature_cli_test
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(cli.Signature PROPERTIES ENVIRONMENT "${_cli_env}" TIMEOUT 300)

@@ -21,3 +21,7 @@ set_target_properties(test_plugin_wrong_abi test_plugin_not_a_plugin PROPERTIES
 target_sources(glint_tests PRIVATE bezier_patch_test.cpp ${PROJECT_SOURCE_DIR}/plugins/shapes/bezier_tessellation.cpp)
 add_dependencies(glint_tests shape_bezier_patch)
 target_compile_definitions(glint_tests PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The light-transport signature and the auto integrator.
+target_sources(glint_tests PRIVATE signature_test.cpp)
+add_dependencies(glint_tests integrator_auto)
