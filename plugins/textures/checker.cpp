@@ -1,6 +1,9 @@
 // A 3D checker in the shape's own frame, defined as POV-Ray's: the cell parity of
 // floor(x + 1e-10) + floor(y + 1e-10) + floor(z + 1e-10), so a surface lying on an integer plane
-// takes the cell above it.
+// takes the cell above it. With aa, the parity is averaged over the box bounding the pixel's
+// footprint in object space: the checker is the product of three per-axis signs, so its box
+// average is the product of their closed-form averages (exact, not sampled).
+#include "glint/filtered_pattern.h"
 #include "glint/plugin.h"
 
 namespace glint {
@@ -9,17 +12,28 @@ namespace {
 class Checker final : public Texture {
  public:
   explicit Checker(const Params& p)
-      : even_(p.get_texture("color1")), odd_(p.get_texture("color2")), size_(p.get_float("size")) {}
+      : even_(p.get_texture("color1")), odd_(p.get_texture("color2")), size_(p.get_float("size")),
+        aa_(p.get_bool("aa")) {}
 
   Color evaluate(const Hit& hit) const override {
-    const Vec3 q = hit.p_object / size_;
-    const double k = std::floor(q.x + 1e-10) + std::floor(q.y + 1e-10) + std::floor(q.z + 1e-10);
-    return std::fmod(std::abs(k), 2.0) < 0.5 ? even_->evaluate(hit) : odd_->evaluate(hit);
+    const Vec3 q = hit.p_object / size_ + 1e-10;
+    if (!aa_) {
+      const double k = std::floor(q.x) + std::floor(q.y) + std::floor(q.z);
+      return std::fmod(std::abs(k), 2.0) < 0.5 ? even_->evaluate(hit) : odd_->evaluate(hit);
+    }
+    const Vec3 h = footprint_half_width(object_dpdx(hit), object_dpdy(hit)) / size_;
+    double sign = 1;
+    for (int a = 0; a < 3; ++a) sign *= checker_sign_average(q[a] - h[a], q[a] + h[a]);
+    const double even = 0.5 * (1 + sign);
+    if (even >= 1) return even_->evaluate(hit);
+    if (even <= 0) return odd_->evaluate(hit);
+    return even * even_->evaluate(hit) + (1 - even) * odd_->evaluate(hit);
   }
 
  private:
   std::shared_ptr<const Texture> even_, odd_;
   double size_;
+  bool aa_;
 };
 
 }  // namespace
@@ -33,6 +47,8 @@ GLINT_PLUGIN(registry) {
                  {"color1", ParamType::Texture, Default::vec(0, 0, 1), "Colour of the even cells", Range::non_negative()},
                  {"color2", ParamType::Texture, Default::vec(0, 1, 0), "Colour of the odd cells", Range::non_negative()},
                  {"size", ParamType::Float, 1.0, "Edge length of a cell", Range::positive()},
+                 {"aa", ParamType::Bool, false,
+                  "Average over the pixel's footprint (box filter, exact); off matches POV-Ray's point samples"},
              }},
       [](const Params& p) { return std::make_unique<Checker>(p); });
 }

@@ -6,9 +6,12 @@
 #include "glint/object.h"
 #include "glint/ray.h"
 
+#include <memory>
 #include <optional>
 
 namespace glint {
+
+struct NormalPerturbation;  // glint/bump.h
 
 enum Lobe : unsigned {
   kLobeNone = 0,
@@ -64,6 +67,14 @@ class Material : public Object {
   virtual bool has_interior_absorption() const { return false; }
   // The surface's colour, for the albedo AOV.
   virtual Color albedo(const Hit&) const { return Color(0.0); }
+
+  // The parameters every material has (bump, bump_strength, normal_map), set by the registry;
+  // Scene::intersect applies them to the shading normal once per hit, for every integrator.
+  void set_normal_perturbation(std::shared_ptr<const NormalPerturbation> n) { perturbation_ = std::move(n); }
+  const NormalPerturbation* normal_perturbation() const { return perturbation_.get(); }
+
+ private:
+  std::shared_ptr<const NormalPerturbation> perturbation_;
 };
 
 // A material with delta lobes only (mirrors, clear dielectrics): nothing to evaluate or sample

@@ -66,6 +66,7 @@ std::string_view to_string(ParamType type) {
     case ParamType::Shape: return "shape";
     case ParamType::Shapes: return "shape[]";
     case ParamType::Transforms: return "transform[]";
+    case ParamType::ColorMap: return "color_map";
   }
   return "?";
 }
@@ -237,6 +238,37 @@ void Params::validate(const ParamSpec& p, const Node& v) const {
       if (!j.is_array()) type_error("an array of transforms");
       for (const auto& e : j) parse_transform(Node{&e, v.document});
       break;
+    case ParamType::ColorMap: validate_color_map(key, v); break;
+  }
+}
+
+// Stops are [value, colour], values in [0, 1] and never decreasing (POV-Ray's color_map).
+void Params::validate_color_map(const std::string& key, const Node& v) const {
+  const Json& j = *v.json;
+  if (!j.is_array() || j.empty())
+    v.fail(key + " must be a non-empty array of [value, colour] stops, not " + describe_value(j));
+  double previous = -kInfinity;
+  for (const auto& e : j) {
+    const Node stop{&e, v.document};
+    const bool colour_ok = e.is_array() && e.size() == 2 &&
+                           (is_number(e[1]) || (e[1].is_array() && e[1].size() == 3 &&
+                                                std::all_of(e[1].begin(), e[1].end(), is_number)));
+    if (!colour_ok || !is_number(e[0]))
+      stop.fail(key + " stops are [value, colour] with a colour a number or [r, g, b], not " + describe_value(e));
+    const Node value{&e[0], v.document};
+    require_finite(value, key);
+    const double x = number(value);
+    if (x < 0 || x > 1) value.fail(key + " stop values must be in [0, 1], not " + format_number(x));
+    if (x < previous)
+      value.fail(key + " stops must be in increasing order of value: " + format_number(x) + " comes after " +
+                 format_number(previous));
+    previous = x;
+    const Json& c = e[1];
+    for (const auto& channel : c.is_array() ? c : Json::array({c})) {
+      const Node n{&channel, v.document};
+      require_finite(n, key);
+      if (number(n) < 0) n.fail(key + " colours must be >= 0, not " + format_number(number(n)));
+    }
   }
 }
 
@@ -339,6 +371,16 @@ std::vector<Transform> Params::get_transforms(std::string_view name) const {
   std::vector<Transform> transforms;
   for (const auto& e : *list.json) transforms.push_back(parse_transform(Node{&e, list.document}));
   return transforms;
+}
+
+ColorMap Params::get_color_map(std::string_view name) const {
+  std::vector<ColorStop> stops;
+  for (const auto& e : *value(name).json) {
+    const Json& c = e[1];
+    stops.push_back({e[0].get<double>(), c.is_array() ? Color(c[0].get<double>(), c[1].get<double>(), c[2].get<double>())
+                                                      : Color(c.get<double>())});
+  }
+  return ColorMap(std::move(stops));
 }
 
 Transform parse_transform(const Node& node) {

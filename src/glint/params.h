@@ -4,6 +4,7 @@
 // `glint plugins --describe NAME`, and writes the plugin reference.
 #pragma once
 
+#include "glint/color_map.h"
 #include "glint/document.h"
 #include "glint/math.h"
 #include "glint/transform.h"
@@ -37,6 +38,7 @@ enum class ParamType {
   Shape,      // a shape object {"type": ...}, e.g. what an instance places
   Shapes,     // an array of shape objects, e.g. the operands of a CSG
   Transforms, // an array of transforms
+  ColorMap,   // an array of [value, colour] stops, values in [0, 1] and non-decreasing
 };
 
 std::string_view to_string(ParamType type);
@@ -117,6 +119,7 @@ class Params {
   std::shared_ptr<Shape> get_shape(std::string_view name) const;
   std::vector<std::shared_ptr<Shape>> get_shapes(std::string_view name) const;
   std::vector<Transform> get_transforms(std::string_view name) const;
+  ColorMap get_color_map(std::string_view name) const;
 
   bool has(std::string_view name) const;  // written in the scene (not defaulted)
   SourceLocation location(std::string_view name) const;
@@ -131,6 +134,7 @@ class Params {
   const ParamSpec& spec(std::string_view name) const;
   Node value(std::string_view name) const;  // the written value, or a node on the default
   void validate(const ParamSpec& spec, const Node& v) const;
+  void validate_color_map(const std::string& key, const Node& v) const;
 
   const Schema& schema_;
   Node node_;

@@ -1,5 +1,7 @@
 #include "glint/plugin.h"
 
+#include "glint/bump.h"
+
 #include <dlfcn.h>
 
 #include <algorithm>
@@ -29,6 +31,13 @@ void Registry::add_entry(PluginKind kind, Schema schema, Factory factory) {
                              "A material name from \"materials\", or a material object"});
     schema.params.push_back({"name", ParamType::String, Default::none(), "A name for messages and info"});
   }
+  if (kind == PluginKind::Material) {  // read by the registry for every material (glint/bump.h)
+    schema.params.push_back({"bump", ParamType::Texture, Default::none(),
+                             "Height field (a scalar texture) that perturbs the shading normal (Blinn)"});
+    schema.params.push_back({"bump_strength", ParamType::Float, 1.0, "Multiplies the bump height"});
+    schema.params.push_back({"normal_map", ParamType::Texture, Default::none(),
+                             "Tangent-space normal map: rgb = (n + 1) / 2 in the frame of dp/du and the normal"});
+  }
   const auto key = std::make_pair(kind, schema.name);
   if (entries_.count(key)) return;  // an earlier folder in the search path wins
   entries_.emplace(key, Entry{kind, std::move(schema), std::move(factory), loading_});
@@ -44,6 +53,17 @@ std::vector<const Registry::Entry*> Registry::entries() const {
   for (const auto& [key, e] : entries_) out.push_back(&e);
   return out;
 }
+
+namespace {
+void attach_normal_perturbation(Material& material, const Params& p) {
+  if (!p.has("bump") && !p.has("normal_map")) return;
+  auto perturbation = std::make_shared<NormalPerturbation>();
+  if (p.has("bump")) perturbation->bump = p.get_texture("bump");
+  if (p.has("normal_map")) perturbation->normal_map = p.get_texture("normal_map");
+  perturbation->bump_strength = p.get_float("bump_strength");
+  material.set_normal_perturbation(std::move(perturbation));
+}
+}  // namespace
 
 std::unique_ptr<Object> Registry::create_object(PluginKind kind, const Node& node, BuildContext* context) const {
   const std::string kind_name(to_string(kind));
@@ -67,6 +87,7 @@ std::unique_ptr<Object> Registry::create_object(PluginKind kind, const Node& nod
   try {
     auto object = entry->create(params);
     object->set_plugin(name, entry->library);
+    if (kind == PluginKind::Material) attach_normal_perturbation(static_cast<Material&>(*object), params);
     return object;
   } catch (const SceneError&) {
     throw;

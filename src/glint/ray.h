@@ -33,6 +33,7 @@ struct Hit {
   Vec2 uv{0.0};
   Vec3 dpdu{0.0}, dpdv{0.0};
   Vec3 p_object{0.0};  // the hit in the shape's own frame, for solid textures
+  Vec3 dpdu_object{0.0}, dpdv_object{0.0};  // dp/du and dp/dv in that frame (solid-texture footprints, bump)
   Vec3 dndu{0.0}, dndv{0.0};  // how the shading normal turns over the surface (0: flat, or unknown)
   // The footprint of the pixel on the surface (pbrt-v4, after Igehy 1999): how p and uv change
   // from this ray to its neighbours one pixel right (x) and down (y). Zero without differentials.

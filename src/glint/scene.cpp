@@ -1,5 +1,7 @@
 #include "glint/scene.h"
 
+#include "glint/bump.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -71,6 +73,7 @@ bool Scene::intersect(const Ray& ray, Hit& hit) const {
   hit.wo = -glm::normalize(ray.direction);
   hit.front_face = glm::dot(ray.direction, hit.ng) < 0;
   hit.compute_differentials(ray);
+  perturb_shading_normal(hit);  // bump and normal maps, the same for every integrator
   return true;
 }
 

@@ -47,6 +47,8 @@ void AnalyticShape::fill_hit(const Ray& ray, const RawHit& raw, Hit& hit) const 
   const LocalSurface s = surface_object(to_object(ray), raw.t, raw.uv);
   hit.t = raw.t;
   hit.p_object = s.p;
+  hit.dpdu_object = s.dpdu;
+  hit.dpdv_object = s.dpdv;
   hit.p = to_world_.point(s.p);
   hit.p_error = to_world_.point_error(s.p, s.p_error);
   const Vec3 n = to_world_.normal(s.n);

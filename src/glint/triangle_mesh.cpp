@@ -94,6 +94,8 @@ void TriangleMesh::fill_hit(const Ray& ray, const RawHit& raw, Hit& hit) const {
   } else {
     orthonormal_basis(hit.ng, hit.dpdu, hit.dpdv);
   }
+  hit.dpdu_object = hit.dpdu;  // a mesh's object frame is the world (p_object = p)
+  hit.dpdv_object = hit.dpdv;
   if (!normals_.empty()) {
     // How the interpolated normal turns along dp/du and dp/dv: each tangent in barycentric
     // steps (db1, db2) along the edges e1, e2, then the same steps across the vertex normals.

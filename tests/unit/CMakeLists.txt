@@ -25,3 +25,8 @@ target_compile_definitions(glint_tests PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURC
 # The light-transport signature and the auto integrator.
 target_sources(glint_tests PRIVATE signature_test.cpp)
 add_dependencies(glint_tests integrator_auto)
+
+# Procedural and solid textures, bump and normal maps.
+target_sources(glint_tests PRIVATE procedural_texture_test.cpp noise_test.cpp bump_test.cpp)
+add_dependencies(glint_tests texture_stripes texture_grid texture_brick texture_noise texture_fbm texture_turbulence
+                 texture_marble texture_wood texture_granite)
