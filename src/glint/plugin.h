@@ -24,7 +24,7 @@
 namespace glint {
 
 // Raised whenever an interface in src/glint changes in a way a compiled plugin would notice.
-inline constexpr int kPluginAbiVersion = 7;
+inline constexpr int kPluginAbiVersion = 8;
 
 class Registry {
  public:
