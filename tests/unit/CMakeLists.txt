@@ -30,3 +30,7 @@ add_dependencies(glint_tests integrator_auto)
 target_sources(glint_tests PRIVATE procedural_texture_test.cpp noise_test.cpp bump_test.cpp)
 add_dependencies(glint_tests texture_stripes texture_grid texture_brick texture_noise texture_fbm texture_turbulence
                  texture_marble texture_wood texture_granite)
+
+# Caustic photon mapping: the photon map, the light pass and the light_tracer integrator.
+target_sources(glint_tests PRIVATE photon_map_test.cpp light_tracer_test.cpp)
+add_dependencies(glint_tests integrator_light_tracer)
