@@ -253,8 +253,9 @@ void Params::validate_color_map(const std::string& key, const Node& v) const {
     const bool colour_ok = e.is_array() && e.size() == 2 &&
                            (is_number(e[1]) || (e[1].is_array() && e[1].size() == 3 &&
                                                 std::all_of(e[1].begin(), e[1].end(), is_number)));
-    if (!colour_ok || !is_number(e[0]))
-      stop.fail(key + " stops are [value, colour] with a colour a number or [r, g, b], not " + describe_value(e));
+    if (!e.is_array() || e.size() != 2 || !is_number(e[0]))
+      stop.fail(key + " stops are [value, colour], not " + describe_value(e));
+    if (!colour_ok) stop.fail(key + " stop colours are a number or [r, g, b], not " + describe_value(e[1]));
     const Node value{&e[0], v.document};
     require_finite(value, key);
     const double x = number(value);
