@@ -1,5 +1,11 @@
-// A directional (distant) light: parallel rays, no falloff; POV-Ray's `parallel` light.
+// A directional (distant) light: parallel rays, no falloff; POV-Ray's `parallel` light. Its
+// power is that which crosses the disc covering the scene's bounding sphere, perpendicular to the
+// light (irradiance pi * colour over pi R^2), and photons leave that disc uniformly (pbrt-v4
+// section 12.4); a scene without finite bounds gives no power and no photons.
+#include "glint/area_light.h"
 #include "glint/plugin.h"
+#include "glint/sampling.h"
+#include "glint/scene.h"
 
 namespace glint {
 namespace {
@@ -22,9 +28,28 @@ class DirectionalLight final : public Light {
   bool is_delta() const override { return true; }
   Vec3 position() const override { return -to_light_; }
 
+  void preprocess(const Scene& scene) override {
+    const Bounds3 b = scene.bounds();
+    scene_radius_ = 0;
+    if (b.empty() || !is_finite(b.lo) || !is_finite(b.hi)) return;
+    scene_center_ = 0.5 * (b.lo + b.hi);
+    scene_radius_ = 0.5 * glm::length(b.hi - b.lo);
+    orthonormal_basis(to_light_, t_, b_);
+  }
+  bool sample_emission(const Vec2& u_position, const Vec2&, EmissionSample& out) const override {
+    if (!(scene_radius_ > 0)) return false;
+    const Vec2 d = scene_radius_ * sample_uniform_disk(u_position);
+    out.ray.origin = scene_center_ + scene_radius_ * to_light_ + d.x * t_ + d.y * b_;
+    out.ray.direction = -to_light_;
+    out.power = kPi * color_ * (kPi * scene_radius_ * scene_radius_);
+    return !is_black(out.power);
+  }
+  double power() const override { return light_power_of(kPi * color_) * kPi * scene_radius_ * scene_radius_; }
+
  private:
-  Vec3 to_light_;
+  Vec3 to_light_, t_{0.0}, b_{0.0}, scene_center_{0.0};
   Color color_;
+  double scene_radius_ = 0;
 };
 
 }  // namespace

@@ -1,7 +1,10 @@
 // A point light. Its colour is what a white Lambertian surface facing it reflects (POV-Ray's
 // convention, irradiance pi * colour); falloff "none" is POV-Ray's default, "inverse_square" the
-// physical 1/r^2 (then colour * pi is the intensity in W/sr).
+// physical 1/r^2 (then colour * pi is the intensity in W/sr, and 4 pi^2 colour the power; photons
+// leave uniformly over the sphere). A light without falloff has no finite power and emits no photons.
+#include "glint/area_light.h"
 #include "glint/plugin.h"
+#include "glint/sampling.h"
 
 namespace glint {
 namespace {
@@ -26,6 +29,15 @@ class PointLight final : public Light {
   bool is_delta() const override { return true; }
   bool casts_shadows() const override { return shadows_; }
   Vec3 position() const override { return position_; }
+
+  bool sample_emission(const Vec2&, const Vec2& u_direction, EmissionSample& out) const override {
+    if (!inverse_square_) return false;
+    out.ray.origin = position_;
+    out.ray.direction = sample_uniform_sphere(u_direction);
+    out.power = 4 * kPi * kPi * color_;  // intensity pi * colour over the density 1 / (4 pi)
+    return !is_black(out.power);
+  }
+  double power() const override { return inverse_square_ ? light_power_of(4 * kPi * kPi * color_) : 0.0; }
 
  private:
   Vec3 position_;

@@ -3,6 +3,10 @@
 // outside outer_angle (`falloff`), and between them smoothstep(cos outer, cos inner, cos theta);
 // the whole cone is also weighted by cos(theta)^tightness (`tightness`). Colour and distance
 // falloff follow the point light: irradiance pi * colour, no 1/r^2 unless "inverse_square".
+// With inverse_square the intensity is pi * colour * attenuation, its integral over the cone the
+// power, and photons leave uniformly within the outer cone; without, there is no finite power and
+// no photons.
+#include "glint/area_light.h"
 #include "glint/plugin.h"
 
 namespace glint {
@@ -22,6 +26,8 @@ class SpotLight final : public Light {
     axis_ = glm::normalize(p.get_vec3("direction"));
     if (p.get_float("inner_angle") > p.get_float("outer_angle"))
       p.fail("inner_angle", "must not be wider than \"outer_angle\"");
+    orthonormal_basis(axis_, t_, b_);
+    cone_power_ = integrate_attenuation() * kPi;
   }
 
   // The fraction of the light that leaves along a direction at cos_theta from the axis.
@@ -48,10 +54,32 @@ class SpotLight final : public Light {
   bool casts_shadows() const override { return shadows_; }
   Vec3 position() const override { return position_; }
 
+  bool sample_emission(const Vec2&, const Vec2& u_direction, EmissionSample& out) const override {
+    const double pdf = uniform_cone_pdf(cos_outer_);
+    if (!inverse_square_ || pdf == 0) return false;
+    const Vec3 local = sample_uniform_cone(u_direction, cos_outer_);
+    out.ray.origin = position_;
+    out.ray.direction = local.x * t_ + local.y * b_ + local.z * axis_;
+    out.power = kPi * color_ * attenuation(local.z) / pdf;
+    return !is_black(out.power);
+  }
+  double power() const override { return inverse_square_ ? light_power_of(cone_power_ * color_) : 0.0; }
+
  private:
-  Vec3 position_, axis_;
+  // The solid-angle integral of attenuation over the outer cone: 2 pi times its integral over
+  // cos theta, by Simpson's rule on 2048 intervals. The integrand is smooth inside the cone; at
+  // its edge it takes the limit from inside (a hard edge, inner = outer, jumps there).
+  double integrate_attenuation() const {
+    const int n = 2048;
+    const double lo = std::max(cos_outer_, 0.0), h = (1.0 - lo) / n;
+    double sum = attenuation(std::nextafter(lo, 1.0)) + attenuation(1.0);
+    for (int i = 1; i < n; ++i) sum += (i % 2 ? 4 : 2) * attenuation(lo + i * h);
+    return 2 * kPi * sum * h / 3;
+  }
+
+  Vec3 position_, axis_, t_, b_;
   Color color_;
-  double cos_inner_, cos_outer_, tightness_;
+  double cos_inner_, cos_outer_, tightness_, cone_power_ = 0;
   bool inverse_square_, shadows_;
 };
 

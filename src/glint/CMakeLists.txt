@@ -1,7 +1,7 @@
 # libglint: the core, and the only library plugins link against.
 add_library(glint SHARED
   accel.cpp builder.cpp color.cpp differentials.cpp document.cpp film.cpp film_parts.cpp gltf_scene.cpp image_io.cpp material.cpp
-  mesh_data.cpp
+  area_light.cpp mesh_data.cpp microfacet.cpp
   params.cpp photon_map.cpp photon_tracing.cpp plugin.cpp polynomial.cpp ray.cpp render.cpp sampling.cpp scene.cpp shape.cpp transform.cpp
   signature.cpp triangle_mesh.cpp)
 add_library(glint::glint ALIAS glint)

@@ -34,6 +34,21 @@ class Scene {
   // refraction on the way).
   Color transmittance(const Hit& from, const LightSample& light) const;
 
+  // The nearest area light a ray meets in (ray.tmin, tmax), the radiance it sends back along the
+  // ray, and which light it is. Lights are not in the acceleration structure and block nothing.
+  bool intersect_light(const Ray& ray, double tmax, double& t, Color& radiance, const Light** light) const;
+
+  // One light for a light sample, chosen by u in [0, 1): in proportion to power() when every
+  // light reports a finite power, uniformly otherwise (POV-Ray's no-falloff lights have none).
+  // light is null in a scene without lights.
+  struct LightChoice {
+    const Light* light = nullptr;
+    double probability = 0.0;
+  };
+  LightChoice choose_light(double u) const;
+  // The probability choose_light gives this light (0 for a light not in the scene), for MIS.
+  double light_probability(const Light* light) const;
+
   const Camera& camera() const { return *camera_; }
   const Integrator& integrator() const { return *integrator_; }
   const std::vector<std::shared_ptr<Light>>& lights() const { return lights_; }
@@ -59,8 +74,11 @@ class Scene {
   std::shared_ptr<const Integrator> integrator_;
   std::vector<std::shared_ptr<Light>> lights_;
   std::vector<std::shared_ptr<Shape>> shapes_;
+  void build_light_distribution();
+
   Accel accel_;
   bool has_transparency_ = false;
+  std::vector<double> light_cdf_;  // of choose_light; light_cdf_[i] = P(index <= i)
 };
 
 }  // namespace glint

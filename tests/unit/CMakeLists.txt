@@ -34,3 +34,7 @@ add_dependencies(glint_tests texture_stripes texture_grid texture_brick texture_
 # Caustic photon mapping: the photon map, the light pass and the light_tracer integrator.
 target_sources(glint_tests PRIVATE photon_map_test.cpp light_tracer_test.cpp)
 add_dependencies(glint_tests integrator_light_tracer)
+
+# Sampling against densities (chi-square): area lights, glossy lobes, the lens.
+target_sources(glint_tests PRIVATE chi_square.cpp light_sampling_test.cpp lobe_sampling_test.cpp)
+add_dependencies(glint_tests light_rect light_disc light_sphere)
