@@ -38,3 +38,12 @@ if(POVRAY)
 else()
   message(WARNING "povray not found: the POV-Ray comparison tests are left out (tools/setup.sh installs it)")
 endif()
+
+# glint's path integrator against Mitsuba 3 on Lambertian, mirror and glass surfaces with a point
+# and an area light (tools/compare_mitsuba.py); skipped where mitsuba is not installed
+# (tools/requirements-mitsuba.txt).
+add_test(NAME mitsuba.cross_check
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/compare_mitsuba.py
+                 ${CMAKE_CURRENT_SOURCE_DIR}/mitsuba/scenes/cross_check.json --glint $<TARGET_FILE:glint_app>
+                 --spp 256 --threshold 0.004)
+set_tests_properties(mitsuba.cross_check PROPERTIES LABELS slow SKIP_RETURN_CODE 77 TIMEOUT 900)

@@ -65,15 +65,14 @@ Bounds3 clip(const Bounds3& b, const Bounds3& region) {
   return c.empty() ? b : c;
 }
 
-// The lobes a shape's surfaces have: its material's, or for composites with their own part
-// materials, those a few rays from the camera meet.
+// The lobes a shape's surfaces have: its material's, and for composites whose parts have their
+// own materials, those that a few rays from the camera meet.
 unsigned shape_lobes(const Scene& scene, const Shape& shape, const Bounds3& region) {
-  if (shape.material()) return shape.material()->lobes();
-  if (!shape.has_part_materials()) return kLobeNone;
-  unsigned lobes = kLobeNone;
+  unsigned lobes = shape.material() ? shape.material()->lobes() : kLobeNone;
+  if (!shape.has_part_materials()) return lobes;
   const Bounds3 box = clip(shape.bounds(), region);
   const Vec3 eye = scene.camera().position();
-  for (uint32_t i = 1; i <= 32; ++i) {
+  for (uint32_t i = 1; i <= 64; ++i) {
     Ray ray;
     ray.origin = eye;
     ray.direction = box.lo + halton3(i) * (box.hi - box.lo) - eye;

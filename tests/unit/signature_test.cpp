@@ -181,7 +181,10 @@ TEST(Signature, BundledScenes) {
       {"thin_lens", "E S* D L  (depth of field: thin-lens camera)"},
       {"csg_lens", "E S* D L"},
       {"csg_hollow_glass", "E S* D L"},
+      {"instances", "E S* D L"},
       {"caustic_glass_sphere", "E S* D S+ L  (caustics: glass sphere \"glass ball\" over diffuse \"floor\")"},
+      {"caustic_lens", "E S* D S+ L  (caustics: glass csg \"lens\" over diffuse \"floor\")"},
+      {"caustic_mirror_ring", "E S* D S+ L  (caustics: mirror csg \"half ring\" over diffuse \"floor\")"},
   };
   for (const auto& [name, signature] : expected) {
     const std::string path = std::string(GLINT_SOURCE_DIR) + "/scenes/" + name + ".json";
