@@ -41,5 +41,6 @@ int compare(int argc, char** argv);
 int plugins(int argc, char** argv);
 int merge(int argc, char** argv);
 int farm(int argc, char** argv);
+int synth(int argc, char** argv);
 
 }  // namespace glint::cli

@@ -19,6 +19,7 @@ usage:
   glint info SCENE|IMAGE
   glint compare A B [--diff OUT] [--threshold RMSE]
   glint plugins [--describe NAME] [--markdown]
+  glint synth EXAMPLE -o OUT --size WxH [--seed S] [--tileable] [--levels N] [--iterations N]
 
 every command takes --plugin-path DIR (repeatable); GLINT_PLUGIN_PATH adds folders too.
 exit status: 0 success, 1 bad command line, 2 a scene or image failed.
@@ -40,6 +41,7 @@ int main(int argc, char** argv) {
     if (command == "plugins") return glint::cli::plugins(argc, argv);
     if (command == "merge") return glint::cli::merge(argc, argv);
     if (command == "farm") return glint::cli::farm(argc, argv);
+    if (command == "synth") return glint::cli::synth(argc, argv);
     std::fprintf(stderr, "glint: unknown command \"%s\"\n\n%s", command.c_str(), kUsage);
     return glint::cli::kExitUsage;
   } catch (const glint::cli::UsageError& e) {

@@ -301,5 +301,47 @@ class Gltf(TempDirTest):
         self.assertNotIn("knot", out.stderr.replace("assets/knot.glb", ""))
 
 
+class Synth(TempDirTest):
+    EXAMPLE = SOURCE / "scenes" / "textures" / "example_pebbles.png"
+
+    def synth(self, out, *extra):
+        return glint("synth", self.EXAMPLE, "-o", out, "--size", "48x40", "--levels", "2", "--iterations", "2", *extra)
+
+    def test_writes_the_texture_deterministically(self):
+        out = self.synth(self.dir / "a.png", "--seed", "3", "--tileable")
+        self.assertEqual(out.returncode, 0, out.stderr)
+        self.assertIn("-> " + str(self.dir / "a.png") + " (48x40, tileable)", out.stderr)
+        stats, size = image_stats(self.dir / "a.png")
+        self.assertEqual(size, (48, 40))
+        self.assertGreater(stats["R"][2], stats["R"][0])  # not flat
+        self.assertEqual(self.synth(self.dir / "b.png", "--seed", "3", "--tileable").returncode, 0)
+        self.assertEqual(self.synth(self.dir / "c.png", "--seed", "4", "--tileable").returncode, 0)
+        self.assertEqual((self.dir / "a.png").read_bytes(), (self.dir / "b.png").read_bytes())
+        self.assertNotEqual((self.dir / "a.png").read_bytes(), (self.dir / "c.png").read_bytes())
+        self.assertEqual(sorted(p.name for p in self.dir.iterdir()), ["a.png", "b.png", "c.png"])  # no temporaries
+
+    def test_errors(self):
+        missing = self.dir / "nope.png"
+        out = glint("synth", missing, "-o", self.dir / "o.png", "--size", "32x32")
+        self.assertEqual(out.returncode, 2)
+        self.assertIn(f"glint synth: cannot read {missing}: no such file", out.stderr)
+        self.assertFalse((self.dir / "o.png").exists())
+        garbage = self.write("garbage.png", "not a png")
+        out = glint("synth", garbage, "-o", self.dir / "o.png", "--size", "32x32")
+        self.assertEqual(out.returncode, 2)
+        self.assertIn(f"glint synth: cannot read {garbage}", out.stderr)
+        for size, message in (("0x10", '--size width needs an integer in [1, 8192], not "0"'),
+                              ("big", '--size needs WxH (e.g. 256x256), not "big"')):
+            out = glint("synth", self.EXAMPLE, "-o", self.dir / "o.png", "--size", size)
+            self.assertEqual(out.returncode, 1)
+            self.assertIn(message, out.stderr)
+        out = self.synth(self.dir / "o.png", "--levels", "5")
+        self.assertEqual(out.returncode, 1)
+        self.assertIn("use fewer levels", out.stderr)
+        out = glint("synth", self.EXAMPLE, "--size", "32x32")
+        self.assertEqual(out.returncode, 1)
+        self.assertIn("synth needs an output file (-o OUT)", out.stderr)
+
+
 if __name__ == "__main__":
     unittest.main()
