@@ -227,7 +227,8 @@ SCHEMAS = {
                                  "transform": None},
     ("shape", "mesh"): {"file": None, "positions": None, "indices": None, "normals": None, "uvs": None,
                         "smooth": False, "transform": None},
-    ("texture", "checker"): {"color1": [0, 0, 1], "color2": [0, 1, 0], "size": 1.0},
+    ("texture", "checker"): {"color1": [0, 0, 1], "color2": [0, 1, 0], "size": 1.0, "aa": False},
+    ("texture", "brick"): {"color1": 1.0, "color2": [1, 0, 0], "brick_size": [8, 3, 4.5], "mortar": 0.5, "aa": True},
 }
 # glint's Range for each numeric parameter: (lo, hi, lo_open, hi_open). Arrays are checked per
 # element; a texture parameter's range applies to a constant (a checker's entries have their own).
@@ -249,6 +250,7 @@ RANGES = {
     ("cylinder", "radius"): POS, ("cone", "base_radius"): NON_NEG, ("cone", "cap_radius"): NON_NEG,
     ("bezier_patch", "tolerance_pixels"): POS, ("bezier_patch", "subdivisions"): (1, 256, False, False),
     ("checker", "color1"): NON_NEG, ("checker", "color2"): NON_NEG, ("checker", "size"): POS,
+    ("brick", "color1"): NON_NEG, ("brick", "color2"): NON_NEG, ("brick", "brick_size"): POS, ("brick", "mortar"): POS,
 }
 
 
@@ -465,8 +467,24 @@ def parse_texture(v, where):
     if not isinstance(v, dict):
         fail(where, "must be a number, [r, g, b] or a texture object")
     p = Params("texture", v, where)
+    if p.type == "brick":
+        # POV-Ray point-samples its brick; glint's box filter (aa) softens the edges only.
+        colours = [parse_texture(p.raw(k), p.at(k)) for k in ("color1", "color2")]
+        for k, c in zip(("color1", "color2"), colours):
+            if c[0] != "const":
+                fail(p.at(k), "a brick's colours must be constants to export to POV-Ray")
+        return ("brick", colours[0][1], colours[1][1], p.vec3("brick_size"), p.float("mortar", positive=True))
+    # POV-Ray point-samples its checker: aa changes edge pixels only.
     return ("checker", parse_texture(p.raw("color1"), p.at("color1")),
             parse_texture(p.raw("color2"), p.at("color2")), p.float("size", positive=True))
+
+
+def brick_block(tex, leaf):
+    """POV-Ray's brick with glint's colours; scale <1, 1, -1> undoes the z mirror, so the
+    pattern sees glint's own object-space point."""
+    _, c1, c2, size, mortar = tex
+    return (f"brick {leaf(c1)}, {leaf(c2)} brick_size <{num(size[0])}, {num(size[1])}, {num(size[2])}> "
+            f"mortar {num(mortar)} scale <1, 1, -1>")
 
 
 # Because of the z mirror the pattern sees z' = -z. glint's checker cell of an axis is
@@ -482,6 +500,8 @@ def checker_block(tex, leaf, wrap):
     leaf(rgb) gives the body of a constant entry; wrap(text) wraps a nested pattern entry as a
     list item (pigment {...} or texture {...}). The outer pattern's transforms are applied by
     POV-Ray to its entries too, so nested entries undo them first."""
+    if tex[0] != "checker":
+        fail("texture", f"a {tex[0]} here cannot be exported to POV-Ray (only as a phong colour)")
     _, t1, t2, size = tex
     own = CHECKER_SHIFT + (f" scale {num(size)}" if size != 1 else "")
     undo = (f"scale {num(1 / size)} " if size != 1 else "") + "translate <0, 0, 0.9999999998>"
@@ -503,6 +523,8 @@ def pigment_text(tex, filter_one=False):
 
     if tex[0] == "const":
         return "pigment { " + leaf(tex[1]) + " }"
+    if tex[0] == "brick":
+        return "pigment { " + brick_block(tex, leaf) + " }"
     return "pigment { " + checker_block(tex, leaf, lambda s: "pigment { " + s + " }") + " }"
 
 

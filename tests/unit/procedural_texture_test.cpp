@@ -152,7 +152,7 @@ TEST(ProceduralTexture, BrickAveragesItsPointSamplesOverTheObjectSpaceBox) {
   const std::string params = R"("color1": 0, "color2": 1, "brick_size": [2, 0.7, 1.3], "mortar": 0.1)";
   const auto filtered = make_texture(R"({"type": "brick", )" + params + "}");
   const auto point = make_texture(R"({"type": "brick", "aa": false, )" + params + "}");
-  const double shift = 0.1 + 1e-3, W = 2, H = 0.7, D = 1.3, m = 0.1;
+  const double shift = 0.1, W = 2, H = 0.7, D = 1.3, m = 0.1;
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> centre(-6, 6), width(0, 1.5);
   for (int i = 0; i < 200; ++i) {
