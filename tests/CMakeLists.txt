@@ -35,6 +35,10 @@ if(POVRAY)
                      --scene ${PROJECT_SOURCE_DIR}/${_scene}.json --threshold 0.0005 --resolution 160x120)
     set_tests_properties(pov.${_name} PROPERTIES LABELS pov TIMEOUT 300)
   endforeach()
+  # Solid noise patterns: glint's noise is not POV-Ray's point by point, so their statistics.
+  add_test(NAME pov.pattern_statistics
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/pov/pattern_statistics.py --glint $<TARGET_FILE:glint_app>)
+  set_tests_properties(pov.pattern_statistics PROPERTIES LABELS pov TIMEOUT 300)
 else()
   message(WARNING "povray not found: the POV-Ray comparison tests are left out (tools/setup.sh installs it)")
 endif()

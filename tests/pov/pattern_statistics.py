@@ -1,0 +1,89 @@
+#!/usr/bin/env python3
+"""Solid patterns against POV-Ray 3.7, statistically: glint's noise is not POV-Ray's point by
+point (its own permutation; POV-Ray's tables are not copied), so the test renders each pattern
+flat-lit on a 20 x 20 unit plane with a black-to-white colour map in both, and compares the mean
+standard deviation and neighbour-to-neighbour change of the pixel values. Same definitions (wave, turbulence, octaves, colour
+map) give the same distribution; a wrong wave or octave sum would not.
+
+    python3 tests/pov/pattern_statistics.py --glint build/bin/glint [--tolerance 0.03]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from compare_pov import read_exr  # noqa: E402
+
+# glint texture parameters and the POV-Ray pigment text of the same pattern.
+PATTERNS = {
+    "granite": ({}, "granite"),
+    "marble": ({"turbulence": 1}, "marble turbulence 1"),
+    "wood": ({"turbulence": 0.1, "scale": 0.2}, "wood turbulence 0.1 scale 0.2"),
+    "noise": ({}, "bozo"),
+}
+SIZE = 400
+WIDTH = 20  # units across: 0.05 a pixel, finer than the patterns' features
+
+
+def stats(path):
+    """Mean, standard deviation, mean |difference| of horizontal neighbours (how fast the pattern
+    varies: the octaves' frequencies) and the fraction of neighbours more than 1/2 apart (jumps:
+    a ramp wave has them, a triangle wave does not)."""
+    w, h, channels = read_exr(path)
+    values = channels["G"]
+    mean = sum(values) / len(values)
+    steps = [abs(values[y * w + x + 1] - values[y * w + x]) for y in range(h) for x in range(w - 1)]
+    return (mean, (sum((v - mean) ** 2 for v in values) / len(values)) ** 0.5, sum(steps) / len(steps),
+            sum(d > 0.5 for d in steps) / len(steps))
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--glint", required=True)
+    ap.add_argument("--povray", default="povray")
+    ap.add_argument("--tolerance", type=float, default=0.03, help="largest difference of mean and of deviation")
+    args = ap.parse_args()
+    args.glint = os.path.abspath(args.glint)
+    worst = 0.0
+    with tempfile.TemporaryDirectory(prefix="glint-pattern-stats-") as tmp:
+        for name, (params, pigment) in PATTERNS.items():
+            scene = {"film": {"width": SIZE, "height": SIZE},
+                     # Nearly orthographic: WIDTH units wide seen from 1000 away.
+                     "camera": {"type": "pinhole", "position": [0, 0, 1000], "look_at": [0, 0, 0], "fov": 2 * math.degrees(math.atan(WIDTH / 2000))},
+                     "ambient_light": 1,
+                     "materials": {"m": {"type": "phong", "ambient": 1, "diffuse": 0,
+                                         "color": dict({"type": name}, **params)}},
+                     "shapes": [{"type": "plane", "normal": [0, 0, 1], "offset": 0.37, "material": "m"}]}
+            with open(os.path.join(tmp, name + ".json"), "w") as f:
+                json.dump(scene, f)
+            pov = (f"#version 3.7;\nglobal_settings {{ assumed_gamma 1.0 }}\n"
+                   f"camera {{ orthographic location <0, 0, -10> look_at <0, 0, 0> right <{WIDTH}, 0, 0> up <0, {WIDTH}, 0> }}\n"
+                   f"plane {{ z, 0.37 pigment {{ {pigment.split()[0]} color_map {{ [0 rgb 0] [1 rgb 1] }} "
+                   f"{' '.join(pigment.split()[1:])} }} finish {{ ambient 1 diffuse 0 }} }}\n")
+            with open(os.path.join(tmp, name + ".pov"), "w") as f:
+                f.write(pov)
+            subprocess.run([args.glint, "render", name + ".json", "-o", ".", "--format", "exr", "--quiet"], cwd=tmp,
+                           check=True, capture_output=True)
+            subprocess.run([args.povray, f"+I{name}.pov", f"+O{name}.pov.exr", f"+W{SIZE}", f"+H{SIZE}", "-A", "-D",
+                            "+FE", "-GA", "+WT1"], cwd=tmp, check=True, capture_output=True)
+            g, p = stats(os.path.join(tmp, name + ".exr")), stats(os.path.join(tmp, name + ".pov.exr"))
+            d = max(abs(a - b) for a, b in zip(g, p))
+            worst = max(worst, d)
+            print(f"{name:8s} glint mean {g[0]:.3f} sd {g[1]:.3f} step {g[2]:.3f} jumps {g[3]:.3f}   "
+                  f"POV-Ray mean {p[0]:.3f} sd {p[1]:.3f} step {p[2]:.3f} jumps {p[3]:.3f}   largest difference {d:.3f}")
+    if worst > args.tolerance:
+        print(f"FAIL: {worst:.3f} > {args.tolerance}")
+        return 1
+    print("PASS")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
