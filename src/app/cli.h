@@ -42,5 +42,6 @@ int plugins(int argc, char** argv);
 int merge(int argc, char** argv);
 int farm(int argc, char** argv);
 int synth(int argc, char** argv);
+int maketx(int argc, char** argv);
 
 }  // namespace glint::cli

@@ -13,6 +13,7 @@ usage:
   glint render PATH... [-o OUTDIR] [--spp N] [--threads N] [--seed S] [--resolution WxH]
                        [--set KEY=VALUE]... [--display D] [--view V] [--format LIST]
                        [--tile I/N] [--spp-range A:B] [--resume] [--quiet]
+                       [--texture-cache-mb MB] [--texture-stats]
   glint merge PARTS... -o OUT [--format LIST]
   glint farm DIR|SCENE [--tiles N | --passes N] [--local WORKERS | --scheduler ADDRESS]
                        [-o OUTDIR] [--emit-commands]
@@ -20,6 +21,7 @@ usage:
   glint compare A B [--diff OUT] [--threshold RMSE]
   glint plugins [--describe NAME] [--markdown]
   glint synth EXAMPLE -o OUT --size WxH [--seed S] [--tileable] [--levels N] [--iterations N]
+  glint maketx IN OUT [--colorspace auto|sRGB|linear|raw|NAME] [--environment]
 
 every command takes --plugin-path DIR (repeatable); GLINT_PLUGIN_PATH adds folders too.
 exit status: 0 success, 1 bad command line, 2 a scene or image failed.
@@ -42,6 +44,7 @@ int main(int argc, char** argv) {
     if (command == "merge") return glint::cli::merge(argc, argv);
     if (command == "farm") return glint::cli::farm(argc, argv);
     if (command == "synth") return glint::cli::synth(argc, argv);
+    if (command == "maketx") return glint::cli::maketx(argc, argv);
     std::fprintf(stderr, "glint: unknown command \"%s\"\n\n%s", command.c_str(), kUsage);
     return glint::cli::kExitUsage;
   } catch (const glint::cli::UsageError& e) {

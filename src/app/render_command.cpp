@@ -9,6 +9,7 @@
 #include "glint/film_parts.h"
 #include "glint/image_io.h"
 #include "glint/scene.h"
+#include "glint/texture_system.h"
 
 #include <tbb/global_control.h>
 #include <unistd.h>
@@ -53,6 +54,9 @@ int render(int argc, char** argv) {
   const auto formats = split(args.value("--format").value_or("exr,png"), ',');
   const bool quiet = args.flag("--quiet");
   const bool resume = args.flag("--resume");
+  const bool texture_stats = args.flag("--texture-stats");
+  if (auto v = args.value("--texture-cache-mb"))
+    TextureSystem::shared().set_max_memory_mb(parse_int("--texture-cache-mb", *v, 1, 1 << 20));
   const Part part = parse_part(args.value("--tile"), args.value("--spp-range"));
   const auto paths = args.positional();
   if (paths.empty()) throw UsageError("render needs a scene file or folder");
@@ -123,6 +127,11 @@ int render(int argc, char** argv) {
         std::fprintf(stderr, "glint: %s -> %s (%dx%d, %d spp, %s; load %.2fs, render %.2fs)\n",
                      job.scene.c_str(), written.c_str(), scene->film.width, scene->film.height, scene->film.spp,
                      scene->integrator().name().c_str(), secs(start, loaded), secs(loaded, rendered));
+      if (texture_stats) {
+        const TextureStats t = TextureSystem::shared().stats();
+        std::fprintf(stderr, "glint: textures: %d files, %d tiles, %.1f MiB read, cache %.2f MiB in use (limit %.0f MiB)\n",
+                     t.files, t.tiles, double(t.bytes_read) / (1024.0 * 1024.0), t.memory_mb, t.max_memory_mb);
+      }
     } catch (const std::exception& e) {
       std::string message = e.what();
       if (!dynamic_cast<const SceneError*>(&e)) message = job.scene.string() + ": " + message;
