@@ -32,7 +32,7 @@ class Whitted final : public SamplingIntegrator {
     if (depth >= max_depth_ || weight < cutoff_ || budget <= 0) return Color(0.0);
     --budget;
     Hit hit;
-    if (!scene.intersect(ray, hit)) return scene.background;
+    if (!scene.intersect(ray, hit)) return scene.escaped(ray);  // the background or the environment
     const Material* m = hit.material;
     if (aov) {
       aov->depth = hit.t * glm::length(ray.direction);
@@ -46,6 +46,9 @@ class Whitted final : public SamplingIntegrator {
       const Vec3 n = hit.facing_normal();
       for (const auto& light : scene.lights()) {
         const LightSample ls = light->sample(hit.p, Vec2(0.5));
+        // An environment (non-delta, at infinity) lights nothing directly, as POV-Ray's sky_sphere:
+        // it reaches surfaces through reflection and refraction only.
+        if (ls.infinite && !light->is_delta()) continue;
         if (glm::dot(n, ls.wi) < 1e-10) continue;
         // POV-Ray's shadowless lights cast no shadows and make no highlights.
         const bool shadows = light->casts_shadows();

@@ -1,6 +1,6 @@
 # libglint: the core, and the only library plugins link against.
 add_library(glint SHARED
-  accel.cpp builder.cpp color.cpp differentials.cpp document.cpp film.cpp film_parts.cpp gltf_scene.cpp image_io.cpp material.cpp
+  accel.cpp builder.cpp color.cpp differentials.cpp distribution.cpp document.cpp film.cpp film_parts.cpp gltf_scene.cpp image_io.cpp material.cpp
   area_light.cpp mesh_data.cpp microfacet.cpp
   params.cpp photon_map.cpp photon_tracing.cpp plugin.cpp polynomial.cpp ray.cpp render.cpp sampling.cpp scene.cpp shape.cpp transform.cpp
   signature.cpp texture_system.cpp triangle_mesh.cpp)

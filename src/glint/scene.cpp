@@ -14,6 +14,14 @@ void Scene::finalize() {
   }
   accel_.commit();
   for (const auto& light : lights_) light->preprocess(*this);
+  // Environment lights are the non-delta lights whose samples lie at infinity (as the transport
+  // signature tells them apart from area lights).
+  environment_lights_.clear();
+  const Bounds3 b = bounds();
+  Vec3 centre = b.empty() ? Vec3(0.0) : 0.5 * (b.lo + b.hi);
+  if (!std::isfinite(centre.x + centre.y + centre.z)) centre = Vec3(0.0);  // an infinite plane
+  for (const auto& light : lights_)
+    if (!light->is_delta() && light->sample(centre, Vec2(0.5)).infinite) environment_lights_.push_back(light.get());
   build_light_distribution();
 }
 
@@ -78,6 +86,13 @@ bool Scene::intersect(const Ray& ray, Hit& hit) const {
 }
 
 bool Scene::occluded(const Ray& ray) const { return accel_.occluded(ray); }
+
+Color Scene::escaped(const Ray& ray) const {
+  if (environment_lights_.empty()) return background;
+  Color L(0.0);
+  for (const Light* light : environment_lights_) L += light->escaped(ray);
+  return L;
+}
 
 Color Scene::transmittance(const Hit& from, const LightSample& light) const {
   Ray ray = light.infinite ? from.spawn(light.wi) : from.spawn_to(light.position);

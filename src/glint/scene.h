@@ -33,6 +33,9 @@ class Scene {
   // of filters and interior absorption through transparent ones (POV-Ray's shadow rule: no
   // refraction on the way).
   Color transmittance(const Hit& from, const LightSample& light) const;
+  // The radiance a ray leaving the scene sees: the sum of the environment lights' (Light::escaped),
+  // or the background colour in a scene without environment lights. Every integrator calls it.
+  Color escaped(const Ray& ray) const;
 
   // The nearest area light a ray meets in (ray.tmin, tmax), the radiance it sends back along the
   // ray, and which light it is. Lights are not in the acceleration structure and block nothing.
@@ -78,6 +81,7 @@ class Scene {
 
   Accel accel_;
   bool has_transparency_ = false;
+  std::vector<const Light*> environment_lights_;  // non-delta lights at infinity
   std::vector<double> light_cdf_;  // of choose_light; light_cdf_[i] = P(index <= i)
 };
 

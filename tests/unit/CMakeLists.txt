@@ -35,6 +35,10 @@ add_dependencies(glint_tests texture_stripes texture_grid texture_brick texture_
 target_sources(glint_tests PRIVATE photon_map_test.cpp light_tracer_test.cpp)
 add_dependencies(glint_tests integrator_light_tracer)
 
+# The environment light: its 2D distribution, the lat-long mapping, sampling, escaped rays.
+target_sources(glint_tests PRIVATE environment_test.cpp)
+add_dependencies(glint_tests light_environment)
+
 # Sampling against densities (chi-square): area lights, glossy lobes, the lens.
 target_sources(glint_tests PRIVATE chi_square.cpp light_sampling_test.cpp lobe_sampling_test.cpp)
 add_dependencies(glint_tests light_rect light_disc light_sphere)
