@@ -71,7 +71,7 @@ RTCRay to_embree(const Ray& r) {
 
 void user_bounds(const RTCBoundsFunctionArguments* args) {
   const auto* g = static_cast<const UserGeometry*>(args->geometryUserPtr);
-  Bounds3 b = g->primitive_bounds(args->primID);
+  Bounds3 b = g->primitive_bounds_at(args->primID, args->timeStep);
   // Pad by more than float rounding: Embree traverses with the float-rounded ray.
   const Vec3 pad = 1e-5 * (glm::abs(b.lo) + glm::abs(b.hi) + (b.hi - b.lo)) + Vec3(1e-30);
   b.lo -= pad;
@@ -162,9 +162,31 @@ unsigned Accel::add_triangles(const std::vector<float>& positions, size_t vertex
   return id;
 }
 
+unsigned Accel::add_moving_triangles(const std::vector<std::vector<float>>& positions, size_t vertex_count,
+                                     const std::vector<uint32_t>& indices, const Shape* owner) {
+  if (positions.size() < 2) throw std::logic_error("add_moving_triangles: a moving mesh needs two time steps or more");
+  for (const auto& p : positions)
+    if (p.size() < 3 * vertex_count + 1)
+      throw std::logic_error("add_moving_triangles: each position buffer needs one float of padding");
+  RTCGeometry geom = rtcNewGeometry(shared_device(), RTC_GEOMETRY_TYPE_TRIANGLE);
+  rtcSetGeometryTimeStepCount(geom, unsigned(positions.size()));
+  for (unsigned step = 0; step < positions.size(); ++step)
+    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, step, RTC_FORMAT_FLOAT3, positions[step].data(), 0,
+                               3 * sizeof(float), vertex_count);
+  rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, indices.data(), 0,
+                             3 * sizeof(uint32_t), indices.size() / 3);
+  rtcCommitGeometry(geom);
+  const unsigned id = rtcAttachGeometry(impl_->scene, geom);
+  rtcReleaseGeometry(geom);
+  if (owners_.size() <= id) owners_.resize(id + 1, nullptr);
+  owners_[id] = owner;
+  return id;
+}
+
 unsigned Accel::add_user_geometry(const UserGeometry* geometry, const Shape* owner) {
   RTCGeometry geom = rtcNewGeometry(shared_device(), RTC_GEOMETRY_TYPE_USER);
   rtcSetGeometryUserPrimitiveCount(geom, unsigned(geometry->primitive_count()));
+  if (geometry->time_steps() > 1) rtcSetGeometryTimeStepCount(geom, geometry->time_steps());
   rtcSetGeometryUserData(geom, const_cast<UserGeometry*>(geometry));
   rtcSetGeometryBoundsFunction(geom, user_bounds, nullptr);
   rtcSetGeometryIntersectFunction(geom, user_intersect);

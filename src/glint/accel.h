@@ -33,6 +33,10 @@ class UserGeometry {
   virtual ~UserGeometry() = default;
   virtual size_t primitive_count() const { return 1; }
   virtual Bounds3 primitive_bounds(size_t primitive) const = 0;
+  // Moving geometry: bounds at each of time_steps() evenly spaced shutter times (Embree
+  // interpolates between them linearly, and every in-between position must lie inside).
+  virtual unsigned time_steps() const { return 1; }
+  virtual Bounds3 primitive_bounds_at(size_t primitive, unsigned /*step*/) const { return primitive_bounds(primitive); }
   // The nearest hit with ray.tmin < t < tmax; fills t and uv.
   virtual bool intersect(const Ray& ray, size_t primitive, double tmax, double& t, Vec2& uv) const = 0;
 };
@@ -48,6 +52,10 @@ class Accel {
   // buffers are shared, not copied, and must outlive the Accel.
   unsigned add_triangles(const std::vector<float>& positions, size_t vertex_count,
                          const std::vector<uint32_t>& indices, const Shape* owner);
+  // A moving mesh: one position buffer per evenly spaced shutter time (two or more, each padded
+  // as above); Embree interpolates vertices linearly between them.
+  unsigned add_moving_triangles(const std::vector<std::vector<float>>& positions, size_t vertex_count,
+                                const std::vector<uint32_t>& indices, const Shape* owner);
   unsigned add_user_geometry(const UserGeometry* geometry, const Shape* owner);
   // Places a committed prototype (another Accel) by to_world; hits report owner and placement.
   // Instances hold references, not copies (thousands cost little more memory than one), so

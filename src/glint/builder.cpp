@@ -66,6 +66,15 @@ std::shared_ptr<Shape> BuildContext::shape(const Node& value) {
   const Node material = value.member("material");
   if (!material.json->is_null()) shape->set_material(this->material(material));
   if (value.has("name")) shape->set_name(value.member("name").json->get<std::string>());
+  if (value.has("transform_end")) {
+    const Node end = value.member("transform_end");
+    try {
+      shape->set_motion(value.has("transform") ? parse_transform(value.member("transform")) : Transform(),
+                        parse_transform(end));
+    } catch (const std::invalid_argument& e) {
+      end.fail(e.what());
+    }
+  }
   return shape;
 }
 

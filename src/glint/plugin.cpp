@@ -27,6 +27,8 @@ void Registry::add_entry(PluginKind kind, Schema schema, Factory factory) {
   if (kind == PluginKind::Shape) {  // what the builder reads for every shape
     schema.params.push_back({"transform", ParamType::Transform, Json::array(),
                              "Object-to-world transform: steps applied in the order written"});
+    schema.params.push_back({"transform_end", ParamType::Transform, Default::none(),
+                             "Object-to-world transform at shutter close, for motion blur (transform is at open)"});
     schema.params.push_back({"material", ParamType::Material, Default::none(),
                              "A material name from \"materials\", or a material object"});
     schema.params.push_back({"name", ParamType::String, Default::none(), "A name for messages and info"});

@@ -24,7 +24,7 @@
 namespace glint {
 
 // Raised whenever an interface in src/glint changes in a way a compiled plugin would notice.
-inline constexpr int kPluginAbiVersion = 8;
+inline constexpr int kPluginAbiVersion = 9;
 
 class Registry {
  public:

@@ -34,6 +34,7 @@ Ray Hit::spawn(const Vec3& d) const {
   Ray ray;
   ray.origin = offset_ray_origin(p, p_error, ng, d);
   ray.direction = d;
+  ray.time = time;
   return ray;
 }
 
@@ -42,6 +43,7 @@ Ray Hit::spawn_to(const Vec3& target) const {
   ray.origin = offset_ray_origin(p, p_error, ng, target - p);
   ray.direction = target - ray.origin;
   ray.tmax = 1.0 - 1e-7;  // direction spans the whole segment; stop just short of the light
+  ray.time = time;
   return ray;
 }
 

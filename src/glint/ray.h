@@ -44,6 +44,7 @@ struct Hit {
   const Shape* shape = nullptr;
   const Material* material = nullptr;
   int primitive = 0;
+  double time = 0.0;  // the ray's shutter time: rays spawned here keep it (motion blur)
 
   // The normal that faces the incoming ray: POV-Ray and Whitted shade with it.
   Vec3 facing_normal() const { return front_face ? ns : -ns; }

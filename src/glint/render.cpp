@@ -24,6 +24,9 @@ void SamplingIntegrator::render(const Scene& scene, Film& film, const RenderOpti
   const bool want_albedo = fs.aov_albedo;
   const bool want_aovs = fs.aov_depth || fs.aov_normal || fs.aov_albedo;
   const bool lens = camera.has_lens();
+  // Shutter times only for scenes with motion, so that still scenes draw the same samples.
+  bool motion = false;
+  for (const auto& shape : scene.shapes()) motion = motion || shape->has_motion();
   std::atomic<int> done{0};
 
   tbb::parallel_for(tbb::blocked_range<int>(0, tile_count, 1), [&](const tbb::blocked_range<int>& range) {
@@ -43,6 +46,8 @@ void SamplingIntegrator::render(const Scene& scene, Film& film, const RenderOpti
             CameraSample cs;
             cs.film = Vec2((x + 0.5 + offset.x) / w, (y + 0.5 + offset.y) / h);
             cs.lens = lens ? sampler.get_2d() : Vec2(0.5);
+            // One stratified dimension over the shutter [0, 1] (the first of a 2D pair).
+            if (motion) cs.time = sampler.get_2d().x;
             const Ray ray = camera.generate_ray(cs);
             AovSample aov;
             const Color L = li(scene, ray, sampler, want_aovs ? &aov : nullptr);

@@ -42,8 +42,10 @@ class Pcg32 {
   uint64_t state_, inc_;
 };
 
-// Samples for one pixel sample. The first few 2D dimensions (pixel, lens, ...) come from a
-// scrambled (0,2)-sequence, so any sample count is stratified; the rest are PCG32 numbers.
+// Samples for one pixel sample. The first few 2D dimensions (pixel, lens, time, ...) come from
+// Owen-scrambled (0,2)-sequences, each pair taking the samples in its own random order, so every
+// pair is stratified over a power-of-two sample count and independent of the others; the rest
+// are PCG32 numbers.
 class Sampler {
  public:
   Sampler(uint64_t seed, int px, int py, uint32_t sample_index, uint32_t sample_count);
@@ -54,6 +56,7 @@ class Sampler {
  private:
   uint64_t pixel_hash_;
   uint32_t index_;
+  int count_bits_;  // the sample count's power of two: indices below it are shuffled per pair
   int dimension_ = 0;
   Pcg32 rng_;
 };

@@ -77,6 +77,7 @@ bool Scene::intersect(const Ray& ray, Hit& hit) const {
   raw.shape->fill_hit(ray, raw, hit);
   hit.shape = raw.shape;
   hit.primitive = int(raw.primitive);
+  hit.time = ray.time;
   if (!hit.material) hit.material = raw.shape->material();  // a composite may name its part's
   hit.wo = -glm::normalize(ray.direction);
   hit.front_face = glm::dot(ray.direction, hit.ng) < 0;

@@ -5,6 +5,7 @@
 #include "glint/object.h"
 #include "glint/ray.h"
 #include "glint/transform.h"
+#include "glint/transform_motion.h"
 
 #include <memory>
 #include <string>
@@ -30,6 +31,10 @@ class Shape : public Object {
   virtual bool has_part_materials() const { return false; }
   // Whether the shape moves while the shutter is open (motion blur).
   virtual bool has_motion() const { return false; }
+  // Makes the shape move from `start` (its transform at shutter open) to `end` (at close), from
+  // the parameter transform_end every shape has. Throws std::invalid_argument for shapes that
+  // cannot move or a motion they cannot take.
+  virtual void set_motion(const Transform& start, const Transform& end);
 
   // Set by the scene builder from the parameters every shape has.
   void set_material(std::shared_ptr<const Material> m) { material_ = std::move(m); }
@@ -82,15 +87,25 @@ class AnalyticShape : public Shape, public UserGeometry {
   LocalSurface surface(const Ray& ray, double t, const Vec2& uv) const;
 
   void build(Accel& accel) override { accel.add_user_geometry(this, this); }
-  Bounds3 bounds() const override { return to_world_.bounds(object_bounds()); }
+  // Over the whole shutter when the shape moves.
+  Bounds3 bounds() const override;
   Bounds3 primitive_bounds(size_t) const override { return bounds(); }
+  unsigned time_steps() const override { return moving_ && !motion_.rotates() ? 2 : 1; }
+  Bounds3 primitive_bounds_at(size_t, unsigned step) const override;
   bool intersect(const Ray& ray, size_t, double tmax, double& t, Vec2& uv) const override;
   void fill_hit(const Ray& ray, const RawHit& raw, Hit& hit) const override;
+  // At shutter open; a moving shape's placement at a ray's time is to_world(time).
   const Transform& to_world() const { return to_world_; }
+  Transform to_world(double time) const { return moving_ ? motion_.at(time) : to_world_; }
+  bool has_motion() const override { return moving_; }
+  void set_motion(const Transform& start, const Transform& end) override;
 
  private:
   Ray to_object(const Ray& ray) const;
+  const Transform& placement(double time, Transform& scratch) const;
   Transform to_world_;
+  bool moving_ = false;
+  TransformMotion motion_;
 };
 
 }  // namespace glint

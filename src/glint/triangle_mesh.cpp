@@ -1,6 +1,8 @@
 #include "glint/triangle_mesh.h"
 
 #include "glint/builder.h"
+
+#include <stdexcept>
 #include "glint/differentials.h"
 
 namespace glint {
@@ -50,12 +52,69 @@ std::vector<Vec3> TriangleMesh::smooth_normals(const MeshData& data) const {
 }
 
 void TriangleMesh::build(Accel& accel) {
-  if (!indices_.empty()) accel.add_triangles(positions_, positions_.size() / 3, indices_, this);
+  if (indices_.empty()) return;
+  if (step_positions_.empty())
+    accel.add_triangles(positions_, positions_.size() / 3, indices_, this);
+  else
+    accel.add_moving_triangles(step_positions_, positions_.size() / 3, indices_, this);
+}
+
+void TriangleMesh::set_motion(const Transform& start, const Transform& end) {
+  const TransformMotion motion(start, end);
+  // Embree moves vertices on straight lines between time steps: enough steps that a turning mesh
+  // keeps its shape (a chord of 5 degrees is 0.1% short of its arc).
+  const int steps = motion.rotates() ? std::clamp(1 + int(std::ceil(motion.rotation_angle() / radians(5.0))), 2, 129) : 2;
+  const Transform to_start = start.inverse();
+  const size_t count = positions_.size() / 3;
+  step_positions_.assign(size_t(steps), {});
+  step_normals_.assign(size_t(steps), {});
+  for (int k = 0; k < steps; ++k) {
+    // The vertices were placed at shutter open; take them back to the object frame and out again.
+    const Transform move = motion.at(double(k) / (steps - 1)) * to_start;
+    std::vector<float>& out = step_positions_[size_t(k)];
+    out.reserve(3 * count + 1);
+    for (size_t i = 0; i < count; ++i) {
+      const Vec3 w = move.point(vertex(uint32_t(i)));
+      if (!is_finite(w) || max_component(glm::abs(w)) > kMaxCoordinate)
+        throw std::invalid_argument("transform_end takes a vertex beyond the coordinates glint can trace");
+      for (int c = 0; c < 3; ++c) out.push_back(float(w[c]));
+      bounds_.extend(Vec3(out[3 * i], out[3 * i + 1], out[3 * i + 2]));
+    }
+    out.push_back(0.f);  // Embree may read one float past the last vertex
+    for (const Vec3& n : normals_)
+      step_normals_[size_t(k)].push_back(glm::length(n) > 0 ? glm::normalize(move.normal(n)) : n);
+  }
+}
+
+int TriangleMesh::moving_segment_at(double time) const {
+  if (step_positions_.empty()) return -1;
+  const int segments = int(step_positions_.size()) - 1;
+  return std::clamp(int(std::floor(time * segments)), 0, segments - 1);
+}
+
+Vec3 TriangleMesh::vertex(uint32_t i, int segment, double f) const {
+  if (segment < 0) return vertex(i);
+  // As Embree interpolates: linearly between the two time steps around the ray's time.
+  const float* a = &step_positions_[size_t(segment)][3 * i];
+  const float* b = &step_positions_[size_t(segment) + 1][3 * i];
+  return (1 - f) * Vec3(a[0], a[1], a[2]) + f * Vec3(b[0], b[1], b[2]);
+}
+
+Vec3 TriangleMesh::normal(uint32_t i, int segment, double f) const {
+  if (segment < 0) return normals_[i];
+  return (1 - f) * step_normals_[size_t(segment)][i] + f * step_normals_[size_t(segment) + 1][i];
 }
 
 void TriangleMesh::fill_hit(const Ray& ray, const RawHit& raw, Hit& hit) const {
   const uint32_t* tri = &indices_[size_t(raw.primitive) * 3];
-  const Vec3 v0 = vertex(tri[0]), v1 = vertex(tri[1]), v2 = vertex(tri[2]);
+  const int moving_segment = moving_segment_at(ray.time);
+  const double f = moving_segment < 0 ? 0.0
+                                      : std::clamp(ray.time * double(step_positions_.size() - 1) - moving_segment, 0.0, 1.0);
+  const Vec3 v0 = vertex(tri[0], moving_segment, f), v1 = vertex(tri[1], moving_segment, f),
+             v2 = vertex(tri[2], moving_segment, f);
+  Vec3 vn[3];
+  if (!normals_.empty())
+    for (int k = 0; k < 3; ++k) vn[k] = normal(tri[k], moving_segment, f);
   // Embree found the triangle in float; solve the hit again in double (Moller-Trumbore), so a
   // point near an edge or a texture boundary is placed as exactly as an analytic shape's.
   double t = raw.t, b1 = raw.uv.x, b2 = raw.uv.y;
@@ -78,7 +137,7 @@ void TriangleMesh::fill_hit(const Ray& ray, const RawHit& raw, Hit& hit) const {
   hit.ng = glm::normalize(glm::cross(v1 - v0, v2 - v0));
   hit.ns = hit.ng;
   if (!normals_.empty()) {
-    const Vec3 n = b0 * normals_[tri[0]] + b1 * normals_[tri[1]] + b2 * normals_[tri[2]];
+    const Vec3 n = b0 * vn[0] + b1 * vn[1] + b2 * vn[2];
     if (glm::dot(n, n) > 0) hit.ns = glm::normalize(n);
     if (glm::dot(hit.ns, hit.ng) < 0) hit.ng = -hit.ng;  // the normals say which side is out
   }

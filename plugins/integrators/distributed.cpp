@@ -1,0 +1,145 @@
+// Distributed ray tracing (Cook, Porter and Carpenter 1984): Whitted's ray tree, traced as
+// POV-Ray does (ambient term, shadow rays through filtering surfaces, every delta branch), with
+// the integrals Whitted takes at one point sampled instead: the pixel area, the lens and the
+// shutter (by the render loop), each light's area and each glossy lobe, one stratified sample of
+// each per camera sample. Light sampling and lobe sampling are combined by MIS (power heuristic)
+// where both can find the light. Diffuse surfaces are lit directly only: diffuse interreflection
+// is the path tracer's. With delta lights and no glossy lobes every ray is Whitted's, so the
+// image converges to the Whitted image.
+#include "glint/mis.h"
+#include "glint/plugin.h"
+#include "glint/render.h"
+#include "glint/scene.h"
+
+namespace glint {
+namespace {
+
+class Distributed final : public SamplingIntegrator {
+ public:
+  explicit Distributed(const Params& p)
+      : max_depth_(p.get_int("max_depth")), cutoff_(p.get_float("cutoff")), max_rays_(p.get_int("max_rays")) {}
+
+  std::string name() const override { return "distributed"; }
+  unsigned transport() const override {
+    return kTransportDeltaLights | kTransportAreaLights | kTransportGlossy | kTransportLens | kTransportMotion |
+           kTransportEnvironment;
+  }
+
+  Color li(const Scene& scene, const Ray& ray, Sampler& sampler, AovSample* aov) const override {
+    int budget = max_rays_;
+    return trace(scene, ray, Arrival{}, 0, 1.0, budget, sampler, aov);
+  }
+
+ private:
+  // How a ray was chosen: by a delta lobe or the camera (pdf 0: emitters it meets count fully),
+  // or by sampling a glossy lobe at `from` with this solid-angle density.
+  struct Arrival {
+    double pdf = 0;
+    Vec3 from{0.0};
+    double weight(const Light& light, const Vec3& dir) const {
+      return pdf > 0 ? power_heuristic(pdf, light.pdf(from, dir)) : 1.0;
+    }
+  };
+
+  // Materials whose non-delta lobes are all glossy reflect or refract the scene along sampled
+  // rays; a diffuse lobe (POV-Ray's phong finish, whose highlights answer lights only) does not.
+  static bool traces_lobes(const Material& m) {
+    return (m.lobes() & kLobeGlossy) && !(m.lobes() & kLobeDiffuse);
+  }
+
+  Color trace(const Scene& scene, const Ray& ray, const Arrival& arrival, int depth, double weight, int& budget,
+              Sampler& sampler, AovSample* aov) const {
+    if (depth >= max_depth_ || weight < cutoff_ || budget <= 0) return Color(0.0);
+    --budget;
+    Hit hit;
+    const bool found = scene.intersect(ray, hit);
+    const Vec3 dir = glm::normalize(ray.direction);
+    double t_light = 0;
+    Color le;
+    const Light* light = nullptr;
+    if (scene.intersect_light(ray, found ? hit.t : ray.tmax, t_light, le, &light))
+      return le * arrival.weight(*light, dir);
+    if (!found) return escaped(scene, ray, arrival.pdf, arrival.from);
+    const Material* m = hit.material;
+    if (aov) {
+      aov->depth = hit.t * glm::length(ray.direction);
+      aov->normal = hit.ns;
+      aov->albedo = m ? m->albedo(hit) : Color(0.0);
+    }
+    if (!m) return Color(0.0);
+
+    Color L = m->ambient(hit) * scene.ambient_light;
+    const bool lobes_traced = traces_lobes(*m);
+    if (m->lobes() & (kLobeDiffuse | kLobeGlossy)) L += direct_light(scene, hit, *m, lobes_traced, sampler);
+
+    // Leaving an absorbing object, the light that goes on through the interior boundary is faded
+    // by the inside path's length, as Whitted (and POV-Ray) do.
+    const bool fade = !hit.front_face && m->has_interior_absorption();
+    const Color inside = fade ? m->interior_transmittance(hit.t * glm::length(ray.direction)) : Color(1.0);
+    if (lobes_traced) {
+      const Vec2 u = sampler.get_2d();
+      if (const auto s = m->sample(hit, hit.wo, u); s && s->pdf > 0 && !is_black(s->weight)) {
+        const double w = weight * max_component(s->weight);
+        const Color through = fade ? inside : Color(1.0);
+        L += through * s->weight *
+             trace(scene, hit.spawn(s->wi), Arrival{s->pdf, hit.p}, depth + 1, w, budget, sampler, nullptr);
+      }
+    }
+    SpecularBranch branches[2];
+    const int count = m->specular_branches(hit, hit.wo, branches);
+    for (int i = 0; i < count; ++i) {
+      const SpecularBranch& b = branches[i];
+      const double w = weight * max_component(b.weight);
+      if (w < cutoff_) continue;
+      const bool faded = fade && ((b.lobe & kLobeTransmission) || b.total_internal_reflection);
+      L += (faded ? inside : Color(1.0)) * b.weight *
+           trace(scene, hit.spawn(b.direction), Arrival{}, depth + 1, w, budget, sampler, nullptr);
+    }
+    return L;
+  }
+
+  // One sample of every light (delta lights at their one point), through POV-Ray's shadow rule.
+  static Color direct_light(const Scene& scene, const Hit& hit, const Material& m, bool lobes_traced,
+                            Sampler& sampler) {
+    Color L(0.0);
+    const Vec3 n = hit.facing_normal();
+    const bool transmits = m.lobes() & kLobeTransmission;
+    for (const auto& light : scene.lights()) {
+      const bool delta = light->is_delta();
+      const LightSample ls = light->sample(hit.p, delta ? Vec2(0.5) : sampler.get_2d());
+      if (!transmits && glm::dot(n, ls.wi) < 1e-10) continue;
+      if (is_black(ls.irradiance) || !(ls.pdf > 0)) continue;
+      // POV-Ray's shadowless lights cast no shadows and make no highlights.
+      const bool shadows = light->casts_shadows();
+      const Color f = m.eval(hit, hit.wo, ls.wi, shadows ? kLobeAll : unsigned(kLobeDiffuse));
+      if (is_black(f)) continue;
+      const double w = (!delta && lobes_traced) ? power_heuristic(ls.pdf, m.pdf(hit, hit.wo, ls.wi)) : 1.0;
+      L += f * ls.irradiance * w * (shadows ? scene.transmittance(hit, ls) : Color(1.0));
+    }
+    return L;
+  }
+
+  int max_depth_;
+  double cutoff_;
+  int max_rays_;
+};
+
+}  // namespace
+}  // namespace glint
+
+GLINT_PLUGIN(registry) {
+  using namespace glint;
+  registry.add<Integrator>(
+      Schema{"integrator", "distributed",
+             "Distributed ray tracing (Cook 1984): pixel, lens, shutter, light area and glossy lobes sampled, "
+             "POV-Ray's shading; no diffuse interreflection.",
+             {
+                 {"max_depth", ParamType::Int, 5, "Ray tree depth; deeper rays return black (POV-Ray max_trace_level)",
+                  Range::closed(1, 256)},
+                 {"cutoff", ParamType::Float, 1.0 / 255, "Rays weighing less return black (POV-Ray adc_bailout)",
+                  Range::closed(0, 1)},
+                 {"max_rays", ParamType::Int, 10000, "Most rays one camera sample's ray tree may trace",
+                  Range::closed(1, 1 << 24)},
+             }},
+      [](const Params& p) { return std::make_unique<Distributed>(p); });
+}
