@@ -209,7 +209,7 @@ class OutOfTreePlugin(TempDirTest):
         # Without the path, the scene names the missing plugin.
         out = glint("render", path, "-o", self.dir / "out")
         self.assertEqual(out.returncode, 2)
-        self.assertIn('unknown texture type "gradient" (known: checker)', out.stderr)
+        self.assertRegex(out.stderr, r'unknown texture type "gradient" \(known: [a-z_, ]*\bchecker\b')
 
 
 class Gltf(TempDirTest):
