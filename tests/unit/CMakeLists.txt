@@ -43,6 +43,10 @@ add_dependencies(glint_tests light_environment)
 target_sources(glint_tests PRIVATE chi_square.cpp light_sampling_test.cpp lobe_sampling_test.cpp)
 add_dependencies(glint_tests light_rect light_disc light_sphere)
 
+# Texture synthesis (texture optimisation), its cache and the synthesized texture plugin.
+target_sources(glint_tests PRIVATE texture_synthesis_test.cpp)
+add_dependencies(glint_tests texture_synthesized)
+
 # Path tracing and distributed ray tracing: furnaces, convergence rates, depth limits, motion blur.
 target_sources(glint_tests PRIVATE path_test.cpp distributed_test.cpp motion_blur_test.cpp)
 add_dependencies(glint_tests integrator_path integrator_distributed light_rect light_sphere light_environment)
