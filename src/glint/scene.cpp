@@ -25,15 +25,22 @@ void Scene::finalize() {
   build_light_distribution();
 }
 
+// Lights are chosen in proportion to power only where every power is finite and says how much
+// light reaches the scene: lights at infinity (directional, environment) have a power that grows
+// with the scene's bounds (an "infinite" plane makes it 10^14 times too large), so with one of
+// them the choice is uniform.
 void Scene::build_light_distribution() {
+  const Bounds3 b = bounds();
+  Vec3 centre = b.empty() ? Vec3(0.0) : 0.5 * (b.lo + b.hi);
+  if (!std::isfinite(centre.x + centre.y + centre.z)) centre = Vec3(0.0);
   std::vector<double> weights;
-  bool all_finite = true;
+  bool by_power = true;
   for (const auto& light : lights_) {
     const double p = light->power();
-    if (!(p > 0) || !std::isfinite(p)) all_finite = false;
+    if (!(p > 0) || !std::isfinite(p) || light->sample(centre, Vec2(0.5)).infinite) by_power = false;
     weights.push_back(p);
   }
-  if (!all_finite) std::fill(weights.begin(), weights.end(), 1.0);
+  if (!by_power) std::fill(weights.begin(), weights.end(), 1.0);
   double total = 0;
   for (double w : weights) total += w;
   light_cdf_.clear();

@@ -42,7 +42,8 @@ class Scene {
   bool intersect_light(const Ray& ray, double tmax, double& t, Color& radiance, const Light** light) const;
 
   // One light for a light sample, chosen by u in [0, 1): in proportion to power() when every
-  // light reports a finite power, uniformly otherwise (POV-Ray's no-falloff lights have none).
+  // light reports a finite power and none is at infinity, uniformly otherwise (POV-Ray's
+  // no-falloff lights have no power; a directional light's depends on the scene's bounds).
   // light is null in a scene without lights.
   struct LightChoice {
     const Light* light = nullptr;

@@ -4,6 +4,7 @@
 #include "chi_square.h"
 #include "test_util.h"
 
+#include "glint/render.h"
 #include "glint/sampling.h"
 
 #include <cstdio>
@@ -297,6 +298,29 @@ TEST(LightSampling, WhittedSeesAnAreaLightFromItsCentre) {
   }
 }
 
+TEST(LightSampling, WhittedRendersAnAreaLightAsAPointLightAtItsCentre) {
+  // A white floor 4 below a 1 x 1 rect of radiance 2 (and a sphere light beside it, out of
+  // reach behind the floor): under the rect's centre Whitted gives diffuse * L A / (pi d^2).
+  auto scene = scene_from_json(R"({"film": {"width": 15, "height": 15},
+    "camera": {"type": "pinhole", "position": [0, 2, 0.0001], "look_at": [0, 0, 0], "fov": 10},
+    "integrator": {"type": "whitted"},
+    "materials": {"white": {"type": "phong", "color": 1, "diffuse": 0.7, "ambient": 0},
+                  "rough": {"type": "mirror", "roughness": 0.3}},
+    "shapes": [{"type": "mesh", "material": "white", "positions": [-50,0,-50, 50,0,-50, 50,0,50, -50,0,50],
+                "indices": [0,2,1, 0,3,2]},
+               {"type": "sphere", "center": [30, 1, 0], "radius": 1, "material": "rough"}],
+    "lights": [{"type": "rect", "center": [0, 4, 0], "color": 2},
+               {"type": "sphere", "center": [0, -3, 0], "radius": 1}]})");
+  Film film(scene->film);
+  RenderOptions o;
+  o.spp = 1;
+  scene->integrator().render(*scene, film, o);
+  const Color centre = film.at(7, 7).rgb;
+  EXPECT_NEAR(centre.x, 0.7 * 2 / (kPi * 16), 2e-4);
+  for (int y = 0; y < 15; ++y)
+    for (int x = 0; x < 15; ++x) EXPECT_TRUE(is_finite(film.at(x, y).rgb));
+}
+
 TEST(LightSampling, IntersectLightFindsTheNearest) {
   auto scene = light_scene(R"({"type": "rect", "center": [0, 5, 0], "edge_u": [1, 0, 0], "edge_v": [0, 0, 1]},
                               {"type": "sphere", "center": [0, 3, 0], "radius": 0.5, "color": 2},
@@ -340,6 +364,11 @@ TEST(LightSampling, LightsAreChosenInProportionToPower) {
   EXPECT_EQ(mixed->choose_light(0.2).light, mixed->lights()[0].get());
   EXPECT_EQ(mixed->choose_light(0.7).light, mixed->lights()[1].get());
   EXPECT_EQ(mixed->choose_light(0.7).probability, 0.5);
+  // So is it with a directional light, whose power grows with the scene's bounds.
+  auto sun = light_scene(R"({"type": "rect", "center": [0, 5, 0]}, {"type": "directional", "direction": [0, -1, 0]})",
+                         R"({"type": "plane", "normal": [0, 1, 0], "material": "white"})");
+  EXPECT_GT(sun->lights()[1]->power(), 1e12);
+  EXPECT_EQ(sun->light_probability(sun->lights()[0].get()), 0.5);
   auto none = light_scene("");
   EXPECT_EQ(none->choose_light(0.5).light, nullptr);
 }
