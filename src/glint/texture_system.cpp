@@ -9,6 +9,7 @@
 #include <OpenImageIO/imageio.h>
 #include <OpenImageIO/texture.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <map>
 #include <mutex>
@@ -49,6 +50,20 @@ OIIO::ImageSpec read_spec(const std::filesystem::path& path) {
   if (!in) throw std::runtime_error("cannot read image " + path.string() + ": " + OIIO::geterror());
   return in->spec();
 }
+
+// Periodic and mirrored coordinates brought near [0, 1) in double: OpenImageIO wraps in float,
+// and far from the origin (a ground plane's horizon) the rounding of s - floor(s) can land on
+// the texel one past the edge.
+float reduce(double x, TextureWrap wrap) {
+  if (wrap == TextureWrap::Periodic) x -= std::floor(x);
+  else if (wrap == TextureWrap::Mirror) x = 1.0 - std::abs(x - 2.0 * std::floor(0.5 * x) - 1.0);
+  else return float(std::clamp(x, -1.0, 2.0));
+  const float f = float(x);
+  return f < 1.0f ? f : std::nextafter(1.0f, 0.0f);
+}
+
+// A footprint wider than the texture reads the coarsest level anyway; keeps floats finite.
+float derivative(double d) { return std::isfinite(d) ? float(std::clamp(d, -16.0, 16.0)) : 0.0f; }
 
 Color to_color(const float* v, int channels) { return channels >= 3 ? Color(v[0], v[1], v[2]) : Color(v[0]); }
 
@@ -113,7 +128,6 @@ TextureSystem::TextureSystem() : impl_(std::make_unique<Impl>()) {
   // them on the fly, so any image works, only slower than a maketx texture.
   impl_->ts->attribute("automip", 1);
   impl_->ts->attribute("autotile", 64);
-  impl_->ts->attribute("forcefloat", 1);
 }
 
 TextureSystem::~TextureSystem() { OIIO::TextureSystem::destroy(impl_->ts); }
@@ -153,7 +167,8 @@ const TextureFile& TextureSystem::open(const std::filesystem::path& path, const 
 Color TextureSystem::texture(const TextureFile& file, const TextureLookup& l) const {
   OIIO::TextureOpt opt;
   opt.swrap = opt.twrap = oiio_wrap(l.wrap);
-  float dsdx = float(l.dsdx), dtdx = float(l.dtdx), dsdy = float(l.dsdy), dtdy = float(l.dtdy);
+  if (!std::isfinite(l.s) || !std::isfinite(l.t)) return Color(0.0);
+  float dsdx = derivative(l.dsdx), dtdx = derivative(l.dtdx), dsdy = derivative(l.dsdy), dtdy = derivative(l.dtdy);
   if (!l.filter) {
     opt.mipmode = OIIO::TextureOpt::MipModeNoMIP;
     opt.interpmode = OIIO::TextureOpt::InterpClosest;
@@ -162,7 +177,7 @@ Color TextureSystem::texture(const TextureFile& file, const TextureLookup& l) co
   const int n = file.channels >= 3 ? 3 : 1;
   float v[3] = {0, 0, 0};
   auto* handle = static_cast<OIIO::TextureSystem::TextureHandle*>(file.handle);
-  if (!impl_->ts->texture(handle, nullptr, opt, float(l.s), float(l.t), dsdx, dtdx, dsdy, dtdy, n, v))
+  if (!impl_->ts->texture(handle, nullptr, opt, reduce(l.s, l.wrap), reduce(l.t, l.wrap), dsdx, dtdx, dsdy, dtdy, n, v))
     return Color(0.0);
   return to_color(v, n);
 }
