@@ -41,7 +41,7 @@ class EnvironmentLight final : public Light {
     try {
       texture_ = &TextureSystem::shared().open(path, p.get_string("colorspace"));
     } catch (const std::exception& e) {
-      p.fail("file", "cannot read environment image " + path.string() + ": " + e.what());
+      p.fail("file", e.what());  // names the image and why
     }
     distribution_ = std::make_unique<Distribution2D>(sampling_weights(), texture_->width, texture_->height);
   }
