@@ -36,6 +36,8 @@ TEST(PathTracer, FurnaceSphereUnderEnvironmentLightReturnsItsAlbedoWithMis) {
     const auto stats = mean_and_error(red_channel(render_film(*scene, 4)));
     EXPECT_GT(stats.standard_error, 0);
     EXPECT_NEAR(stats.mean, a, 3 * stats.standard_error + 1e-9) << "albedo " << a;
+    std::printf("environment furnace, albedo %.1f: mean %.5f, standard error %.5f\n", a, stats.mean,
+                stats.standard_error);
   }
 }
 
@@ -53,6 +55,8 @@ TEST(PathTracer, InsideADiffuseSphereEveryBounceCounts) {
     "lights": [{"type": "point", "position": [0, 0, 0], "color": 2, "falloff": "inverse_square"}]})");
   const auto stats = mean_and_error(red_channel(render_film(*scene, 16)));
   const double expected = a * C / (R * R * (1 - a));
+  std::printf("inside the sphere: mean %.5f, standard error %.5f, exact %.5f\n", stats.mean, stats.standard_error,
+              expected);
   EXPECT_NEAR(stats.mean, expected, 3 * stats.standard_error) << "standard error " << stats.standard_error;
   EXPECT_LT(stats.standard_error, 0.01 * expected);  // the test can tell a missing bounce (a^k)
 }
