@@ -182,6 +182,11 @@ TEST(Signature, BundledScenes) {
       {"csg_lens", "E S* D L"},
       {"csg_hollow_glass", "E S* D L"},
       {"instances", "E S* D L"},
+      {"soft_shadow", "E D L  (soft shadows: rect light #0)"},
+      {"dof", "E D L  (depth of field: thin-lens camera)"},
+      {"glossy", "E G* D L  (soft shadows: rect light #0; glossy: mirror plane \"floor\", mirror sphere \"copper "
+                 "ball\", glass sphere \"frosted ball\")"},
+      {"motion_blur", "E D L  (motion blur: phong sphere \"sliding ball\", phong mesh \"spinning cube\")"},
       {"caustic_glass_sphere", "E S* D S+ L  (caustics: glass sphere \"glass ball\" over diffuse \"floor\")"},
       {"caustic_lens", "E S* D S+ L  (caustics: glass csg \"lens\" over diffuse \"floor\")"},
       {"caustic_mirror_ring", "E S* D S+ L  (caustics: mirror csg \"half ring\" over diffuse \"floor\")"},
