@@ -1,9 +1,10 @@
 // Image textures through the core TextureSystem: sRGB decoding, wrap modes, the filter footprint
-// passed for a plane's analytic footprint, and errors that name the missing file. The images are
-// made here.
+// passed for a plane's analytic footprint, aliasing at the horizon and in a curved mirror against a
+// supersampled reference, and errors that name the missing file. The images are made here.
 #include "test_util.h"
 
 #include "glint/image_io.h"
+#include "glint/render.h"
 #include "glint/texture_system.h"
 
 #include <filesystem>
@@ -103,6 +104,80 @@ TEST(Texture, FilterWidthFollowsThePlanesAnalyticFootprint) {
       EXPECT_NEAR(std::hypot(hit.dudy, hit.dvdy) / period * 1024, texels_along, 2e-3 * texels_along);
     }
   }
+}
+
+// The film's own spp says which samples the film holds; the options say how they are spread.
+Film render_scene(const std::string& json) {
+  auto scene = scene_from_json(json);
+  Film film(scene->film);
+  RenderOptions o;
+  o.spp = scene->film.spp;
+  scene->integrator().render(*scene, film, o);
+  return film;
+}
+
+// RMSE of a against b, and the variance of a, over the rows [y0, y1) of the red channel.
+struct Measure {
+  double rmse = 0, variance = 0;
+};
+Measure measure(const Film& a, const Film& b, int y0, int y1, const std::function<bool(int, int)>& keep) {
+  double se = 0, sum = 0, sum2 = 0;
+  int n = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = 0; x < a.width(); ++x) {
+      if (!keep(x, y)) continue;
+      const double va = a.at(x, y).rgb.x, vb = b.at(x, y).rgb.x;
+      se += (va - vb) * (va - vb), sum += va, sum2 += va * va, ++n;
+    }
+  return {std::sqrt(se / n), sum2 / n - (sum / n) * (sum / n)};
+}
+
+std::string checker_scene(const fs::path& image, bool filter, const std::string& extra_shapes,
+                          const std::string& camera, int spp) {
+  return R"({"film": {"width": 64, "height": 64, "filter": "box", "spp": )" + std::to_string(spp) +
+         R"(}, "camera": )" + camera + R"(,
+    "background": 0.5, "ambient_light": 1,
+    "materials": {"ground": {"type": "phong", "ambient": 1, "diffuse": 0,
+        "color": {"type": "image", "file": ")" + image.string() + R"(", "uv_scale": [0.25, 0.25], "filter": )" +
+         (filter ? "true" : "false") + R"(}},
+      "mirror": {"type": "mirror"}},
+    "shapes": [{"type": "plane", "material": "ground"})" + extra_shapes + "]}";
+}
+
+TEST(Texture, NoAliasingAtTheHorizon) {
+  // 4-texel checks of a 512 texture every 4 units: 3 cm checks, many per pixel near the horizon.
+  const fs::path image = checker_png(4);
+  const std::string camera = R"({"type": "pinhole", "position": [0, 1, 0], "look_at": [0, 0.3, -6], "fov": 40})";
+  const Film reference = render_scene(checker_scene(image, false, "", camera, 256));
+  const Film filtered = render_scene(checker_scene(image, true, "", camera, 1));
+  const Film point = render_scene(checker_scene(image, false, "", camera, 1));
+  const auto all = [](int, int) { return true; };
+  const Measure f = measure(filtered, reference, 0, 32, all), p = measure(point, reference, 0, 32, all);
+  std::printf("far half: RMSE filtered %.4f, point-sampled %.4f\n", f.rmse, p.rmse);
+  EXPECT_LT(f.rmse, 0.3 * p.rmse);
+  // Not blurred more than it should be: in the near half, where checks span pixels, the filtered
+  // image keeps the reference's contrast and stays close to it.
+  const Measure near_f = measure(filtered, reference, 32, 64, all), near_ref = measure(reference, reference, 32, 64, all);
+  std::printf("near half: RMSE filtered %.4f; variance reference %.4f, filtered %.4f\n", near_f.rmse, near_ref.variance,
+              near_f.variance);
+  EXPECT_GT(near_f.variance, 0.5 * near_ref.variance);
+}
+
+TEST(Texture, NoAliasingInACurvedMirror) {
+  const fs::path image = checker_png(8);
+  const std::string camera = R"({"type": "pinhole", "position": [0, 1.2, 4], "look_at": [0, 1, 0], "fov": 30})";
+  const std::string sphere = R"(, {"type": "sphere", "center": [0, 1, 0], "radius": 1, "material": "mirror"})";
+  const Film reference = render_scene(checker_scene(image, false, sphere, camera, 256));
+  const Film filtered = render_scene(checker_scene(image, true, sphere, camera, 1));
+  const Film point = render_scene(checker_scene(image, false, sphere, camera, 1));
+  // Pixels well inside the sphere's disc (radius about 30 pixels at this distance and fov).
+  const auto in_mirror = [](int x, int y) { return std::hypot(x - 31.5, y - 35.0) < 22; };
+  const Measure f = measure(filtered, reference, 0, 64, in_mirror), p = measure(point, reference, 0, 64, in_mirror);
+  const Measure ref = measure(reference, reference, 0, 64, in_mirror);
+  std::printf("mirror: RMSE filtered %.4f, point-sampled %.4f; variance reference %.4f, filtered %.4f\n", f.rmse,
+              p.rmse, ref.variance, f.variance);
+  EXPECT_LT(f.rmse, 0.5 * p.rmse);
+  EXPECT_GT(f.variance, 0.5 * ref.variance);
 }
 
 TEST(Texture, MissingFilesAreErrorsNamingTheSceneLineAndImage) {
