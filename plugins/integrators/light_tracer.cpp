@@ -80,7 +80,7 @@ class LightTracer final : public SamplingIntegrator {
     if (depth >= max_depth_ || weight < cutoff_ || budget <= 0) return Color(0.0);
     --budget;
     Hit hit;
-    if (!scene.intersect(ray, hit)) return scene.background;
+    if (!scene.intersect(ray, hit)) return scene.escaped(ray);  // the environment, or the background
     const Material* m = hit.material;
     if (aov) {
       aov->depth = hit.t * glm::length(ray.direction);
