@@ -12,10 +12,10 @@ target_link_libraries(glint
   PRIVATE embree TBB::tbb PkgConfig::OIIO PkgConfig::OCIO TinyGLTF::TinyGLTF ${CMAKE_DL_LIBS})
 target_compile_options(glint PRIVATE -Wall -Wextra)
 set_target_properties(glint PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
-# Texture synthesis from an example (texture optimisation) and its on-disk cache.
-target_sources(glint PRIVATE texture_synthesis.cpp synthesis_cache.cpp)
 # Procedural and solid textures, bump and normal maps: what texture plugins and materials share.
 target_sources(glint PRIVATE bump.cpp color_map.cpp filtered_pattern.cpp noise.cpp pattern_params.cpp)
+# Texture synthesis from an example (texture optimisation) and its on-disk cache.
+target_sources(glint PRIVATE texture_synthesis.cpp synthesis_cache.cpp)
 
 # Data the library finds beside itself: share/glint/ocio/config.ocio.
 set(GLINT_DATA_DIR ${CMAKE_BINARY_DIR}/share/glint)

@@ -2,9 +2,10 @@
 add_executable(glint_tests
   test_util.cpp document_test.cpp params_test.cpp plugin_test.cpp intersection_test.cpp
   optics_test.cpp acne_test.cpp render_test.cpp image_test.cpp sampling_test.cpp flat_shapes_test.cpp
-  robustness_test.cpp torus_test.cpp gltf_scene_test.cpp csg_test.cpp subdiv_test.cpp differentials_test.cpp texture_test.cpp)
+  robustness_test.cpp torus_test.cpp gltf_scene_test.cpp csg_test.cpp normals_test.cpp edge_cases_test.cpp subdiv_test.cpp
+  differentials_test.cpp texture_test.cpp)
 target_link_libraries(glint_tests PRIVATE glint GTest::gtest_main TBB::tbb)
-add_dependencies(glint_tests camera_pinhole camera_thin_lens shape_sphere shape_quadric shape_mesh shape_plane shape_disc shape_box shape_torus shape_cylinder shape_cone shape_csg shape_polygon shape_subdiv shape_instance
+add_dependencies(glint_tests camera_pinhole camera_thin_lens shape_sphere shape_quadric shape_mesh shape_plane shape_disc shape_box shape_torus shape_cylinder shape_cone shape_csg shape_polygon shape_instance shape_subdiv
                  material_phong material_mirror material_glass texture_checker texture_image light_point
                  light_directional light_spot integrator_whitted test_plugin_wrong_abi test_plugin_not_a_plugin)
 target_compile_definitions(glint_tests PRIVATE
@@ -22,15 +23,6 @@ target_sources(glint_tests PRIVATE bezier_patch_test.cpp ${PROJECT_SOURCE_DIR}/p
 add_dependencies(glint_tests shape_bezier_patch)
 target_compile_definitions(glint_tests PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# The light-transport signature and the auto integrator.
-target_sources(glint_tests PRIVATE signature_test.cpp)
-add_dependencies(glint_tests integrator_auto)
-
-# Procedural and solid textures, bump and normal maps.
-target_sources(glint_tests PRIVATE procedural_texture_test.cpp noise_test.cpp bump_test.cpp)
-add_dependencies(glint_tests texture_stripes texture_grid texture_brick texture_noise texture_fbm texture_turbulence
-                 texture_marble texture_wood texture_granite)
-
 # Caustic photon mapping: the photon map, the light pass and the light_tracer integrator.
 target_sources(glint_tests PRIVATE photon_map_test.cpp light_tracer_test.cpp)
 add_dependencies(glint_tests integrator_light_tracer)
@@ -39,14 +31,23 @@ add_dependencies(glint_tests integrator_light_tracer)
 target_sources(glint_tests PRIVATE environment_test.cpp)
 add_dependencies(glint_tests light_environment)
 
-# Sampling against densities (chi-square): area lights, glossy lobes, the lens.
-target_sources(glint_tests PRIVATE chi_square.cpp light_sampling_test.cpp lobe_sampling_test.cpp)
-add_dependencies(glint_tests light_rect light_disc light_sphere)
+# The light-transport signature and the auto integrator.
+target_sources(glint_tests PRIVATE signature_test.cpp)
+add_dependencies(glint_tests integrator_auto)
+
+# Path tracing and distributed ray tracing: furnaces, convergence rates, depth limits, motion blur.
+target_sources(glint_tests PRIVATE path_test.cpp distributed_test.cpp motion_blur_test.cpp)
+add_dependencies(glint_tests integrator_path integrator_distributed light_rect light_sphere light_environment)
+
+# Procedural and solid textures, bump and normal maps.
+target_sources(glint_tests PRIVATE procedural_texture_test.cpp noise_test.cpp bump_test.cpp)
+add_dependencies(glint_tests texture_stripes texture_grid texture_brick texture_noise texture_fbm texture_turbulence
+                 texture_marble texture_wood texture_granite)
 
 # Texture synthesis (texture optimisation), its cache and the synthesized texture plugin.
 target_sources(glint_tests PRIVATE texture_synthesis_test.cpp)
 add_dependencies(glint_tests texture_synthesized)
 
-# Path tracing and distributed ray tracing: furnaces, convergence rates, depth limits, motion blur.
-target_sources(glint_tests PRIVATE path_test.cpp distributed_test.cpp motion_blur_test.cpp)
-add_dependencies(glint_tests integrator_path integrator_distributed light_rect light_sphere light_environment)
+# Sampling against densities (chi-square): area lights, glossy lobes, the lens.
+target_sources(glint_tests PRIVATE chi_square.cpp light_sampling_test.cpp lobe_sampling_test.cpp)
+add_dependencies(glint_tests light_rect light_disc light_sphere)
