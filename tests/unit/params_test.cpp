@@ -44,8 +44,9 @@ TEST(Params, NaNAndInfinityAreRejected) {
 }
 
 TEST(Params, UnknownPluginAndWrongKind) {
-  EXPECT_EQ(shape_error(R"({"type": "spehre"})").substr(0, 60),
-            std::string("test.json:4: unknown shape type \"spehre\" (known: box, disc, mesh").substr(0, 60));
+  const std::string unknown = shape_error(R"({"type": "spehre"})");
+  EXPECT_EQ(unknown.rfind("test.json:4: unknown shape type \"spehre\" (known: ", 0), 0u) << unknown;
+  EXPECT_NE(unknown.find(" sphere,"), std::string::npos) << unknown;
   EXPECT_EQ(shape_error(R"({"type": "point"})"), "test.json:4: \"point\" is a light, not a shape");
 }
 
