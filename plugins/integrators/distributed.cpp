@@ -10,6 +10,7 @@
 #include "glint/plugin.h"
 #include "glint/render.h"
 #include "glint/scene.h"
+#include "glint/whitted_shading.h"
 
 namespace glint {
 namespace {
@@ -60,40 +61,29 @@ class Distributed final : public SamplingIntegrator {
     if (scene.intersect_light(ray, found ? hit.t : ray.tmax, t_light, le, &light))
       return le * arrival.weight(*light, dir);
     if (!found) return escaped(scene, ray, arrival.pdf, arrival.from);
+    record_aov(hit, ray, aov);
     const Material* m = hit.material;
-    if (aov) {
-      aov->depth = hit.t * glm::length(ray.direction);
-      aov->normal = hit.ns;
-      aov->albedo = m ? m->albedo(hit) : Color(0.0);
-    }
     if (!m) return Color(0.0);
 
     Color L = m->ambient(hit) * scene.ambient_light;
     const bool lobes_traced = traces_lobes(*m);
     if (m->lobes() & (kLobeDiffuse | kLobeGlossy)) L += direct_light(scene, hit, *m, lobes_traced, sampler);
 
-    // Leaving an absorbing object, the light that goes on through the interior boundary is faded
-    // by the inside path's length, as Whitted (and POV-Ray) do.
-    const bool fade = !hit.front_face && m->has_interior_absorption();
-    const Color inside = fade ? m->interior_transmittance(hit.t * glm::length(ray.direction)) : Color(1.0);
     if (lobes_traced) {
       const Vec2 u = sampler.get_2d();
       if (const auto s = m->sample(hit, hit.wo, u); s && s->pdf > 0 && !is_black(s->weight)) {
         const double w = weight * max_component(s->weight);
-        const Color through = fade ? inside : Color(1.0);
+        // Leaving an absorbing object from inside, faded by the inside path as the delta lobes are.
+        const Color through = interior_fade(hit, ray, *m);
         L += through * s->weight *
              trace(scene, hit.spawn(s->wi), Arrival{s->pdf, hit.p}, depth + 1, w, budget, sampler, nullptr);
       }
     }
-    SpecularBranch branches[2];
-    const int count = m->specular_branches(hit, hit.wo, branches);
+    SpecularContinuation next[2];
+    const int count = specular_continuations(hit, ray, *m, next);
     for (int i = 0; i < count; ++i) {
-      const SpecularBranch& b = branches[i];
-      const double w = weight * max_component(b.weight);
-      if (w < cutoff_) continue;
-      const bool faded = fade && ((b.lobe & kLobeTransmission) || b.total_internal_reflection);
-      L += (faded ? inside : Color(1.0)) * b.weight *
-           trace(scene, hit.spawn(b.direction), Arrival{}, depth + 1, w, budget, sampler, nullptr);
+      const double w = weight * next[i].importance;
+      if (w >= cutoff_) L += next[i].weight * trace(scene, next[i].ray, Arrival{}, depth + 1, w, budget, sampler, nullptr);
     }
     return L;
   }

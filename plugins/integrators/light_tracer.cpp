@@ -14,6 +14,7 @@
 #include "glint/plugin.h"
 #include "glint/render.h"
 #include "glint/scene.h"
+#include "glint/whitted_shading.h"
 
 #include <mutex>
 
@@ -81,48 +82,19 @@ class LightTracer final : public SamplingIntegrator {
     --budget;
     Hit hit;
     if (!scene.intersect(ray, hit)) return scene.escaped(ray);  // the environment, or the background
+    record_aov(hit, ray, aov);
     const Material* m = hit.material;
-    if (aov) {
-      aov->depth = hit.t * glm::length(ray.direction);
-      aov->normal = hit.ns;
-      aov->albedo = m ? m->albedo(hit) : Color(0.0);
-    }
     if (!m) return Color(0.0);
 
     Color L = m->ambient(hit) * scene.ambient_light;
-    if (m->lobes() & (kLobeDiffuse | kLobeGlossy)) L += direct(scene, hit, *m) + caustic(hit, *m);
-    SpecularBranch branches[2];
-    const int count = m->specular_branches(hit, hit.wo, branches);
-    const bool fade = !hit.front_face && m->has_interior_absorption();
-    const Color inside = fade ? m->interior_transmittance(hit.t * glm::length(ray.direction)) : Color(1.0);
+    if (m->lobes() & (kLobeDiffuse | kLobeGlossy))
+      L += pov_direct_light(scene, hit, *m, filtered_shadows_ ? ShadowRule::Filtered : ShadowRule::Opaque) +
+           caustic(hit, *m);
+    SpecularContinuation next[2];
+    const int count = specular_continuations(hit, ray, *m, next);
     for (int i = 0; i < count; ++i) {
-      const SpecularBranch& b = branches[i];
-      const double w = weight * max_component(b.weight);
-      if (w < cutoff_) continue;
-      const bool faded = fade && ((b.lobe & kLobeTransmission) || b.total_internal_reflection);
-      L += (faded ? inside : Color(1.0)) * b.weight *
-           trace(scene, hit.spawn(b.direction), depth + 1, w, budget, sampler, nullptr);
-    }
-    return L;
-  }
-
-  // POV-Ray's local shading from each light at its centre.
-  Color direct(const Scene& scene, const Hit& hit, const Material& m) const {
-    Color L(0.0);
-    const Vec3 n = hit.facing_normal();
-    for (const auto& light : scene.lights()) {
-      const LightSample ls = light->sample(hit.p, Vec2(0.5));
-      if (glm::dot(n, ls.wi) < 1e-10) continue;
-      const bool shadows = light->casts_shadows();
-      const Color f = m.eval(hit, hit.wo, ls.wi, shadows ? kLobeAll : unsigned(kLobeDiffuse));
-      if (is_black(f)) continue;
-      Color visible(1.0);
-      if (shadows && filtered_shadows_) {
-        visible = scene.transmittance(hit, ls);
-      } else if (shadows) {
-        visible = scene.occluded(ls.infinite ? hit.spawn(ls.wi) : hit.spawn_to(ls.position)) ? Color(0.0) : Color(1.0);
-      }
-      L += f * ls.irradiance * visible;
+      const double w = weight * next[i].importance;
+      if (w >= cutoff_) L += next[i].weight * trace(scene, next[i].ray, depth + 1, w, budget, sampler, nullptr);
     }
     return L;
   }

@@ -2,10 +2,10 @@
 // local shading from every light with shadow rays that pass through transparent surfaces,
 // plus recursion into each delta lobe, to a maximum depth and a contribution cut-off.
 // Covers light paths E S* D L with delta lights.
-#include "glint/differentials.h"
 #include "glint/plugin.h"
 #include "glint/render.h"
 #include "glint/scene.h"
+#include "glint/whitted_shading.h"
 
 namespace glint {
 namespace {
@@ -33,45 +33,17 @@ class Whitted final : public SamplingIntegrator {
     --budget;
     Hit hit;
     if (!scene.intersect(ray, hit)) return scene.escaped(ray);  // the background or the environment
+    record_aov(hit, ray, aov);
     const Material* m = hit.material;
-    if (aov) {
-      aov->depth = hit.t * glm::length(ray.direction);
-      aov->normal = hit.ns;
-      aov->albedo = m ? m->albedo(hit) : Color(0.0);
-    }
     if (!m) return Color(0.0);
 
     Color L = m->ambient(hit) * scene.ambient_light;
-    if (m->lobes() & (kLobeDiffuse | kLobeGlossy)) {
-      const Vec3 n = hit.facing_normal();
-      for (const auto& light : scene.lights()) {
-        const LightSample ls = light->sample(hit.p, Vec2(0.5));
-        // An environment (non-delta, at infinity) lights nothing directly, as POV-Ray's sky_sphere:
-        // it reaches surfaces through reflection and refraction only.
-        if (ls.infinite && !light->is_delta()) continue;
-        if (glm::dot(n, ls.wi) < 1e-10) continue;
-        // POV-Ray's shadowless lights cast no shadows and make no highlights.
-        const bool shadows = light->casts_shadows();
-        const Color f = m->eval(hit, hit.wo, ls.wi, shadows ? kLobeAll : unsigned(kLobeDiffuse));
-        if (is_black(f)) continue;
-        L += f * ls.irradiance * (shadows ? scene.transmittance(hit, ls) : Color(1.0));
-      }
-    }
-    SpecularBranch branches[2];
-    const int count = m->specular_branches(hit, hit.wo, branches);
-    // Leaving an absorbing object, POV-Ray fades the light that goes on through the interior
-    // boundary (refracted or totally reflected) by the inside path's length (section 4).
-    const bool fade = !hit.front_face && m->has_interior_absorption();
-    const Color inside = fade ? m->interior_transmittance(hit.t * glm::length(ray.direction)) : Color(1.0);
+    if (m->lobes() & (kLobeDiffuse | kLobeGlossy)) L += pov_direct_light(scene, hit, *m, ShadowRule::Filtered);
+    SpecularContinuation next[2];
+    const int count = specular_continuations(hit, ray, *m, next);
     for (int i = 0; i < count; ++i) {
-      const SpecularBranch& b = branches[i];
-      const double w = weight * max_component(b.weight);
-      if (w < cutoff_) continue;
-      const bool faded = fade && ((b.lobe & kLobeTransmission) || b.total_internal_reflection);
-      // The branch carries the pixel footprint on (Igehy 1999), for filtered texture lookups.
-      const Ray next = (b.lobe & kLobeTransmission) ? spawn_refracted(hit, ray, b.direction, b.eta)
-                                                    : spawn_reflected(hit, ray, b.direction);
-      L += (faded ? inside : Color(1.0)) * b.weight * trace(scene, next, depth + 1, w, budget, sampler, nullptr);
+      const double w = weight * next[i].importance;
+      if (w >= cutoff_) L += next[i].weight * trace(scene, next[i].ray, depth + 1, w, budget, sampler, nullptr);
     }
     return L;
   }
