@@ -32,4 +32,36 @@ EmissionSample cosine_emission(const Vec3& p, const Vec3& n, const Color& radian
 // A flux as one number, for comparing lights: the mean of its channels.
 inline double light_power_of(const Color& flux) { return average(flux); }
 
+// A flat area light of uniform radiance (rect, disc): sampled by area and converted to solid
+// angle (pbrt-v4 section 12.2), emitting from the side its normal points to or from both. It
+// blocks nothing and its back is invisible. A shape says where its points are and which are in.
+class PlanarAreaLight : public Light {
+ public:
+  LightSample sample(const Vec3& p, const Vec2& u) const override;
+  double pdf(const Vec3& p, const Vec3& wi) const override;
+  bool intersect(const Ray& ray, double tmax, double& t, Color& radiance) const override;
+  bool sample_emission(const Vec2& u_position, const Vec2& u_direction, EmissionSample& out) const override;
+  double power() const override { return light_power_of(radiance_) * kPi * area_ * sides(); }
+  bool is_delta() const override { return false; }
+  Vec3 position() const override { return center_; }
+
+ protected:
+  // With power >= 0 (given), radiance is scaled so that each channel emits radiance * power.
+  PlanarAreaLight(const Vec3& center, const Vec3& unit_normal, double area, const Color& radiance, double power,
+                  bool two_sided);
+  // The point of the light for u in [0,1)^2, uniform by area; u = (0.5, 0.5) is the centre, where
+  // Whitted's single sample takes it.
+  virtual Vec3 point(const Vec2& u) const = 0;
+  // Whether a point of the light's plane, given from the centre, is on the light.
+  virtual bool contains(const Vec3& from_center) const = 0;
+
+  Vec3 center_, normal_;
+
+ private:
+  double sides() const { return two_sided_ ? 2.0 : 1.0; }
+  double area_;
+  Color radiance_;
+  bool two_sided_;
+};
+
 }  // namespace glint
