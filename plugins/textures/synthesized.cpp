@@ -6,25 +6,12 @@
 #include "glint/builder.h"
 #include "glint/plugin.h"
 #include "glint/synthesis_cache.h"
+#include "glint/image_mapping.h"
+#include "glint/pattern_params.h"
 #include "glint/texture_system.h"
-
-#include <array>
 
 namespace glint {
 namespace {
-
-TextureWrap wrap_mode(const std::string& name) {
-  if (name == "clamp") return TextureWrap::Clamp;
-  if (name == "black") return TextureWrap::Black;
-  if (name == "mirror") return TextureWrap::Mirror;
-  return TextureWrap::Periodic;
-}
-
-Vec2 pair(const Params& p, const char* name) {
-  const auto v = p.get_floats(name);
-  if (v.size() != 2) p.fail(name, "must hold 2 numbers [u, v], not " + std::to_string(v.size()));
-  return Vec2(v[0], v[1]);
-}
 
 SynthesisOptions synthesis_options(const Params& p) {
   SynthesisOptions o;
@@ -52,10 +39,7 @@ std::string example_colorspace(const std::filesystem::path& example, const std::
 class SynthesizedTexture final : public Texture {
  public:
   explicit SynthesizedTexture(const Params& p)
-      : wrap_(wrap_mode(p.get_string("wrap"))), filter_(p.get_bool("filter")), offset_(pair(p, "uv_offset")) {
-    const Vec2 scale = pair(p, "uv_scale");
-    const double a = glm::radians(p.get_float("uv_rotate")), c = std::cos(a), s = std::sin(a);
-    to_st_ = {c * scale.x, -s * scale.y, s * scale.x, c * scale.y};  // as the image texture's
+      : mapping_(p) {
     const std::filesystem::path example = p.get_path("example");
     const SynthesisOptions options = synthesis_options(p);
     try {
@@ -70,22 +54,11 @@ class SynthesizedTexture final : public Texture {
     }
   }
 
-  Color evaluate(const Hit& hit) const override {
-    const auto map = [&](double u, double v) { return Vec2(to_st_[0] * u + to_st_[1] * v, to_st_[2] * u + to_st_[3] * v); };
-    const Vec2 uv = map(hit.uv.x, hit.uv.y) + offset_;
-    Vec2 dx = map(hit.dudx, hit.dvdx), dy = map(hit.dudy, hit.dvdy);
-    if (!std::isfinite(uv.x) || !std::isfinite(uv.y)) return Color(0.0);
-    // OpenImageIO reads past a tile for a non-finite footprint: filter nothing then.
-    if (!std::isfinite(dx.x + dx.y + dy.x + dy.y)) dx = dy = Vec2(0.0);
-    return TextureSystem::shared().texture(*file_, uv.x, 1.0 - uv.y, dx.x, -dx.y, dy.x, -dy.y, wrap_, filter_);
-  }
+  Color evaluate(const Hit& hit) const override { return mapping_.lookup(*file_, hit); }
 
  private:
+  ImageMapping mapping_;
   const TextureFile* file_ = nullptr;
-  TextureWrap wrap_;
-  bool filter_;
-  Vec2 offset_;
-  std::array<double, 4> to_st_;  // row-major 2x2: the uv transform's linear part
 };
 
 }  // namespace
@@ -98,7 +71,7 @@ GLINT_PLUGIN(registry) {
              "A texture synthesized from a small example image (Kwatra et al. 2005 texture optimisation) when the "
              "scene loads, cached on disk by its inputs ($GLINT_CACHE_DIR or ~/.cache/glint/synth), then mapped by "
              "uv like an image texture.",
-             {
+             with({
                  {"example", ParamType::Path, Default::required(), "The example image (any format glint reads)"},
                  {"size", ParamType::Ints, Json::array({256, 256}), "Width and height of the synthesized image"},
                  {"seed", ParamType::Int, 0, "Seed of the random start; another seed, another texture",
@@ -111,13 +84,6 @@ GLINT_PLUGIN(registry) {
                  {"colorspace", ParamType::String, "auto",
                   "What the example's pixels are: auto (integer images sRGB, float images linear), sRGB, linear, raw "
                   "or a colour space of glint's OpenColorIO config"},
-                 {"wrap", ParamType::String, "periodic", "Outside [0, 1]: repeat, clamp to the edge, black, or mirror",
-                  {}, {"periodic", "clamp", "black", "mirror"}},
-                 {"uv_scale", ParamType::Floats, Json::array({1.0, 1.0}), "Repeats of the texture per unit of u and v"},
-                 {"uv_offset", ParamType::Floats, Json::array({0.0, 0.0}), "Added to uv after scale and rotation"},
-                 {"uv_rotate", ParamType::Float, 0.0, "Turn of the texture in uv, in degrees (after the scale)"},
-                 {"filter", ParamType::Bool, true,
-                  "Filter over the ray differentials' footprint; off: the nearest texel of the full image"},
-             }},
+             }, ImageMapping::params())},
       [](const Params& p) { return std::make_unique<SynthesizedTexture>(p); });
 }

@@ -3,7 +3,7 @@ add_library(glint SHARED
   accel.cpp builder.cpp color.cpp differentials.cpp distribution.cpp document.cpp film.cpp film_parts.cpp gltf_scene.cpp image_io.cpp material.cpp
   area_light.cpp mesh_data.cpp microfacet.cpp
   params.cpp photon_map.cpp photon_tracing.cpp plugin.cpp polynomial.cpp ray.cpp render.cpp sampling.cpp scene.cpp shape.cpp transform.cpp transform_motion.cpp
-  signature.cpp texture_system.cpp triangle_mesh.cpp whitted_shading.cpp)
+  signature.cpp texture_system.cpp triangle_mesh.cpp whitted_shading.cpp image_mapping.cpp)
 add_library(glint::glint ALIAS glint)
 target_include_directories(glint PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:include>)
