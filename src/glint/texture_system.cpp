@@ -118,8 +118,11 @@ struct TextureSystem::Impl {
 };
 
 TextureSystem& TextureSystem::shared() {
-  static TextureSystem system;
-  return system;
+  // Lives as long as the process and is never destroyed: OpenImageIO 2.4's TextureSystem::destroy
+  // frees its object through a pointer of the wrong type (AddressSanitizer's new-delete type
+  // mismatch), and at exit nothing needs its memory back.
+  static TextureSystem* system = new TextureSystem;
+  return *system;
 }
 
 TextureSystem::TextureSystem() : impl_(std::make_unique<Impl>()) {

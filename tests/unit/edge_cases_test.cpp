@@ -54,9 +54,10 @@ TEST(Grazing, AFloorSeenEdgeOnRendersNoNaN) {
   EXPECT_EQ(non_finite, 0);
 }
 
-// Rays spawned from a hit, reflected and refracted, over 10^5 hits on convex shapes: reflected
-// rays from outside must miss the shape, and rays sent inwards must not find the face they left
-// (near an edge they may leave through the next face at a tiny t: that is not a self-hit).
+// Rays spawned from a hit, over 10^5 hits on convex shapes: reflected rays from outside must miss
+// the shape, and rays sent towards the shape's centre (inside it, whatever the hit: a direction
+// "inwards" of one face can leave through the next one at an edge) must not find the face they
+// left.
 TEST(SpawnedRays, NeverHitTheSurfaceTheyLeave) {
   for (const char* shape : {R"({"type": "sphere", "radius": 1e-2, "center": [3e3, -2e3, 1e3]})",
                             R"({"type": "box", "min": [-1, -2, -3], "max": [4, 1e-3, 2]})",
@@ -75,9 +76,10 @@ TEST(SpawnedRays, NeverHitTheSurfaceTheyLeave) {
       if (!scene->intersect(ray(aim - 3 * size * dir, dir), h)) continue;
       ++hits;
       const Vec3 n = h.facing_normal();
+      if (glm::dot(n, c - h.p) >= 0) continue;  // a hit from inside: not this test's case
       Hit next;
       if (scene->intersect(h.spawn(glm::reflect(dir, n)), next)) ++self_hits;  // convex: must escape
-      const Vec3 inward = glm::normalize(dir - 0.5 * glm::dot(dir, n) * n);
+      const Vec3 inward = glm::normalize(c - h.p);
       if (!scene->intersect(h.spawn(inward), next) ||
           (next.t < 1e-6 * size && glm::dot(next.ng, h.ng) > 0.9999))
         ++self_hits;
