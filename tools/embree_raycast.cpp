@@ -4,7 +4,7 @@
 // float buffers) and casts the rays glint's Whitted integrator casts with max_depth 1 and a
 // non-reflecting material: one primary ray through each pixel centre, and for each hit that
 // faces the light one shadow ray towards it, over 16x16 tiles in a oneTBB parallel_for, like
-// src/glint/render.cpp. Nothing is shaded: what it measures is Embree's ray rate, the ceiling
+// src/glint/render/render.cpp. Nothing is shaded: what it measures is Embree's ray rate, the ceiling
 // glint's render phase is compared with. It links Embree, oneTBB and tinygltf only (not libglint,
 // whose start-up loads OpenImageIO and its few hundred libraries).
 //
@@ -45,11 +45,11 @@ namespace {
 using Vec3 = glm::dvec3;
 using Mat4 = glm::dmat4;
 using Clock = std::chrono::steady_clock;
-constexpr int kTileSize = 16;  // as glint (src/glint/render.h)
+constexpr int kTileSize = 16;  // as glint (src/glint/render/render.h)
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 double max_component(const Vec3& v) { return std::max({v.x, v.y, v.z}); }
-constexpr double float_gamma(int n) {  // src/glint/math.h
+constexpr double float_gamma(int n) {  // src/glint/math/math.h
   constexpr double eps = 0.5 * std::numeric_limits<float>::epsilon();
   return n * eps / (1 - n * eps);
 }
@@ -89,7 +89,7 @@ struct Camera {
   Vec3 direction(double fx, double fy) const { return forward + (fx - 0.5) * right + (0.5 - fy) * up; }
 };
 
-// src/glint/ray.cpp's offset_ray_origin.
+// src/glint/contract/ray.cpp's offset_ray_origin.
 Vec3 offset_ray_origin(const Vec3& p, const Vec3& p_error, const Vec3& ng, const Vec3& d) {
   const double distance = glm::dot(glm::abs(ng), p_error);
   Vec3 offset = distance * ng;
@@ -102,7 +102,7 @@ Vec3 offset_ray_origin(const Vec3& p, const Vec3& p_error, const Vec3& ng, const
   return o;
 }
 
-// What glint::load_gltf_meshes (src/glint/mesh_data.cpp) reads: every triangle primitive of every
+// What glint::load_gltf_meshes (src/glint/kits/geometry/mesh_data.cpp) reads: every triangle primitive of every
 // mesh in the default scene, placed by the node transforms; positions, normals, indices.
 struct MeshData {
   std::vector<Vec3> positions, normals;

@@ -2,9 +2,10 @@
 // distance 1 spans the vertical field of view and the film's aspect ratio.
 #pragma once
 
-#include "glint/builder.h"
-#include "glint/camera.h"
-#include "glint/params.h"
+#include "glint/contract/build_context.h"
+#include "glint/contract/camera.h"
+#include "glint/contract/params.h"
+#include "glint/render/film.h"
 
 namespace glint {
 

@@ -1,7 +1,7 @@
 // A pinhole camera: every ray leaves the eye point.
 #include "camera_frame.h"
 
-#include "glint/plugin.h"
+#include "glint/contract/plugin.h"
 
 namespace glint {
 namespace {

@@ -2,8 +2,8 @@
 // of field (Potmesil and Chakravarty 1981; pbrt-v4 section 5.2.3).
 #include "camera_frame.h"
 
-#include "glint/plugin.h"
-#include "glint/sampling.h"
+#include "glint/contract/plugin.h"
+#include "glint/math/sampling.h"
 
 namespace glint {
 namespace {

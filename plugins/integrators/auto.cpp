@@ -1,35 +1,28 @@
-// The auto integrator: reads the scene's light-transport signature (src/glint/signature.h) and
-// renders with the cheapest method that covers it: whitted for E S* D L with delta lights,
-// distributed where area lights, glossy lobes, a lens or motion appear, light_tracer where L S+ D
-// paths exist, path for diffuse interreflection. The integrator is built before the shapes, so
-// the choice is made in prepare(), which the builder calls once the scene is complete. The
-// chosen method is created by name through the registry, never by linking its plugin.
-#include "glint/builder.h"
-#include "glint/plugin.h"
-#include "glint/scene.h"
-#include "glint/signature.h"
+// The auto integrator: reads the scene's light-transport signature (glint/render/signature.h) and
+// renders with the cheapest integrator that covers it, as each integrator declares in its schema
+// (Schema::coverage: the Transport bits it renders and its relative cost). It names no integrator:
+// one a plugin adds takes part as soon as it declares its coverage. The integrator is built before
+// the shapes, so the choice is made in prepare(), which the builder calls once the scene is
+// complete; the chosen one is created by name through the registry, never by linking its plugin.
+#include "glint/contract/plugin.h"
+#include "glint/render/scene.h"
+#include "glint/render/signature.h"
 
-#include <algorithm>
-#include <iterator>
 #include <optional>
 #include <stdexcept>
+#include <vector>
 
 namespace glint {
 namespace {
 
-// From cheapest to most general: a choice that turns out not to cover the scene moves on.
-const char* const kByCost[] = {"whitted", "distributed", "light_tracer", "path"};
-
-// The parts of the scene that decided the choice, e.g. `glass sphere "ball" over diffuse "floor"`.
-std::string reasons(const TransportSignature& sig, const std::string& choice) {
-  std::vector<unsigned> bits;
-  if (choice == "path") bits = {kTransportInterreflection, kTransportEnvironment};
-  if (choice == "light_tracer") bits = {kTransportCaustics};
-  if (choice == "distributed")
-    bits = {kTransportAreaLights, kTransportGlossy, kTransportLens, kTransportMotion};
+// The parts of the scene that rule out the cheapest integrator, e.g. `glass sphere "ball" over
+// diffuse "floor"`: why the choice costs more than that one.
+std::string reasons(const TransportSignature& sig, const std::vector<const Registry::Entry*>& by_cost) {
+  if (by_cost.empty()) return "";
   std::string out;
-  for (unsigned bit : bits)
-    if (sig.features & bit) out += (out.empty() ? "" : "; ") + sig.evidence(bit);
+  for (unsigned bit = 1; bit; bit <<= 1)
+    if (sig.features & bit & ~by_cost.front()->schema.coverage.transport)
+      out += (out.empty() ? "" : "; ") + sig.evidence(bit);
   return out;
 }
 
@@ -44,29 +37,29 @@ class AutoIntegrator final : public Integrator {
     SignatureOptions options;
     options.interreflection = interreflection_;
     const TransportSignature sig = transport_signature(scene, options);
-    const std::string wanted = cheapest_integrator(sig.features);
-    const std::string why = reasons(sig, wanted);
-    if (!context.registry().find(PluginKind::Integrator, wanted)) {
+    const auto by_cost = integrators_by_cost(context.registry());
+    const std::string why = reasons(sig, by_cost);
+    // The cheapest whose object covers every feature (each is asked: an object may cover less
+    // than its schema says).
+    for (const Registry::Entry* e : by_cost) {
+      auto candidate = create(e->schema, context);
+      if (sig.features & ~candidate->transport()) continue;
+      chosen_ = std::move(candidate);
+      method_ = e->schema.coverage.method.empty() ? e->schema.name : e->schema.coverage.method;
+      break;
+    }
+    if (!chosen_) {
       std::string known;
       for (const auto* e : context.registry().entries())
         if (e->kind == PluginKind::Integrator) known += (known.empty() ? "" : ", ") + e->schema.name;
-      throw SceneError(where_, "auto needs the \"" + wanted + "\" integrator for " + sig.paths +
+      throw SceneError(where_, "auto needs an integrator that covers " + sig.paths +
                                    (why.empty() ? "" : " (" + why + ")") +
-                                   " and no plugin registers it (known integrators: " + known + ")");
-    }
-    chosen_ = create(wanted, context);
-    // A method that declares less than the scene has gives way to a later one that covers it all.
-    const auto* next = std::find(std::begin(kByCost), std::end(kByCost), wanted);
-    for (++next; next != std::end(kByCost) && (sig.features & ~chosen_->transport()); ++next) {
-      if (!context.registry().find(PluginKind::Integrator, *next)) continue;
-      auto candidate = create(*next, context);
-      if (!(sig.features & ~candidate->transport())) chosen_ = std::move(candidate);
+                                   " and no plugin registers one (known integrators: " + known + ")");
     }
     const std::string name = chosen_->plugin_name();
-    std::string line = "signature: " + sig.paths + "  ->  ";
-    line += name == wanted ? describe_method(sig.features) : name + " (" + wanted + " does not cover it)";
+    std::string line = "signature: " + sig.paths + "  ->  " + method_;
     if (!why.empty()) line += " (" + why + ")";
-    if (name == wanted && name != describe_method(sig.features)) line += "; integrator \"" + name + "\"";
+    if (method_ != name) line += "; integrator \"" + name + "\"";
     context.note(where_, line);
   }
 
@@ -79,9 +72,8 @@ class AutoIntegrator final : public Integrator {
 
  private:
   // The chosen method with the settings auto forwards to it, where its schema has them.
-  std::shared_ptr<Integrator> create(const std::string& name, BuildContext& context) const {
-    const Schema& schema = context.registry().find(PluginKind::Integrator, name)->schema;
-    Json settings = {{"type", name}};
+  std::shared_ptr<Integrator> create(const Schema& schema, BuildContext& context) const {
+    Json settings = {{"type", schema.name}};
     if (schema.find("max_depth")) settings["max_depth"] = max_depth_;
     if (photons_ && schema.find("photons")) settings["photons"] = *photons_;
     return context.registry().create<Integrator>(Node{&settings, nullptr}, &context);
@@ -92,6 +84,7 @@ class AutoIntegrator final : public Integrator {
   std::optional<int> photons_;
   SourceLocation where_;
   std::shared_ptr<Integrator> chosen_;
+  std::string method_;
 };
 
 }  // namespace
@@ -103,9 +96,9 @@ GLINT_PLUGIN(registry) {
       Schema{"integrator", "auto",
              "Picks the cheapest integrator that covers the scene's light-transport signature and says why.",
              {
-                 {"indirect", ParamType::Bool, false, "Diffuse interreflection (D D paths) is wanted: path tracing"},
+                 {"indirect", ParamType::Bool, false, "Diffuse interreflection (D D paths) is wanted"},
                  {"max_depth", ParamType::Int, 5, "Ray depth passed to the chosen integrator", Range::closed(1, 256)},
-                 {"photons", ParamType::Int, Default::none(), "Photon count passed to light_tracer",
+                 {"photons", ParamType::Int, Default::none(), "Photon count passed to the chosen integrator, where it takes one",
                   Range::closed(1, 1 << 30)},
              }},
       [](const Params& p) { return std::make_unique<AutoIntegrator>(p); });

@@ -6,28 +6,22 @@
 // where both can find the light. Diffuse surfaces are lit directly only: diffuse interreflection
 // is the path tracer's. With delta lights and no glossy lobes every ray is Whitted's, so the
 // image converges to the Whitted image.
-#include "glint/mis.h"
-#include "glint/plugin.h"
-#include "glint/render.h"
-#include "glint/scene.h"
-#include "glint/whitted_shading.h"
+#include "glint/contract/plugin.h"
+#include "glint/kits/shading/mis.h"
+#include "glint/kits/shading/whitted_shading.h"
+#include "glint/render/render.h"
+#include "glint/render/scene.h"
 
 namespace glint {
 namespace {
 
 class Distributed final : public SamplingIntegrator {
  public:
-  explicit Distributed(const Params& p)
-      : max_depth_(p.get_int("max_depth")), cutoff_(p.get_float("cutoff")), max_rays_(p.get_int("max_rays")) {}
+  explicit Distributed(const Params& p) : limits_(p) {}
 
   std::string name() const override { return "distributed"; }
-  unsigned transport() const override {
-    return kTransportDeltaLights | kTransportAreaLights | kTransportGlossy | kTransportLens | kTransportMotion |
-           kTransportEnvironment;
-  }
-
   Color li(const Scene& scene, const Ray& ray, Sampler& sampler, AovSample* aov) const override {
-    int budget = max_rays_;
+    int budget = limits_.max_rays;
     return trace(scene, ray, Arrival{}, 0, 1.0, budget, sampler, aov);
   }
 
@@ -50,8 +44,7 @@ class Distributed final : public SamplingIntegrator {
 
   Color trace(const Scene& scene, const Ray& ray, const Arrival& arrival, int depth, double weight, int& budget,
               Sampler& sampler, AovSample* aov) const {
-    if (depth >= max_depth_ || weight < cutoff_ || budget <= 0) return Color(0.0);
-    --budget;
+    if (!limits_.admit(depth, weight, budget)) return Color(0.0);
     Hit hit;
     const bool found = scene.intersect(ray, hit);
     const Vec3 dir = glm::normalize(ray.direction);
@@ -79,12 +72,9 @@ class Distributed final : public SamplingIntegrator {
              trace(scene, hit.spawn(s->wi), Arrival{s->pdf, hit.p}, depth + 1, w, budget, sampler, nullptr);
       }
     }
-    SpecularContinuation next[2];
-    const int count = specular_continuations(hit, ray, *m, next);
-    for (int i = 0; i < count; ++i) {
-      const double w = weight * next[i].importance;
-      if (w >= cutoff_) L += next[i].weight * trace(scene, next[i].ray, Arrival{}, depth + 1, w, budget, sampler, nullptr);
-    }
+    add_specular_continuations(L, hit, ray, *m, weight, limits_, [&](const Ray& next, double w) {
+      return trace(scene, next, Arrival{}, depth + 1, w, budget, sampler, nullptr);
+    });
     return L;
   }
 
@@ -109,9 +99,7 @@ class Distributed final : public SamplingIntegrator {
     return L;
   }
 
-  int max_depth_;
-  double cutoff_;
-  int max_rays_;
+  RayTreeLimits limits_;
 };
 
 }  // namespace
@@ -123,13 +111,8 @@ GLINT_PLUGIN(registry) {
       Schema{"integrator", "distributed",
              "Distributed ray tracing (Cook 1984): pixel, lens, shutter, light area and glossy lobes sampled, "
              "POV-Ray's shading; no diffuse interreflection.",
-             {
-                 {"max_depth", ParamType::Int, 5, "Ray tree depth; deeper rays return black (POV-Ray max_trace_level)",
-                  Range::closed(1, 256)},
-                 {"cutoff", ParamType::Float, 1.0 / 255, "Rays weighing less return black (POV-Ray adc_bailout)",
-                  Range::closed(0, 1)},
-                 {"max_rays", ParamType::Int, 10000, "Most rays one camera sample's ray tree may trace",
-                  Range::closed(1, 1 << 24)},
-             }},
+             ray_tree_params(),
+             Coverage{kTransportDeltaLights | kTransportAreaLights | kTransportGlossy | kTransportLens |
+                  kTransportMotion, 2}},
       [](const Params& p) { return std::make_unique<Distributed>(p); });
 }

@@ -10,11 +10,11 @@
 // passes are averaged, so the bias falls as passes grow while the variance stays bounded.
 // Light that reaches a surface through glass arrives as photons only: shadow rays stop at any
 // surface unless filtered_shadows asks for POV-Ray's straight-through filtered shadows.
-#include "glint/photon_tracing.h"
-#include "glint/plugin.h"
-#include "glint/render.h"
-#include "glint/scene.h"
-#include "glint/whitted_shading.h"
+#include "glint/contract/plugin.h"
+#include "glint/kits/shading/photon_tracing.h"
+#include "glint/kits/shading/whitted_shading.h"
+#include "glint/render/render.h"
+#include "glint/render/scene.h"
 
 #include <mutex>
 
@@ -30,9 +30,7 @@ struct PhotonPass {
 class LightTracer final : public SamplingIntegrator {
  public:
   explicit LightTracer(const Params& p)
-      : max_depth_(p.get_int("max_depth")),
-        cutoff_(p.get_float("cutoff")),
-        max_rays_(p.get_int("max_rays")),
+      : limits_(p),
         photons_(uint64_t(p.get_int("photons"))),
         photon_bounces_(p.get_int("photon_bounces")),
         radius_(p.get_float("radius")),
@@ -45,8 +43,6 @@ class LightTracer final : public SamplingIntegrator {
   }
 
   std::string name() const override { return "light_tracer"; }
-  unsigned transport() const override { return kTransportDeltaLights | kTransportLens | kTransportCaustics; }
-
   // The photon maps live for one render; li() reads them from every thread.
   void render(const Scene& scene, Film& film, const RenderOptions& options) const override {
     std::lock_guard<std::mutex> lock(render_mutex_);
@@ -56,7 +52,7 @@ class LightTracer final : public SamplingIntegrator {
       CausticPhotonOptions o;
       o.photons = photons_;
       o.max_bounces = photon_bounces_;
-      o.seed = hash_combine(options.seed, uint64_t(i));
+      o.seed = hash_combine(film.settings().seed, uint64_t(i));
       o.cancel = options.cancel;
       PhotonPass pass;
       pass.map = trace_caustic_photons(scene, o).map;
@@ -71,15 +67,14 @@ class LightTracer final : public SamplingIntegrator {
   }
 
   Color li(const Scene& scene, const Ray& ray, Sampler& sampler, AovSample* aov) const override {
-    int budget = max_rays_;
+    int budget = limits_.max_rays;
     return trace(scene, ray, 0, 1.0, budget, sampler, aov);
   }
 
  private:
   Color trace(const Scene& scene, const Ray& ray, int depth, double weight, int& budget, Sampler& sampler,
               AovSample* aov) const {
-    if (depth >= max_depth_ || weight < cutoff_ || budget <= 0) return Color(0.0);
-    --budget;
+    if (!limits_.admit(depth, weight, budget)) return Color(0.0);
     Hit hit;
     if (!scene.intersect(ray, hit)) return scene.escaped(ray);  // the environment, or the background
     record_aov(hit, ray, aov);
@@ -90,12 +85,9 @@ class LightTracer final : public SamplingIntegrator {
     if (m->lobes() & (kLobeDiffuse | kLobeGlossy))
       L += pov_direct_light(scene, hit, *m, filtered_shadows_ ? ShadowRule::Filtered : ShadowRule::Opaque) +
            caustic(hit, *m);
-    SpecularContinuation next[2];
-    const int count = specular_continuations(hit, ray, *m, next);
-    for (int i = 0; i < count; ++i) {
-      const double w = weight * next[i].importance;
-      if (w >= cutoff_) L += next[i].weight * trace(scene, next[i].ray, depth + 1, w, budget, sampler, nullptr);
-    }
+    add_specular_continuations(L, hit, ray, *m, weight, limits_, [&](const Ray& next, double w) {
+      return trace(scene, next, depth + 1, w, budget, sampler, nullptr);
+    });
     return L;
   }
 
@@ -131,9 +123,7 @@ class LightTracer final : public SamplingIntegrator {
     return sum / double(maps_.size());
   }
 
-  int max_depth_;
-  double cutoff_;
-  int max_rays_;
+  RayTreeLimits limits_;
   uint64_t photons_;
   int photon_bounces_;
   double radius_;
@@ -154,12 +144,7 @@ GLINT_PLUGIN(registry) {
   registry.add<Integrator>(
       Schema{"integrator", "light_tracer",
              "Whitted ray tracing plus caustics (L S+ D) from a caustic photon map (Arvo's backward ray tracing).",
-             {
-                 {"max_depth", ParamType::Int, 5, "Eye ray tree depth (POV-Ray max_trace_level)", Range::closed(1, 256)},
-                 {"cutoff", ParamType::Float, 1.0 / 255, "Eye rays weighing less return black (POV-Ray adc_bailout)",
-                  Range::closed(0, 1)},
-                 {"max_rays", ParamType::Int, 10000, "Most rays one camera sample's ray tree may trace",
-                  Range::closed(1, 1 << 24)},
+             with(ray_tree_params(), {
                  {"photons", ParamType::Int, 200000, "Photons emitted per pass, over all lights",
                   Range::closed(1, 1 << 30)},
                  {"photon_bounces", ParamType::Int, 16, "Specular bounces after which a photon is dropped",
@@ -178,6 +163,7 @@ GLINT_PLUGIN(registry) {
                   Range::closed(0.01, 1)},
                  {"filtered_shadows", ParamType::Bool, false,
                   "Shadow rays pass through glass as in POV-Ray (light through glass then counts twice)"},
-             }},
+             }),
+             Coverage{kTransportDeltaLights | kTransportLens | kTransportCaustics, 3, "whitted + caustic photons"}},
       [](const Params& p) { return std::make_unique<LightTracer>(p); });
 }

@@ -8,10 +8,10 @@
 // Whitted-era stand-in): light through glass arrives by BSDF sampling, as caustics of area and
 // environment lights. Caustics of delta lights through delta surfaces (L S+ D with a point
 // light) have zero probability here, as in any unidirectional path tracer.
-#include "glint/mis.h"
-#include "glint/plugin.h"
-#include "glint/render.h"
-#include "glint/scene.h"
+#include "glint/contract/plugin.h"
+#include "glint/kits/shading/mis.h"
+#include "glint/render/render.h"
+#include "glint/render/scene.h"
 
 namespace glint {
 namespace {
@@ -24,11 +24,6 @@ class PathTracer final : public SamplingIntegrator {
       : max_depth_(p.get_int("max_depth")), rr_depth_(p.get_int("rr_depth")), clamp_(p.get_float("clamp")) {}
 
   std::string name() const override { return "path"; }
-  unsigned transport() const override {
-    return kTransportDeltaLights | kTransportAreaLights | kTransportGlossy | kTransportLens | kTransportMotion |
-           kTransportCaustics | kTransportInterreflection | kTransportEnvironment;
-  }
-
   Color li(const Scene& scene, const Ray& camera_ray, Sampler& sampler, AovSample* aov) const override {
     Color L(0.0), beta(1.0);
     Ray ray = camera_ray;
@@ -159,6 +154,8 @@ GLINT_PLUGIN(registry) {
                  {"clamp", ParamType::Float, 0.0,
                   "Largest radiance one sample may carry, against fireflies; 0 is off (clamping is biased)",
                   Range::non_negative()},
-             }},
+             },
+             Coverage{kTransportDeltaLights | kTransportAreaLights | kTransportGlossy | kTransportLens |
+                  kTransportMotion | kTransportCaustics | kTransportInterreflection | kTransportEnvironment, 4}},
       [](const Params& p) { return std::make_unique<PathTracer>(p); });
 }

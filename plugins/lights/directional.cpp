@@ -2,10 +2,10 @@
 // power is that which crosses the disc covering the scene's bounding sphere, perpendicular to the
 // light (irradiance pi * colour over pi R^2), and photons leave that disc uniformly (pbrt-v4
 // section 12.4); a scene without finite bounds gives no power and no photons.
-#include "glint/area_light.h"
-#include "glint/plugin.h"
-#include "glint/sampling.h"
-#include "glint/scene.h"
+#include "glint/contract/plugin.h"
+#include "glint/kits/shading/area_light.h"
+#include "glint/math/sampling.h"
+#include "glint/render/scene.h"
 
 namespace glint {
 namespace {

@@ -4,9 +4,9 @@
 //
 // Whitted takes one sample at u = (0.5, 0.5), the centre: the disc acts as a point light there of
 // intensity L * area * cos(theta), the same total power (pi * L * area per side).
-#include "glint/area_light.h"
-#include "glint/plugin.h"
-#include "glint/sampling.h"
+#include "glint/contract/plugin.h"
+#include "glint/kits/shading/area_light.h"
+#include "glint/math/sampling.h"
 
 namespace glint {
 namespace {

@@ -1,6 +1,6 @@
 // An environment light: radiance arriving from infinitely far away in every direction, from a
 // lat-long (equirectangular) image or a uniform colour. The image is mapped as OpenImageIO maps
-// lat-long environments with +y up (src/glint/latlong.h): the top row is the zenith (+y), the
+// lat-long environments with +y up (src/glint/math/latlong.h): the top row is the zenith (+y), the
 // centre column looks along +z, s grows through +x (s = 1/4) and -x (s = 3/4), and `transform`
 // (a rotation) turns the whole sky.
 //
@@ -13,13 +13,13 @@
 //
 // The Whitted integrator follows POV-Ray, whose sky_sphere is seen by rays and lights nothing:
 // there the environment reaches surfaces only through reflection and refraction.
-#include "glint/area_light.h"
-#include "glint/distribution.h"
-#include "glint/latlong.h"
-#include "glint/plugin.h"
-#include "glint/sampling.h"
-#include "glint/scene.h"
-#include "glint/texture_system.h"
+#include "glint/contract/plugin.h"
+#include "glint/kits/shading/area_light.h"
+#include "glint/kits/texturing/texture_system.h"
+#include "glint/math/distribution.h"
+#include "glint/math/latlong.h"
+#include "glint/math/sampling.h"
+#include "glint/render/scene.h"
 
 #include <stdexcept>
 

@@ -2,9 +2,9 @@
 // convention, irradiance pi * colour); falloff "none" is POV-Ray's default, "inverse_square" the
 // physical 1/r^2 (then colour * pi is the intensity in W/sr, and 4 pi^2 colour the power; photons
 // leave uniformly over the sphere). A light without falloff has no finite power and emits no photons.
-#include "glint/area_light.h"
-#include "glint/plugin.h"
-#include "glint/sampling.h"
+#include "glint/contract/plugin.h"
+#include "glint/kits/shading/area_light.h"
+#include "glint/math/sampling.h"
 
 namespace glint {
 namespace {

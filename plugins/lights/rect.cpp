@@ -5,8 +5,8 @@
 // Whitted takes one sample at u = (0.5, 0.5), the centre: the rect acts as a point light there of
 // intensity L * area * cos(theta) (the same total power, pi * L * area per side), which is exact
 // far from the light and overestimates near it.
-#include "glint/area_light.h"
-#include "glint/plugin.h"
+#include "glint/contract/plugin.h"
+#include "glint/kits/shading/area_light.h"
 
 namespace glint {
 namespace {

@@ -6,9 +6,9 @@
 // Whitted takes one sample at u = (0.5, 0.5), the direction to the centre, and gets the
 // irradiance L * 2 pi (1 - cos theta_max) * cos: the analytic pi L sin^2(theta_max) * cos of a
 // sphere above the horizon times 2 / (1 + cos theta_max), exact far away and at most twice it near.
-#include "glint/area_light.h"
-#include "glint/plugin.h"
-#include "glint/sampling.h"
+#include "glint/contract/plugin.h"
+#include "glint/kits/shading/area_light.h"
+#include "glint/math/sampling.h"
 
 namespace glint {
 namespace {

@@ -1,13 +1,13 @@
 // A spot light: a point light whose light is confined to a cone, with POV-Ray 3.7's spotlight
-// model (povray-model.md section 2). Full intensity inside inner_angle (POV-Ray's `radius`), none
+// model (docs/povray_model.md section 2). Full intensity inside inner_angle (POV-Ray's `radius`), none
 // outside outer_angle (`falloff`), and between them smoothstep(cos outer, cos inner, cos theta);
 // the whole cone is also weighted by cos(theta)^tightness (`tightness`). Colour and distance
 // falloff follow the point light: irradiance pi * colour, no 1/r^2 unless "inverse_square".
 // With inverse_square the intensity is pi * colour * attenuation, its integral over the cone the
 // power, and photons leave uniformly within the outer cone; without, there is no finite power and
 // no photons.
-#include "glint/area_light.h"
-#include "glint/plugin.h"
+#include "glint/contract/plugin.h"
+#include "glint/kits/shading/area_light.h"
 
 namespace glint {
 namespace {

@@ -14,9 +14,9 @@
 // Sampling picks reflection with probability clamp(F(n.wo), 0.1, 0.9) (the Fresnel term of the
 // macro-surface, so the choice needs no third random number), draws a normal visible from wo
 // (Heitz 2018) and reflects or refracts about it; a refraction that is totally reflected is lost.
-#include "glint/microfacet.h"
-#include "glint/optics.h"
-#include "glint/plugin.h"
+#include "glint/contract/plugin.h"
+#include "glint/math/microfacet.h"
+#include "glint/math/optics.h"
 
 namespace glint {
 namespace {
@@ -58,7 +58,7 @@ class Glass final : public Material {
 
   Color eval(const Hit& hit, const Vec3& wo, const Vec3& wi, unsigned lobes) const override {
     if (!glossy() || !(lobes & kLobeGlossy)) return Color(0.0);
-    const Frame f(hit);
+    const ShadingFrame f(hit.ns);
     const Vec3 lo = f.to_local(wo), li = f.to_local(wi);
     Vec3 m;
     if (!half_vector(lo, li, m)) return Color(0.0);
@@ -73,7 +73,7 @@ class Glass final : public Material {
 
   std::optional<ScatterSample> sample(const Hit& hit, const Vec3& wo, const Vec2& u) const override {
     if (!glossy()) return std::nullopt;
-    const Frame f(hit);
+    const ShadingFrame f(hit.ns);
     const Vec3 lo = f.to_local(wo);
     if (lo.z == 0) return std::nullopt;
     const double pr = reflect_probability(lo);
@@ -102,7 +102,7 @@ class Glass final : public Material {
 
   double pdf(const Hit& hit, const Vec3& wo, const Vec3& wi) const override {
     if (!glossy()) return 0.0;
-    const Frame f(hit);
+    const ShadingFrame f(hit.ns);
     return local_pdf(f.to_local(wo), f.to_local(wi));
   }
 
@@ -113,13 +113,6 @@ class Glass final : public Material {
 
  private:
   // The shading frame, +z along the outward shading normal (wo may be on either side).
-  struct Frame {
-    Vec3 t, b, n;
-    explicit Frame(const Hit& hit) : n(hit.ns) { orthonormal_basis(n, t, b); }
-    Vec3 to_local(const Vec3& v) const { return Vec3(glm::dot(v, t), glm::dot(v, b), glm::dot(v, n)); }
-    Vec3 to_world(const Vec3& v) const { return v.x * t + v.y * b + v.z * n; }
-  };
-
   bool glossy() const { return roughness_ > 0; }
   // n_t / n_i for light crossing the surface from the side of wo.
   double side_eta(const Vec3& lo) const { return lo.z > 0 ? ior_ : 1.0 / ior_; }

@@ -10,9 +10,9 @@
 // and reflected: pdf(wi) = D_wo(m) / (4 wo.m), so a sample's weight is tint * F * G2 / G1(wo).
 // Masking loses the energy of paths that would scatter more than once between microfacets, so
 // the lobe reflects a little less than tint at high roughness.
-#include "glint/microfacet.h"
-#include "glint/optics.h"
-#include "glint/plugin.h"
+#include "glint/contract/plugin.h"
+#include "glint/math/microfacet.h"
+#include "glint/math/optics.h"
 
 namespace glint {
 namespace {
@@ -40,7 +40,7 @@ class Mirror final : public Material {
 
   Color eval(const Hit& hit, const Vec3& wo, const Vec3& wi, unsigned lobes) const override {
     if (!glossy() || !(lobes & kLobeGlossy)) return Color(0.0);
-    const Frame f(hit);
+    const ShadingFrame f(hit.facing_normal());  // +z on the side the ray arrived from
     const Vec3 lo = f.to_local(wo), li = f.to_local(wi);
     if (lo.z <= 0 || li.z <= 0) return Color(0.0);
     const Vec3 m = glm::normalize(lo + li);
@@ -49,7 +49,7 @@ class Mirror final : public Material {
 
   std::optional<ScatterSample> sample(const Hit& hit, const Vec3& wo, const Vec2& u) const override {
     if (!glossy()) return std::nullopt;
-    const Frame f(hit);
+    const ShadingFrame f(hit.facing_normal());
     const Vec3 lo = f.to_local(wo);
     if (lo.z <= 0) return std::nullopt;
     const Vec3 m = ggx_.sample_visible(lo, u);
@@ -67,7 +67,7 @@ class Mirror final : public Material {
 
   double pdf(const Hit& hit, const Vec3& wo, const Vec3& wi) const override {
     if (!glossy()) return 0.0;
-    const Frame f(hit);
+    const ShadingFrame f(hit.facing_normal());
     const Vec3 lo = f.to_local(wo), li = f.to_local(wi);
     if (lo.z <= 0 || li.z <= 0) return 0.0;
     const Vec3 m = glm::normalize(lo + li);
@@ -77,14 +77,6 @@ class Mirror final : public Material {
   Color albedo(const Hit& hit) const override { return tint_->evaluate(hit); }
 
  private:
-  // The shading frame, +z along the normal on the side the ray arrived from.
-  struct Frame {
-    Vec3 t, b, n;
-    explicit Frame(const Hit& hit) : n(hit.facing_normal()) { orthonormal_basis(n, t, b); }
-    Vec3 to_local(const Vec3& v) const { return Vec3(glm::dot(v, t), glm::dot(v, b), glm::dot(v, n)); }
-    Vec3 to_world(const Vec3& v) const { return v.x * t + v.y * b + v.z * n; }
-  };
-
   bool glossy() const { return roughness_ > 0; }
   double fresnel(const Vec3& lo, const Vec3& m) const {
     return fresnel_ ? fresnel_dielectric(glm::dot(lo, m), ior_) : 1.0;

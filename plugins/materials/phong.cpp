@@ -1,10 +1,10 @@
 // POV-Ray's classic finish: ambient, diffuse with brilliance, Phong and Blinn ("specular")
 // highlights, and mirror reflection, with POV-Ray's parameter names and defaults
-// (povray-model.md section 3). eval() returns POV-Ray's terms divided by pi, since a light's
+// (docs/povray_model.md section 3). eval() returns POV-Ray's terms divided by pi, since a light's
 // irradiance is pi times its colour: a white surface with diffuse 1 facing a light of colour c
 // has radiance c, as in POV-Ray.
-#include "glint/optics.h"
-#include "glint/plugin.h"
+#include "glint/contract/plugin.h"
+#include "glint/math/optics.h"
 
 namespace glint {
 namespace {

@@ -20,9 +20,9 @@
 // other keys, such as a provenance note, are ignored), in JSON syntax; name it anything but .json so
 // that a folder render does not take it for a scene; see scenes/assets/teapot.patches.
 #include "bezier_tessellation.h"
-#include "glint/builder.h"
-#include "glint/plugin.h"
-#include "glint/triangle_mesh.h"
+#include "glint/contract/build_context.h"
+#include "glint/contract/plugin.h"
+#include "glint/kits/geometry/triangle_mesh.h"
 
 #include <cstdio>
 #include <filesystem>

@@ -2,7 +2,7 @@
 // to the true surface is bounded. Shared by the bezier_patch plugin and its tests.
 #pragma once
 
-#include "glint/mesh_data.h"
+#include "glint/kits/geometry/mesh_data.h"
 
 #include <array>
 #include <vector>

@@ -1,6 +1,6 @@
 // An axis-aligned box in object space (any orientation through its transform), by the slab
 // method (glint::clip_to_box).
-#include "glint/plugin.h"
+#include "glint/contract/plugin.h"
 
 namespace glint {
 namespace {

@@ -3,7 +3,7 @@
 // Shared by the cylinder and cone plugins (header only: plugins link against libglint alone).
 #pragma once
 
-#include "glint/plugin.h"
+#include "glint/contract/plugin.h"
 
 #include <cstdio>
 

@@ -1,4 +1,4 @@
-// Constructive solid geometry with POV-Ray's semantics (povray-model.md, CSG):
+// Constructive solid geometry with POV-Ray's semantics (docs/povray_model.md, CSG):
 //   union         keeps every surface of every operand, inner ones included;
 //   merge         keeps the parts of each surface that lie outside all other operands;
 //   intersection  keeps the parts of each surface that lie inside all other operands;
@@ -16,7 +16,7 @@
 // the index of the leaf operand (numbered depth first) that made them; its surface finds that
 // leaf's crossing again to get the leaf's own uv. Crossing::entering of a composite means "inside
 // after this crossing": union's inner surfaces do not change it.
-#include "glint/plugin.h"
+#include "glint/contract/plugin.h"
 
 #include <algorithm>
 #include <cstdio>

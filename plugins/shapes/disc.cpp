@@ -1,5 +1,5 @@
 // A disc (or an annulus, with an inner radius) in the plane through a centre, facing a normal.
-#include "glint/plugin.h"
+#include "glint/contract/plugin.h"
 
 #include <cstdio>
 

@@ -1,11 +1,11 @@
 // Many placements of one group of shapes through Embree instancing: the prototype's geometry and
 // acceleration structure exist once, and each placement costs a transform (a few hundred bytes),
 // so ten thousand copies of a large mesh take little more memory than one.
-#include "glint/accel.h"
-#include "glint/differentials.h"
-#include "glint/material.h"
-#include "glint/plugin.h"
-#include "glint/sampling.h"
+#include "glint/contract/differentials.h"
+#include "glint/contract/material.h"
+#include "glint/contract/plugin.h"
+#include "glint/math/sampling.h"
+#include "glint/render/accel.h"
 
 #include <cstdio>
 

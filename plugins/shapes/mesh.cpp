@@ -1,6 +1,6 @@
 // A triangle mesh from a glTF 2.0 file or inline arrays.
-#include "glint/plugin.h"
-#include "glint/triangle_mesh.h"
+#include "glint/contract/plugin.h"
+#include "glint/kits/geometry/triangle_mesh.h"
 
 namespace glint {
 namespace {

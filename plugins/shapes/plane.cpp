@@ -1,6 +1,6 @@
 // An infinite plane n . p = d, one- or two-sided. One-sided planes are invisible from behind.
 // As a CSG operand it is POV-Ray's half-space n . p <= d: the side the normal points to is outside.
-#include "glint/plugin.h"
+#include "glint/contract/plugin.h"
 
 namespace glint {
 namespace {

@@ -1,6 +1,6 @@
 // A planar polygon, convex or not, with optional holes: a ray-plane hit, then an even-odd
 // crossing test of the outline and every hole, projected onto the plane's dominant axes.
-#include "glint/plugin.h"
+#include "glint/contract/plugin.h"
 
 #include <cstdio>
 

@@ -1,6 +1,6 @@
 // A general quadric surface p^T Q p = 0 (p homogeneous, Q a symmetric 4x4 matrix), clipped to an
 // axis-aligned box in object space so cylinders, cones, paraboloids and hyperboloids are bounded.
-#include "glint/plugin.h"
+#include "glint/contract/plugin.h"
 
 #include <sstream>
 

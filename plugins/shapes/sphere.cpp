@@ -1,5 +1,5 @@
 // A sphere, intersected analytically in double precision.
-#include "glint/plugin.h"
+#include "glint/contract/plugin.h"
 
 #include <cstdio>
 

@@ -1,9 +1,9 @@
 // Subdivision surfaces through OpenSubdiv: a control cage (Catmull-Clark or Loop) is refined
 // uniformly to a level chosen from its size on screen, and the finest vertices are projected to
 // the limit surface, whose exact first derivatives give the shading normals.
-#include "glint/builder.h"
-#include "glint/plugin.h"
-#include "glint/triangle_mesh.h"
+#include "glint/contract/build_context.h"
+#include "glint/contract/plugin.h"
+#include "glint/kits/geometry/triangle_mesh.h"
 
 #include <opensubdiv/far/error.h>
 #include <opensubdiv/far/primvarRefiner.h>

@@ -1,8 +1,8 @@
 // A torus around the y axis, POV-Ray's: (sqrt(x^2 + z^2) - R)^2 + y^2 = r^2. The ray-torus quartic
-// is solved by derivative splitting (glint/polynomial.h), starting from where the ray enters the
+// is solved by derivative splitting (glint/math/polynomial.h), starting from where the ray enters the
 // bounding box so that its coefficients do not cancel when the ray starts far away.
-#include "glint/plugin.h"
-#include "glint/polynomial.h"
+#include "glint/contract/plugin.h"
+#include "glint/math/polynomial.h"
 
 #include <cstdio>
 

@@ -1,6 +1,6 @@
 // An example texture plugin: a linear blend between two colours along an axis of the shape's
 // own frame. It depends on glint's public headers only.
-#include <glint/plugin.h>
+#include <glint/contract/plugin.h>
 
 namespace {
 

@@ -8,8 +8,8 @@
 // With aa the pattern is averaged over the box bounding the pixel's footprint in object space, in
 // closed form: given the course parity, the brick indicator is a product of per-axis terms, so
 // the average is A_even Bx(0) Bz(1/2) + A_odd Bx(1/2) Bz(0), each term a periodic pulse average.
-#include "glint/filtered_pattern.h"
-#include "glint/plugin.h"
+#include "glint/contract/plugin.h"
+#include "glint/kits/texturing/filtered_pattern.h"
 
 namespace glint {
 namespace {
@@ -41,10 +41,7 @@ class Brick final : public Texture {
   Color evaluate(const Hit& hit) const override {
     const Vec3 q = hit.p_object + mortar_;
     const Vec3 h = aa_ ? footprint_half_width(object_dpdx(hit), object_dpdy(hit)) : Vec3(0.0);
-    const double b = brick_fraction(q, h);
-    if (b >= 1) return brick_colour_->evaluate(hit);
-    if (b <= 0) return mortar_colour_->evaluate(hit);
-    return b * brick_colour_->evaluate(hit) + (1 - b) * mortar_colour_->evaluate(hit);
+    return blend_by_coverage(brick_fraction(q, h), *brick_colour_, *mortar_colour_, hit);
   }
 
  private:

@@ -3,8 +3,8 @@
 // takes the cell above it. With aa, the parity is averaged over the box bounding the pixel's
 // footprint in object space: the checker is the product of three per-axis signs, so its box
 // average is the product of their closed-form averages (exact, not sampled).
-#include "glint/filtered_pattern.h"
-#include "glint/plugin.h"
+#include "glint/contract/plugin.h"
+#include "glint/kits/texturing/filtered_pattern.h"
 
 namespace glint {
 namespace {
@@ -24,10 +24,7 @@ class Checker final : public Texture {
     const Vec3 h = footprint_half_width(object_dpdx(hit), object_dpdy(hit)) / size_;
     double sign = 1;
     for (int a = 0; a < 3; ++a) sign *= checker_sign_average(q[a] - h[a], q[a] + h[a]);
-    const double even = 0.5 * (1 + sign);
-    if (even >= 1) return even_->evaluate(hit);
-    if (even <= 0) return odd_->evaluate(hit);
-    return even * even_->evaluate(hit) + (1 - even) * odd_->evaluate(hit);
+    return blend_by_coverage(0.5 * (1 + sign), *even_, *odd_, hit);
   }
 
  private:

@@ -2,8 +2,8 @@
 // t (after the uv transform), colour2 in the cells. The line coverage is 1 - (1 - Ls)(1 - Lt), a
 // product of per-axis terms, so with aa (the default) its box average over the pixel's uv
 // footprint is exact.
-#include "glint/pattern_params.h"
-#include "glint/plugin.h"
+#include "glint/contract/plugin.h"
+#include "glint/kits/texturing/pattern_params.h"
 
 namespace glint {
 namespace {
@@ -21,10 +21,7 @@ class Grid final : public Texture {
     auto line = [&](double x, double hx) {
       return periodic_pulse_average(x + 0.5 * width_ - hx, x + 0.5 * width_ + hx, 1.0, 0.0, width_);
     };
-    const double w = 1 - (1 - line(f.st.x, h.x)) * (1 - line(f.st.y, h.y));
-    if (w >= 1) return line_->evaluate(hit);
-    if (w <= 0) return cell_->evaluate(hit);
-    return w * line_->evaluate(hit) + (1 - w) * cell_->evaluate(hit);
+    return blend_by_coverage(1 - (1 - line(f.st.x, h.x)) * (1 - line(f.st.y, h.y)), *line_, *cell_, hit);
   }
 
  private:

@@ -1,29 +1,23 @@
 // An image texture looked up through the core TextureSystem (OpenImageIO): MIP-mapped and
 // anisotropically filtered over the pixel's footprint in uv (from ray differentials), with wrap
 // modes and a uv transform. 8-bit images are sRGB unless the scene says otherwise.
-#include "glint/image_mapping.h"
-#include "glint/pattern_params.h"
-#include "glint/plugin.h"
+#include "glint/contract/plugin.h"
+#include "glint/kits/texturing/image_mapping.h"
+#include "glint/kits/texturing/pattern_params.h"
 
 namespace glint {
 namespace {
 
-class ImageTexture final : public Texture {
+class ImageTexture final : public MappedImageTexture {
  public:
-  explicit ImageTexture(const Params& p) : mapping_(p) {
+  explicit ImageTexture(const Params& p) : MappedImageTexture(p) {
     const std::filesystem::path path = p.get_path("file");
     try {
-      file_ = &TextureSystem::shared().open(path, p.get_string("colorspace"));
+      set_file(TextureSystem::shared().open(path, p.get_string("colorspace")));
     } catch (const std::exception& e) {
       p.fail("file", e.what());
     }
   }
-
-  Color evaluate(const Hit& hit) const override { return mapping_.lookup(*file_, hit); }
-
- private:
-  ImageMapping mapping_;
-  const TextureFile* file_ = nullptr;
 };
 
 }  // namespace

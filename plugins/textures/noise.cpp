@@ -1,24 +1,18 @@
 // Perlin's improved noise (2002) in object space, as POV-Ray's [0, 1] noise: (n(P / scale) + 1) / 2.
-#include "glint/pattern_params.h"
-#include "glint/plugin.h"
+#include "glint/contract/plugin.h"
+#include "glint/kits/texturing/solid_pattern.h"
 
 namespace glint {
 namespace {
 
-class NoiseTexture final : public Texture {
+class NoiseTexture final : public SolidPattern {
  public:
-  explicit NoiseTexture(const Params& p)
-      : scale_(p.get_float("scale")), colours_(get_color_pipeline(p)) {}
-
-  Color evaluate(const Hit& hit) const override { return colours_(value(hit.p_object / scale_)); }
+  explicit NoiseTexture(const Params& p) : SolidPattern(p) {}
 
  private:
-  double value(const Vec3& q) const {
+  double value(const Vec3& q) const override {
     return pov_noise(q);
   }
-
-  double scale_;
-  ColorPipeline colours_;
 };
 
 }  // namespace
@@ -26,10 +20,7 @@ class NoiseTexture final : public Texture {
 
 GLINT_PLUGIN(registry) {
   using namespace glint;
-  std::vector<ParamSpec> own = {
-      {"scale", ParamType::Float, 1.0, "Size of the pattern in object units", Range::positive()},
-  };
-  own = with(std::move(own), color_pipeline_params("ramp", 1.0));
-  registry.add<Texture>(Schema{"texture", "noise", "Improved Perlin noise in object space, mapped to [0, 1] (POV-Ray's bozo).", std::move(own)},
+  registry.add<Texture>(Schema{"texture", "noise", "Improved Perlin noise in object space, mapped to [0, 1] (POV-Ray's bozo).",
+                               solid_pattern_params({}, "ramp", 1.0, false)},
                         [](const Params& p) { return std::make_unique<NoiseTexture>(p); });
 }

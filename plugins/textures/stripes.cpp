@@ -1,8 +1,8 @@
 // Stripes across u in the uv plane: colour1 where the fractional part of s is below width, colour2
 // elsewhere, with s, t the uv transform of the hit's uv. With aa (the default) the stripe is
 // averaged over the box bounding the pixel's uv footprint, in closed form.
-#include "glint/pattern_params.h"
-#include "glint/plugin.h"
+#include "glint/contract/plugin.h"
+#include "glint/kits/texturing/pattern_params.h"
 
 namespace glint {
 namespace {
@@ -16,10 +16,7 @@ class Stripes final : public Texture {
   Color evaluate(const Hit& hit) const override {
     const StFootprint f = st_footprint(hit, transform_);
     const double h = aa_ ? f.half_width.x : 0.0;
-    const double w = periodic_pulse_average(f.st.x - h, f.st.x + h, 1.0, 0.0, width_);
-    if (w >= 1) return first_->evaluate(hit);
-    if (w <= 0) return second_->evaluate(hit);
-    return w * first_->evaluate(hit) + (1 - w) * second_->evaluate(hit);
+    return blend_by_coverage(periodic_pulse_average(f.st.x - h, f.st.x + h, 1.0, 0.0, width_), *first_, *second_, hit);
   }
 
  private:

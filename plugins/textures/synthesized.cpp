@@ -3,12 +3,12 @@
 // with the same parameters reads the file back. The result is then an image texture: looked up
 // through the core TextureSystem, MIP-mapped and filtered over the ray differentials' footprint,
 // in the example's colour space (8-bit examples are sRGB unless the scene says otherwise).
-#include "glint/builder.h"
-#include "glint/plugin.h"
-#include "glint/synthesis_cache.h"
-#include "glint/image_mapping.h"
-#include "glint/pattern_params.h"
-#include "glint/texture_system.h"
+#include "glint/contract/build_context.h"
+#include "glint/contract/plugin.h"
+#include "glint/kits/texturing/image_mapping.h"
+#include "glint/kits/texturing/pattern_params.h"
+#include "glint/kits/texturing/synthesis_cache.h"
+#include "glint/kits/texturing/texture_system.h"
 
 namespace glint {
 namespace {
@@ -36,29 +36,22 @@ std::string example_colorspace(const std::filesystem::path& example, const std::
   return space;
 }
 
-class SynthesizedTexture final : public Texture {
+class SynthesizedTexture final : public MappedImageTexture {
  public:
-  explicit SynthesizedTexture(const Params& p)
-      : mapping_(p) {
+  explicit SynthesizedTexture(const Params& p) : MappedImageTexture(p) {
     const std::filesystem::path example = p.get_path("example");
     const SynthesisOptions options = synthesis_options(p);
     try {
       const CachedSynthesis cached = cached_synthesis(example, options);
       // The cache entry is read by the render too: --resume re-renders when it is remade.
       if (p.context()) p.context()->note_input(cached.file);
-      file_ = &TextureSystem::shared().open(cached.file, example_colorspace(example, p.get_string("colorspace")));
+      set_file(TextureSystem::shared().open(cached.file, example_colorspace(example, p.get_string("colorspace"))));
     } catch (const std::invalid_argument& e) {
       p.fail("levels", e.what());
     } catch (const std::exception& e) {
       p.fail("example", e.what());
     }
   }
-
-  Color evaluate(const Hit& hit) const override { return mapping_.lookup(*file_, hit); }
-
- private:
-  ImageMapping mapping_;
-  const TextureFile* file_ = nullptr;
 };
 
 }  // namespace

@@ -1,24 +1,19 @@
 // Perlin's turbulence (1985) in object space: sum_i omega^i |n(lambda^i P / scale)|, unwrapped by default.
-#include "glint/pattern_params.h"
-#include "glint/plugin.h"
+#include "glint/contract/plugin.h"
+#include "glint/kits/texturing/solid_pattern.h"
 
 namespace glint {
 namespace {
 
-class TurbulenceTexture final : public Texture {
+class TurbulenceTexture final : public SolidPattern {
  public:
-  explicit TurbulenceTexture(const Params& p)
-      : scale_(p.get_float("scale")), colours_(get_color_pipeline(p)), octaves_(get_octaves(p)) {}
-
-  Color evaluate(const Hit& hit) const override { return colours_(value(hit.p_object / scale_)); }
+  explicit TurbulenceTexture(const Params& p) : SolidPattern(p), octaves_(get_octaves(p)) {}
 
  private:
-  double value(const Vec3& q) const {
+  double value(const Vec3& q) const override {
     return perlin_turbulence(q, octaves_);
   }
 
-  double scale_;
-  ColorPipeline colours_;
   Octaves octaves_;
 };
 
@@ -27,11 +22,7 @@ class TurbulenceTexture final : public Texture {
 
 GLINT_PLUGIN(registry) {
   using namespace glint;
-  std::vector<ParamSpec> own = {
-      {"scale", ParamType::Float, 1.0, "Size of the pattern in object units", Range::positive()},
-  };
-  own = with(std::move(own), color_pipeline_params("ramp", 0.0));
-  own = with(std::move(own), octave_params());
-  registry.add<Texture>(Schema{"texture", "turbulence", "Perlin's turbulence (sum of absolute noise octaves), in object space.", std::move(own)},
+  registry.add<Texture>(Schema{"texture", "turbulence", "Perlin's turbulence (sum of absolute noise octaves), in object space.",
+                               solid_pattern_params({}, "ramp", 0.0, true)},
                         [](const Params& p) { return std::make_unique<TurbulenceTexture>(p); });
 }

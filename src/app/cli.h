@@ -1,7 +1,7 @@
 // What the subcommands share: argument parsing helpers and the plugin registry set-up.
 #pragma once
 
-#include "glint/plugin.h"
+#include "glint/contract/plugin.h"
 
 #include <optional>
 #include <string>

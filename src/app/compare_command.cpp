@@ -1,7 +1,7 @@
 // glint compare: RMSE and PSNR in linear light between two images, and a difference image.
 #include "cli.h"
 
-#include "glint/image_io.h"
+#include "glint/render/image_io.h"
 
 #include <cmath>
 #include <cstdio>

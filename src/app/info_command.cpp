@@ -1,12 +1,14 @@
 // glint info: what a scene holds, without rendering it.
 #include "cli.h"
+#include "render_plan.h"
 
-#include "glint/accel.h"
-#include "glint/builder.h"
-#include "glint/gltf_scene.h"
-#include "glint/image_io.h"
-#include "glint/scene.h"
-#include "glint/signature.h"
+#include "glint/frontend/builder.h"
+#include "glint/frontend/gltf_scene.h"
+#include "glint/frontend/resolve.h"
+#include "glint/render/accel.h"
+#include "glint/render/image_io.h"
+#include "glint/render/scene.h"
+#include "glint/render/signature.h"
 
 #include <cmath>
 #include <cstdio>
@@ -39,10 +41,66 @@ int image_info(const std::string& path) {
   return kExitOk;
 }
 
+// One scene as data: the resolved film, integrator, signature, parts, inputs, and where `glint
+// render` with the same options writes it. A scene that fails to build carries its error.
+Json scene_json(const Job& job, Registry& reg, const std::vector<std::string>& assignments,
+                const BuildOverrides& overrides, int tiles, int passes, bool resolve) {
+  Json out = {{"scene", job.scene.string()}, {"output_stem", job.output_stem.string()}};
+  try {
+    std::vector<std::string> warnings;
+    auto scene = load_scene(job.scene, reg, assignments, overrides, &warnings);
+    const FilmSettings& f = scene->film;
+    const TransportSignature sig = transport_signature(*scene);
+    Json features = Json::array();
+    for (unsigned bit = 1; bit; bit <<= 1)
+      if (sig.features & bit) features.push_back(transport_feature_name(bit));
+    out["warnings"] = warnings;
+    out["film"] = {{"width", f.width}, {"height", f.height}, {"spp", f.spp}, {"seed", f.seed},
+                   {"aov_depth", f.aov_depth}, {"aov_normal", f.aov_normal}, {"aov_albedo", f.aov_albedo}};
+    out["integrator"] = scene->integrator().plugin_name();
+    out["signature"] = {{"paths", sig.paths}, {"features", features}};
+    out["camera"] = scene->camera().plugin_name();
+    out["hash"] = scene->hash;
+    Json inputs = Json::array();
+    for (const auto& i : scene->inputs) inputs.push_back(i.string());
+    out["inputs"] = inputs;
+    out["parts"] = Json::array();
+    for (const Part& part : split_parts(tiles, passes, f.spp))
+      out["parts"].push_back({{"args", part.args()}, {"suffix", part.suffix()},
+                              {"file", job.output_stem.string() + part.suffix() + ".exr"}});
+    if (resolve) out["resolved"] = resolve_scene(read_scene_file(job.scene, assignments).description, reg, overrides);
+  } catch (const std::exception& e) {
+    out["error"] = e.what();
+  }
+  return out;
+}
+
+// glint info --json PATH...: files and folders found as `glint render` finds them.
+int info_json(Args& args) {
+  const auto assignments = args.values("--set");
+  const auto plugin_paths = args.values("--plugin-path");
+  const std::filesystem::path outdir = args.value("--output", "-o").value_or("out");
+  const BuildOverrides overrides = parse_overrides(args);
+  const auto tiles_arg = args.value("--tiles"), passes_arg = args.value("--passes");
+  const int tiles = tiles_arg ? parse_int("--tiles", *tiles_arg, 1, 32768) : 0;
+  const int passes = passes_arg ? parse_int("--passes", *passes_arg, 1, 1 << 20) : 0;
+  if (tiles && passes) throw UsageError("--tiles and --passes split a scene two ways; give one");
+  const bool resolve = args.flag("--resolve");
+  const auto paths = args.positional();
+  if (paths.empty()) throw UsageError("info --json needs scene files or folders");
+  Registry& reg = registry(plugin_paths);
+  Json scenes = Json::array();
+  for (const Job& job : collect_jobs(paths, outdir))
+    scenes.push_back(scene_json(job, reg, assignments, overrides, tiles, passes, resolve));
+  std::printf("%s\n", Json{{"scenes", scenes}}.dump(1).c_str());
+  return kExitOk;
+}
+
 }  // namespace
 
 int info(int argc, char** argv) {
   Args args(argc, argv, 2);
+  if (args.flag("--json")) return info_json(args);
   const auto assignments = args.values("--set");
   const auto plugin_paths = args.values("--plugin-path");
   const auto paths = args.positional();
@@ -56,7 +114,7 @@ int info(int argc, char** argv) {
 
   const auto& f = scene->film;
   std::printf("scene: %s\n", scene->source.c_str());
-  std::printf("film: %dx%d, %d spp, seed %llu\n", f.width, f.height, f.spp, (unsigned long long)scene->seed);
+  std::printf("film: %dx%d, %d spp, seed %llu\n", f.width, f.height, f.spp, (unsigned long long)f.seed);
   std::printf("integrator: %s\n", scene->integrator().plugin_name().c_str());
   std::printf("signature: %s\n", transport_signature(*scene).describe().c_str());
   std::printf("camera: %s at %s\n", scene->camera().plugin_name().c_str(), vec(scene->camera().position()).c_str());

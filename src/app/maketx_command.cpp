@@ -2,7 +2,7 @@
 // texture system then reads without converting or building MIP levels at render time.
 #include "cli.h"
 
-#include "glint/texture_system.h"
+#include "glint/kits/texturing/texture_system.h"
 
 #include <cstdio>
 

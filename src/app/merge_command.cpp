@@ -2,9 +2,9 @@
 // bit what a single render gives.
 #include "cli.h"
 
-#include "glint/color.h"
-#include "glint/film_parts.h"
-#include "glint/image_io.h"
+#include "glint/render/color.h"
+#include "glint/render/film_parts.h"
+#include "glint/render/image_io.h"
 
 #include <cstdio>
 #include <sstream>

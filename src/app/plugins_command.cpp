@@ -9,6 +9,7 @@ int plugins(int argc, char** argv) {
   Args args(argc, argv, 2);
   const auto describe = args.value("--describe");
   const bool markdown = args.flag("--markdown");
+  const bool json = args.flag("--json");
   const auto plugin_paths = args.values("--plugin-path");
   args.positional();
   Registry& reg = registry(plugin_paths);
@@ -21,6 +22,16 @@ int plugins(int argc, char** argv) {
         found = true;
       }
     if (!found) throw std::runtime_error("no plugin named \"" + *describe + "\"");
+    return kExitOk;
+  }
+  if (json) {  // every schema, for tools that must not keep copies of them
+    Json out = {{"abi", kPluginAbiVersion}, {"plugins", Json::array()}, {"not_loaded", reg.load_errors()}};
+    for (const auto* e : reg.entries()) {
+      Json j = e->schema.to_json();
+      j["library"] = e->library;
+      out["plugins"].push_back(std::move(j));
+    }
+    std::printf("%s\n", out.dump(1).c_str());
     return kExitOk;
   }
   if (markdown) {

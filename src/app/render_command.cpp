@@ -4,12 +4,13 @@
 #include "progress.h"
 #include "render_plan.h"
 
-#include "glint/builder.h"
-#include "glint/color.h"
-#include "glint/film_parts.h"
-#include "glint/image_io.h"
-#include "glint/scene.h"
-#include "glint/texture_system.h"
+#include "glint/frontend/builder.h"
+#include "glint/kits/texturing/texture_system.h"
+#include "glint/render/color.h"
+#include "glint/render/film_parts.h"
+#include "glint/render/image_io.h"
+#include "glint/render/render.h"
+#include "glint/render/scene.h"
 
 #include <tbb/global_control.h>
 #include <unistd.h>
@@ -36,15 +37,7 @@ std::vector<std::string> split(const std::string& s, char sep) {
 int render(int argc, char** argv) {
   Args args(argc, argv, 2);
   const fs::path outdir = args.value("--output", "-o").value_or("out");
-  BuildOverrides overrides;
-  if (auto v = args.value("--spp")) overrides.spp = parse_int("--spp", *v, 1, 1 << 20);
-  if (auto v = args.value("--seed")) overrides.seed = uint64_t(parse_int("--seed", *v, 0, 1L << 31));
-  if (auto v = args.value("--resolution")) {
-    const auto x = v->find('x');
-    if (x == std::string::npos) throw UsageError("--resolution takes WxH, e.g. 640x480");
-    overrides.width = parse_int("--resolution", v->substr(0, x), 1, 32768);
-    overrides.height = parse_int("--resolution", v->substr(x + 1), 1, 32768);
-  }
+  const BuildOverrides overrides = parse_overrides(args);
   const auto threads_arg = args.value("--threads");
   const int threads = threads_arg ? parse_int("--threads", *threads_arg, 1, 1024) : 0;
   const auto assignments = args.values("--set");
@@ -97,17 +90,10 @@ int render(int argc, char** argv) {
       auto scene = load_scene(job.scene, reg, assignments, overrides, &warnings);
       for (const auto& w : warnings) std::fprintf(stderr, "%s\n", w.c_str());
       const auto loaded = Clock::now();
-      Film film(scene->film, part.region(scene->film));
       Progress progress(job.scene.string(), tty);
       RenderOptions options;
-      options.seed = scene->seed;
-      options.spp = scene->film.spp;
       options.progress = [&](double f) { progress.update(f); };
-      try {
-        scene->integrator().render(*scene, film, options);
-      } catch (const std::exception& e) {
-        throw std::runtime_error("integrator \"" + scene->integrator().name() + "\" failed while rendering: " + e.what());
-      }
+      Film film = render_image(*scene, scene->film, part.region(scene->film), options);
       progress.finish();
       if (const auto nan = film.nonfinite_summary(); !nan.empty())
         std::fprintf(stderr, "%s: warning: %s\n", job.scene.c_str(), nan.c_str());
@@ -118,7 +104,7 @@ int render(int argc, char** argv) {
       const Metadata metadata{{"glint:scene_hash", scene->hash}, {"glint:inputs", inputs}, {"glint:settings", settings}};
       std::string written;
       for (const auto& out : outputs) {
-        if (part.partial()) write_film_part({scene->hash, scene->seed, part.label(), std::move(film)}, out, metadata);
+        if (part.partial()) write_film_part({scene->hash, scene->film.seed, part.label(), std::move(film)}, out, metadata);
         else write_film(film, out, colors, display, view, metadata);
         written += (written.empty() ? "" : ", ") + out.string();
       }

@@ -2,9 +2,9 @@
 
 #include "cli.h"
 
-#include "glint/film_parts.h"
-#include "glint/gltf_scene.h"
-#include "glint/image_io.h"
+#include "glint/frontend/gltf_scene.h"
+#include "glint/render/film_parts.h"
+#include "glint/render/image_io.h"
 
 #include <algorithm>
 #include <sstream>
@@ -63,6 +63,43 @@ FilmRegion Part::region(const FilmSettings& film) const {
     r.sample_end = sample_end;
   }
   return r;
+}
+
+BuildOverrides parse_overrides(Args& args) {
+  BuildOverrides overrides;
+  if (auto v = args.value("--spp")) overrides.spp = parse_int("--spp", *v, 1, 1 << 20);
+  if (auto v = args.value("--seed")) overrides.seed = uint64_t(parse_int("--seed", *v, 0, 1L << 31));
+  if (auto v = args.value("--resolution")) {
+    const auto x = v->find('x');
+    if (x == std::string::npos) throw UsageError("--resolution takes WxH, e.g. 640x480");
+    overrides.width = parse_int("--resolution", v->substr(0, x), 1, 32768);
+    overrides.height = parse_int("--resolution", v->substr(x + 1), 1, 32768);
+  }
+  return overrides;
+}
+
+std::vector<Part> split_parts(int tiles, int passes, int spp) {
+  std::vector<Part> parts;
+  for (int i = 0; i < tiles; ++i) parts.push_back(Part{i, tiles});
+  const int n = std::min(passes, spp);
+  for (int i = 0; i < n; ++i) {
+    Part p;
+    p.sample_begin = int(int64_t(i) * spp / n);
+    p.sample_end = int(int64_t(i + 1) * spp / n);
+    parts.push_back(p);
+  }
+  if (parts.empty()) parts.push_back(Part{});
+  return parts;
+}
+
+std::vector<std::string> Part::args() const {
+  std::vector<std::string> a;
+  if (tiles > 0) a = {"--tile", std::to_string(tile) + "/" + std::to_string(tiles)};
+  if (sample_begin >= 0) {
+    a.push_back("--spp-range");
+    a.push_back(std::to_string(sample_begin) + ":" + std::to_string(sample_end));
+  }
+  return a;
 }
 
 Part parse_part(const std::optional<std::string>& tile, const std::optional<std::string>& range) {

@@ -2,7 +2,8 @@
 // each image it renders (--tile, --spp-range), and whether its outputs are up to date (--resume).
 #pragma once
 
-#include "glint/film.h"
+#include "glint/frontend/builder.h"
+#include "glint/render/film.h"
 
 #include <filesystem>
 #include <optional>
@@ -27,9 +28,17 @@ struct Part {
   std::string suffix() const;  // ".tile-I-of-N", ".spp-A-B"
   std::string label() const;   // "tile I/N", "samples A-B"
   FilmRegion region(const FilmSettings& film) const;
+  std::vector<std::string> args() const;  // the glint render options that render this part
 };
 
 Part parse_part(const std::optional<std::string>& tile, const std::optional<std::string>& range);
+// How a farm splits one scene: N tiles of rows, or N passes over its spp samples (at most one a
+// sample); the whole image when neither is asked for.
+std::vector<Part> split_parts(int tiles, int passes, int spp);
+
+class Args;
+// --spp, --seed and --resolution: what a command line overrides of every scene's film.
+BuildOverrides parse_overrides(Args& args);
 
 // A scene's outputs are up to date when each exists and is newer than every file the render that
 // wrote it read (listed in its glint:inputs), and was written with the same settings.

@@ -3,8 +3,8 @@
 // 8-bit PNG example gives a PNG of the same kind; an EXR output holds the same numbers as floats.
 #include "cli.h"
 
-#include "glint/image_io.h"
-#include "glint/texture_synthesis.h"
+#include "glint/kits/texturing/texture_synthesis.h"
+#include "glint/render/image_io.h"
 
 #include <chrono>
 #include <cstdio>

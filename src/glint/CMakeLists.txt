@@ -1,9 +1,25 @@
-# libglint: the core, and the only library plugins link against.
+# libglint: the core, and the only library plugins link against. Its folders are its layers, from
+# the bottom up (docs/architecture.md): each includes only the ones listed before it.
 add_library(glint SHARED
-  accel.cpp builder.cpp color.cpp differentials.cpp distribution.cpp document.cpp film.cpp film_parts.cpp gltf_scene.cpp image_io.cpp material.cpp
-  area_light.cpp mesh_data.cpp microfacet.cpp
-  params.cpp photon_map.cpp photon_tracing.cpp plugin.cpp polynomial.cpp ray.cpp render.cpp sampling.cpp scene.cpp shape.cpp transform.cpp transform_motion.cpp
-  signature.cpp texture_system.cpp triangle_mesh.cpp whitted_shading.cpp image_mapping.cpp)
+  # Maths and sampling: vectors, transforms, polynomials, distributions, noise, optics.
+  math/color_map.cpp math/distribution.cpp math/microfacet.cpp math/noise.cpp math/polynomial.cpp
+  math/sampling.cpp math/transform.cpp math/transform_motion.cpp
+  # The contract: the interfaces plugins implement, Params and schemas, the registry.
+  contract/differentials.cpp contract/document.cpp contract/material.cpp contract/params.cpp
+  contract/plugin.cpp contract/ray.cpp contract/shape.cpp
+  # Rendering: scene, Embree acceleration, film and parts, the tile loop, image output, colour.
+  render/accel.cpp render/color.cpp render/film.cpp render/film_parts.cpp render/image_io.cpp
+  render/render.cpp render/scene.cpp render/signature.cpp
+  # Kits for families of plugins.
+  kits/shading/area_light.cpp kits/shading/photon_map.cpp kits/shading/photon_tracing.cpp
+  kits/shading/whitted_shading.cpp
+  kits/texturing/bump.cpp kits/texturing/filtered_pattern.cpp kits/texturing/image_mapping.cpp
+  kits/texturing/pattern_params.cpp kits/texturing/solid_pattern.cpp
+  kits/texturing/synthesis_cache.cpp
+  kits/texturing/texture_synthesis.cpp kits/texturing/texture_system.cpp
+  kits/geometry/mesh_data.cpp kits/geometry/triangle_mesh.cpp
+  # Front ends: scene files (glint JSON, glTF) to plugin nodes, and the one builder.
+  frontend/builder.cpp frontend/gltf_scene.cpp frontend/resolve.cpp)
 add_library(glint::glint ALIAS glint)
 target_include_directories(glint PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:include>)
@@ -12,14 +28,10 @@ target_link_libraries(glint
   PRIVATE embree TBB::tbb PkgConfig::OIIO PkgConfig::OCIO TinyGLTF::TinyGLTF ${CMAKE_DL_LIBS})
 target_compile_options(glint PRIVATE -Wall -Wextra)
 set_target_properties(glint PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
-# Procedural and solid textures, bump and normal maps: what texture plugins and materials share.
-target_sources(glint PRIVATE bump.cpp color_map.cpp filtered_pattern.cpp noise.cpp pattern_params.cpp)
-# Texture synthesis from an example (texture optimisation) and its on-disk cache.
-target_sources(glint PRIVATE texture_synthesis.cpp synthesis_cache.cpp)
 
 # Data the library finds beside itself: share/glint/ocio/config.ocio.
 set(GLINT_DATA_DIR ${CMAKE_BINARY_DIR}/share/glint)
-configure_file(ocio/config.ocio ${GLINT_DATA_DIR}/ocio/config.ocio COPYONLY)
+configure_file(render/ocio/config.ocio ${GLINT_DATA_DIR}/ocio/config.ocio COPYONLY)
 
 # find_package(glint) from the build tree (out-of-tree plugins, tests) and from an install.
 include(CMakePackageConfigHelpers)
@@ -28,9 +40,13 @@ configure_file(${PROJECT_SOURCE_DIR}/cmake/glintConfig.cmake.in ${CMAKE_BINARY_D
 file(COPY ${PROJECT_SOURCE_DIR}/cmake/GlintPlugin.cmake DESTINATION ${CMAKE_BINARY_DIR})
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/glintConfigVersion.cmake COMPATIBILITY SameMajorVersion)
 
+# Installed: what a plugin may include (maths, the contract, rendering and the kits), all guarded
+# by the plugin ABI number. The front ends are the core's own business and stay out.
 install(TARGETS glint EXPORT glintTargets LIBRARY DESTINATION lib)
-install(DIRECTORY ./ DESTINATION include/glint FILES_MATCHING PATTERN "*.h")
-install(FILES ocio/config.ocio DESTINATION share/glint/ocio)
+foreach(layer math contract render kits)
+  install(DIRECTORY ${layer}/ DESTINATION include/glint/${layer} FILES_MATCHING PATTERN "*.h")
+endforeach()
+install(FILES render/ocio/config.ocio DESTINATION share/glint/ocio)
 install(EXPORT glintTargets NAMESPACE glint:: DESTINATION lib/cmake/glint)
 install(FILES ${CMAKE_BINARY_DIR}/glintConfig.cmake ${CMAKE_BINARY_DIR}/glintConfigVersion.cmake
         ${PROJECT_SOURCE_DIR}/cmake/GlintPlugin.cmake DESTINATION lib/cmake/glint)

@@ -1,7 +1,7 @@
 // Plugins that fail on purpose, for the fault tests: a shape whose factory throws, an integrator
 // that throws while rendering, and a material whose every evaluation is NaN.
-#include "glint/plugin.h"
-#include "glint/render.h"
+#include "glint/contract/plugin.h"
+#include "glint/render/render.h"
 
 #include <stdexcept>
 

@@ -1,6 +1,6 @@
 // Fuzzes the glTF reader (JSON .gltf and binary .glb): any input gives a mesh or a clear
 // std::runtime_error.
-#include "glint/mesh_data.h"
+#include "glint/kits/geometry/mesh_data.h"
 
 #include <cstdint>
 #include <stdexcept>

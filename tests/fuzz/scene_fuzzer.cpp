@@ -1,8 +1,8 @@
 // Fuzzes the JSON front end and the scene builder, and renders what builds at 4x3 pixels. Any
 // input must give a scene or a SceneError: never a crash, a sanitizer report or a hang.
-#include "glint/builder.h"
-#include "glint/plugin.h"
-#include "glint/render.h"
+#include "glint/contract/plugin.h"
+#include "glint/frontend/builder.h"
+#include "glint/render/render.h"
 
 #include <cstdint>
 #include <string>
@@ -21,9 +21,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     small.height = 3;
     small.spp = 1;
     auto scene = glint::build_scene(glint::describe_json_scene(std::move(doc)), *registry, small, nullptr);
-    glint::Film film(scene->film);
-    glint::RenderOptions options;
-    scene->integrator().render(*scene, film, options);
+    glint::render_image(*scene);
   } catch (const glint::SceneError&) {
   }
   return 0;

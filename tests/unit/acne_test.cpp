@@ -2,7 +2,7 @@
 // the offset comes from the hit point's error bound, not a fixed epsilon.
 #include "test_util.h"
 
-#include "glint/sampling.h"
+#include "glint/math/sampling.h"
 
 namespace glint::test {
 namespace {

@@ -2,7 +2,7 @@
 #include "test_util.h"
 
 #include "../../plugins/shapes/bezier_tessellation.h"
-#include "glint/sampling.h"
+#include "glint/math/sampling.h"
 
 #include <fstream>
 #include <map>

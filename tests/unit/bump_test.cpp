@@ -2,8 +2,8 @@
 // shading normals that never face away from the viewer, and tangent-space normal maps.
 #include "test_util.h"
 
-#include "glint/bump.h"
-#include "glint/render.h"
+#include "glint/kits/texturing/bump.h"
+#include "glint/render/render.h"
 
 #include <cmath>
 #include <random>

@@ -1,6 +1,6 @@
 #include "chi_square.h"
 
-#include "glint/sampling.h"
+#include "glint/math/sampling.h"
 
 #include <algorithm>
 #include <cstdio>

@@ -4,7 +4,7 @@
 // into a p-value with the regularised incomplete gamma function.
 #pragma once
 
-#include "glint/math.h"
+#include "glint/math/math.h"
 
 #include <functional>
 #include <optional>

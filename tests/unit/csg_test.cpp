@@ -2,8 +2,8 @@
 // plane), against analytic answers.
 #include "test_util.h"
 
-#include "glint/optics.h"
-#include "glint/sampling.h"
+#include "glint/math/optics.h"
+#include "glint/math/sampling.h"
 
 namespace glint::test {
 namespace {

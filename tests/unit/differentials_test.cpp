@@ -4,9 +4,9 @@
 // normal derivatives dn/du, dn/dv of every curved shape as well as the formulas.
 #include "test_util.h"
 
-#include "glint/differentials.h"
-#include "glint/optics.h"
-#include "glint/sampling.h"
+#include "glint/contract/differentials.h"
+#include "glint/math/optics.h"
+#include "glint/math/sampling.h"
 
 namespace glint::test {
 namespace {

@@ -1,5 +1,5 @@
 // Scene documents: every value knows its line; syntax errors name file and line.
-#include "glint/document.h"
+#include "glint/contract/document.h"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,8 @@
 // walls and degenerate triangles. Each is counted over many rays; the target is zero failures.
 #include "test_util.h"
 
-#include "glint/sampling.h"
+#include "glint/math/sampling.h"
+#include "glint/render/render.h"
 
 namespace glint::test {
 namespace {
@@ -42,10 +43,9 @@ TEST(Grazing, AFloorSeenEdgeOnRendersNoNaN) {
                {"type": "mesh", "material": "mirror", "positions": [-1e4, 1e-7, -1e4, 1e4, 1e-7, -1e4, 0, 1e-7, 1e4],
                 "indices": [0, 1, 2]}],
     "lights": [{"type": "point", "position": [0, 1e-5, -50], "color": 1}]})");
-  Film film(scene->film);
-  RenderOptions options;
-  options.spp = 2;
-  scene->integrator().render(*scene, film, options);
+  FilmSettings settings = scene->film;
+  settings.spp = 2;
+  const Film film = render_image(*scene, settings, Film::whole(settings));
   EXPECT_EQ(film.nonfinite_samples(), 0u) << film.nonfinite_summary();
   int non_finite = 0;
   for (int y = 0; y < 48; ++y)

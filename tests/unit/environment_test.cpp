@@ -5,11 +5,11 @@
 #include "chi_square.h"
 #include "test_util.h"
 
-#include "glint/distribution.h"
-#include "glint/image_io.h"
-#include "glint/latlong.h"
-#include "glint/render.h"
-#include "glint/sampling.h"
+#include "glint/math/distribution.h"
+#include "glint/math/latlong.h"
+#include "glint/math/sampling.h"
+#include "glint/render/image_io.h"
+#include "glint/render/render.h"
 
 #include <cstdio>
 #include <filesystem>

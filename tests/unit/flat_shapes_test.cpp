@@ -1,7 +1,7 @@
 // Planes, discs and boxes against analytic answers.
 #include "test_util.h"
 
-#include "glint/sampling.h"
+#include "glint/math/sampling.h"
 
 namespace glint::test {
 namespace {

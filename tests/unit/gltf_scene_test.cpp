@@ -1,7 +1,7 @@
 // The glTF front end: node hierarchies, the camera, light units and material choices against
 // hand-computed answers (docs/gltf.md), the spot light's cone, and mesh primitive selection.
-#include "glint/gltf_scene.h"
-#include "glint/light.h"
+#include "glint/contract/light.h"
+#include "glint/frontend/gltf_scene.h"
 #include "test_util.h"
 
 #include <glm/gtc/matrix_transform.hpp>

@@ -1,8 +1,8 @@
 // Output: linear EXR round trip with AOVs, PNG through the OCIO display/view, atomic writes.
 #include "test_util.h"
 
-#include "glint/color.h"
-#include "glint/image_io.h"
+#include "glint/render/color.h"
+#include "glint/render/image_io.h"
 
 #include <unistd.h>
 

@@ -3,7 +3,7 @@
 
 #include "test_util.h"
 
-#include "glint/render.h"
+#include "glint/render/render.h"
 
 #include <tbb/global_control.h>
 
@@ -12,15 +12,12 @@
 
 namespace glint::test {
 
-inline Film render_film(const Scene& scene, int spp, uint64_t seed = 0) {
+// The scene's image with `spp` samples a pixel at `seed`.
+inline Film render_film(const Scene& scene, int spp = 1, uint64_t seed = 0) {
   FilmSettings settings = scene.film;
-  settings.spp = spp;  // the film's region holds the samples to render
-  Film film(settings);
-  RenderOptions o;
-  o.spp = spp;
-  o.seed = seed;
-  scene.integrator().render(scene, film, o);
-  return film;
+  settings.spp = spp;
+  settings.seed = seed;
+  return render_image(scene, settings, Film::whole(settings));
 }
 
 // The red channel of every pixel, row by row.

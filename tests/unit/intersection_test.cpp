@@ -1,7 +1,7 @@
 // Hits of every built-in shape against analytic answers, also under non-uniform scale.
 #include "test_util.h"
 
-#include "glint/sampling.h"
+#include "glint/math/sampling.h"
 
 namespace glint::test {
 namespace {

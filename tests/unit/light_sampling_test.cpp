@@ -4,8 +4,8 @@
 #include "chi_square.h"
 #include "test_util.h"
 
-#include "glint/render.h"
-#include "glint/sampling.h"
+#include "glint/math/sampling.h"
+#include "glint/render/render.h"
 
 #include <cstdio>
 
@@ -311,10 +311,7 @@ TEST(LightSampling, WhittedRendersAnAreaLightAsAPointLightAtItsCentre) {
                {"type": "sphere", "center": [30, 1, 0], "radius": 1, "material": "rough"}],
     "lights": [{"type": "rect", "center": [0, 4, 0], "color": 2},
                {"type": "sphere", "center": [0, -3, 0], "radius": 1}]})");
-  Film film(scene->film);
-  RenderOptions o;
-  o.spp = 1;
-  scene->integrator().render(*scene, film, o);
+  const Film film = render_image(*scene);
   const Color centre = film.at(7, 7).rgb;
   EXPECT_NEAR(centre.x, 0.7 * 2 / (kPi * 16), 2e-4);
   for (int y = 0; y < 15; ++y)

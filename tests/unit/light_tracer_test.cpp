@@ -1,9 +1,10 @@
 // The light_tracer integrator against closed-form caustics: a flat mirror reflecting a point light
 // onto a floor (the mirror-image light), the focus of a glass ball, and the caustic Whitted misses.
+#include "integrator_test_util.h"
 #include "test_util.h"
 
-#include "glint/optics.h"
-#include "glint/render.h"
+#include "glint/math/optics.h"
+#include "glint/render/render.h"
 
 #include <nlohmann/json.hpp>
 
@@ -17,14 +18,6 @@
 namespace glint::test {
 namespace {
 
-Film render(const Scene& scene, int spp = 1, uint64_t seed = 0) {
-  Film film(scene.film);
-  RenderOptions o;
-  o.spp = spp;
-  o.seed = seed;
-  scene.integrator().render(scene, film, o);
-  return film;
-}
 
 // A white Lambertian floor (BRDF 1/pi) at y = 0, a point light (colour 1, intensity pi) at height
 // h = 0.5 and a horizontal mirror (reflectance rho = 0.8) at y = 0.75, seen from between them. The
@@ -72,7 +65,7 @@ struct CausticError {
 CausticError mirror_caustic_error(const std::string& integrator) {
   auto lt = scene_from_json(mirror_scene(integrator));
   auto wh = scene_from_json(mirror_scene(R"({"type": "whitted"})"));
-  const Film a = render(*lt), b = render(*wh);
+  const Film a = render_film(*lt), b = render_film(*wh);
   const auto points = floor_points(*lt);
   CausticError e;
   int n = 0, centre = 0;
@@ -96,7 +89,7 @@ CausticError mirror_caustic_error(const std::string& integrator) {
 TEST(LightTracer, WhittedDirectLightIsTheExactDirectTerm) {
   // Sanity of the reference: Whitted's floor is the direct light pi h / d^3 / pi alone.
   auto wh = scene_from_json(mirror_scene(R"({"type": "whitted"})"));
-  const Film f = render(*wh);
+  const Film f = render_film(*wh);
   const auto points = floor_points(*wh);
   const Vec3 p = points[12 * 24 + 12];
   EXPECT_NEAR(f.at(12, 12).rgb.x, 0.5 / std::pow(p.x * p.x + p.z * p.z + 0.25, 1.5), 1e-6);
@@ -152,7 +145,7 @@ TEST(LightTracer, ImageDoesNotDependOnThreadCount) {
   std::vector<Film> films;
   for (int threads : {1, 2}) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
-    films.push_back(render(*scene, 2, 7));
+    films.push_back(render_film(*scene, 2, 7));
   }
   for (int y = 0; y < 24; ++y)
     for (int x = 0; x < 24; ++x) ASSERT_EQ(films[0].at(x, y).rgb, films[1].at(x, y).rgb) << x << "," << y;
@@ -188,7 +181,7 @@ double ball_focus_radiance(double z, double radius, long photons) {
                {"type": "disc", "center": [0, )" + std::to_string(-z) + R"(, 0], "radius": 0.3, "material": "floor"}],
     "lights": [{"type": "directional", "direction": [0, -1, 0], "color": 1}]})";
   auto scene = scene_from_json(text);
-  return render(*scene).at(0, 0).rgb.x;
+  return render_film(*scene).at(0, 0).rgb.x;
 }
 
 TEST(LightTracer, GlassBallFocusesParallelLightAtTheParaxialFocalDistance) {
@@ -279,7 +272,7 @@ BallFootprint trace_ball(const Vec3& light, const Vec3& centre, double radius, d
 TEST(LightTracer, WhittedMissesTheGlassBallCausticThatLightTracerAdds) {
   auto lt = glass_sphere_scene("light_tracer");
   auto wh = glass_sphere_scene("whitted");
-  const Film a = render(*lt), b = render(*wh);
+  const Film a = render_film(*lt), b = render_film(*wh);
   const Vec3 light = lt->lights()[0]->position();
   const BallFootprint fp = trace_ball(light, Vec3(0, 1, 0), 1.0, 1.5);
   const auto points = floor_points(*lt);

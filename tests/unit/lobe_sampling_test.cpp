@@ -4,8 +4,8 @@
 #include "chi_square.h"
 #include "test_util.h"
 
-#include "glint/microfacet.h"
-#include "glint/sampling.h"
+#include "glint/math/microfacet.h"
+#include "glint/math/sampling.h"
 
 #include <cstdio>
 

@@ -3,7 +3,7 @@
 // moving meshes, still scenes untouched, shapes that cannot move.
 #include "integrator_test_util.h"
 
-#include "glint/transform_motion.h"
+#include "glint/math/transform_motion.h"
 
 #include <functional>
 

@@ -2,8 +2,8 @@
 // a bounded gradient, octave statistics, determinism, and the POV-Ray pattern definitions.
 #include "test_util.h"
 
-#include "glint/color_map.h"
-#include "glint/noise.h"
+#include "glint/math/color_map.h"
+#include "glint/math/noise.h"
 
 #include <cmath>
 #include <random>
@@ -124,7 +124,7 @@ TEST(ColorMap, InterpolatesClampsAndStepsLikePovRay) {
 std::shared_ptr<const Texture> make_texture(const std::string& json) {
   static std::vector<std::shared_ptr<Document>> documents;
   documents.push_back(Document::parse_string(json, "texture.json"));
-  BuildContext context(plugins(), FilmSettings{});
+  SceneBuildContext context(plugins(), FilmSettings{});
   return context.texture(Node{&documents.back()->root(), documents.back().get()});
 }
 

@@ -4,7 +4,7 @@
 // tangents dp/du, dp/dv must lie in the surface.
 #include "test_util.h"
 
-#include "glint/sampling.h"
+#include "glint/math/sampling.h"
 
 #include <cstdio>
 

@@ -2,7 +2,7 @@
 // energy balance.
 #include "test_util.h"
 
-#include "glint/optics.h"
+#include "glint/math/optics.h"
 
 namespace glint::test {
 namespace {

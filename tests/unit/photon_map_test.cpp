@@ -3,9 +3,9 @@
 // floor, at any thread count.
 #include "test_util.h"
 
-#include "glint/photon_map.h"
-#include "glint/photon_tracing.h"
-#include "glint/sampling.h"
+#include "glint/kits/shading/photon_map.h"
+#include "glint/kits/shading/photon_tracing.h"
+#include "glint/math/sampling.h"
 
 #include <tbb/global_control.h>
 

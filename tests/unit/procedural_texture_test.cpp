@@ -3,9 +3,9 @@
 // horizon against a many-sample reference.
 #include "test_util.h"
 
-#include "glint/filtered_pattern.h"
-#include "glint/render.h"
-#include "glint/sampling.h"
+#include "glint/kits/texturing/filtered_pattern.h"
+#include "glint/math/sampling.h"
+#include "glint/render/render.h"
 
 #include <algorithm>
 #include <cmath>
@@ -18,7 +18,7 @@ namespace {
 std::shared_ptr<const Texture> make_texture(const std::string& json) {
   static std::vector<std::shared_ptr<Document>> documents;  // textures keep pointers into them
   documents.push_back(Document::parse_string(json, "texture.json"));
-  BuildContext context(plugins(), FilmSettings{});
+  SceneBuildContext context(plugins(), FilmSettings{});
   return context.texture(Node{&documents.back()->root(), documents.back().get()});
 }
 
@@ -215,12 +215,8 @@ double rmse(const Film& a, const Film& b) {
 
 Film render(const Scene& scene, int spp) {
   FilmSettings settings = scene.film;
-  settings.spp = spp;  // the film's sample range
-  Film film(settings);
-  RenderOptions o;
-  o.spp = spp;
-  scene.integrator().render(scene, film, o);
-  return film;
+  settings.spp = spp;
+  return render_image(scene, settings, Film::whole(settings));
 }
 
 TEST(ProceduralTexture, BoxFilteringRemovesMostAliasingAtTheHorizon) {

@@ -1,22 +1,15 @@
 // Whole renders: analytic shading, POV-Ray's shadow filtering, depth limits, determinism at any
 // thread count, and NaN samples counted, not written.
+#include "integrator_test_util.h"
 #include "test_util.h"
 
-#include "glint/render.h"
+#include "glint/render/render.h"
 
 #include <tbb/global_control.h>
 
 namespace glint::test {
 namespace {
 
-Film render(const Scene& scene, int spp = 1, uint64_t seed = 0) {
-  Film film(scene.film);
-  RenderOptions o;
-  o.spp = spp;
-  o.seed = seed;
-  scene.integrator().render(scene, film, o);
-  return film;
-}
 
 // A white floor at y = 0 seen from straight above, one light.
 std::string floor_scene(const std::string& extra_shapes, const std::string& light = R"([0, 10, 0])") {
@@ -33,7 +26,7 @@ std::string floor_scene(const std::string& extra_shapes, const std::string& ligh
 TEST(Render, LambertianFloorMatchesPovRaysEquation) {
   // radiance = C (ambient * ambient_light + diffuse * light * cos); POV-Ray has no 1/r^2 or pi.
   auto scene = scene_from_json(floor_scene("", "[3, 4, 0]"));
-  const Film f = render(*scene);
+  const Film f = render_film(*scene);
   const PixelValue& centre = f.at(8, 8);
   // The pixel centre is a little off the origin; take its hit point from the depth.
   const double cos_theta = 4.0 / 5.0;
@@ -47,7 +40,7 @@ TEST(Render, ShadowsThroughGlassAreFilteredLikePovRay) {
   auto lit = scene_from_json(floor_scene("", "[6, 8, 0]"));
   auto shaded = scene_from_json(
       floor_scene(R"(, {"type": "sphere", "center": [3, 4, 0], "radius": 1, "material": "tinted"})", "[6, 8, 0]"));
-  const Film a = render(*lit), b = render(*shaded);
+  const Film a = render_film(*lit), b = render_film(*shaded);
   const Color ambient(0.1);
   const Color direct = a.at(8, 8).rgb - ambient;
   const Color through = b.at(8, 8).rgb - ambient;
@@ -67,7 +60,7 @@ TEST(Render, MaxDepthReturnsBlackLikePovRay) {
   auto with_depth = [&](int d) {
     std::string s = scene_text;
     s.replace(s.find("DEPTH"), 5, std::to_string(d));
-    return render(*scene_from_json(s)).at(2, 2).rgb.x;
+    return render_film(*scene_from_json(s)).at(2, 2).rgb.x;
   };
   EXPECT_EQ(with_depth(1), 0.0);
   EXPECT_NEAR(with_depth(2), 0.8 * 0.5, 1e-9);  // the film sums in 2^-32 steps  // the reflected ray escapes to the background
@@ -81,9 +74,9 @@ TEST(Render, ImageDoesNotDependOnThreadCount) {
   std::vector<Film> films;
   for (int threads : {1, 2, 2}) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
-    films.push_back(render(*scene, 3, 42));
+    films.push_back(render_film(*scene, 3, 42));
   }
-  const Film other_seed = render(*scene, 3, 43);
+  const Film other_seed = render_film(*scene, 3, 43);
   bool seed_matters = false;
   for (int y = 0; y < 33; ++y)
     for (int x = 0; x < 40; ++x) {
@@ -104,10 +97,10 @@ class NanIntegrator final : public SamplingIntegrator {
 
 TEST(Render, NonFiniteSamplesAreCountedAndLeftOut) {
   auto scene = scene_from_json(floor_scene(""));
-  Film film(scene->film);
-  RenderOptions o;
-  o.spp = 2;
-  NanIntegrator().render(*scene, film, o);
+  FilmSettings settings = scene->film;
+  settings.spp = 2;
+  Film film(settings);
+  NanIntegrator().render(*scene, film, {});
   EXPECT_GT(film.nonfinite_samples(), 0u);
   EXPECT_NE(film.nonfinite_summary().find("NaN/Inf samples in"), std::string::npos);
   for (int y = 0; y < film.height(); ++y)

@@ -2,7 +2,7 @@
 // closed mesh (watertightness), and hit-point precision as objects move far from the origin.
 #include "test_util.h"
 
-#include "glint/sampling.h"
+#include "glint/math/sampling.h"
 
 #include <cstdio>
 #include <map>

@@ -1,6 +1,6 @@
 // Sample warps against their densities (chi-square), and stratification of pixel samples.
-#include "glint/film.h"
-#include "glint/sampling.h"
+#include "glint/math/sampling.h"
+#include "glint/render/film.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The light-transport signature: each feature from the part of the scene that makes it, caustics
 // from the probe rays, the warning a method that misses paths gives, and what auto picks.
-#include "glint/signature.h"
+#include "glint/render/signature.h"
 #include "test_util.h"
 
 #include <algorithm>
@@ -28,6 +28,12 @@ const char* kPovPoint = R"({"type": "point", "position": [0, 4, 0], "color": 1})
 
 bool has_line(const std::vector<std::string>& lines, const std::string& text) {
   return std::any_of(lines.begin(), lines.end(), [&](const std::string& l) { return l.find(text) != std::string::npos; });
+}
+
+// The cheapest integrator the built-in plugins offer for these Transport features.
+std::string cheapest(unsigned features) {
+  const Registry::Entry* e = cheapest_integrator(test::plugins(), features);
+  return e ? e->schema.name : "none";
 }
 
 TEST(Signature, DiffuseOnlyIsEDL) {
@@ -111,7 +117,7 @@ TEST(Signature, AreaLightMeansSoftShadows) {
   EXPECT_EQ(sig.features, unsigned(kTransportAreaLights));
   EXPECT_EQ(sig.evidence(kTransportAreaLights), "rect light #0");
   EXPECT_EQ(missing_paths(sig, kTransportDeltaLights | kTransportLens), "soft shadows (rect light #0)");
-  EXPECT_EQ(cheapest_integrator(sig.features), "distributed");
+  EXPECT_EQ(cheapest(sig.features), "distributed");
 }
 
 TEST(Signature, ThinLensMeansDepthOfField) {
@@ -122,7 +128,8 @@ TEST(Signature, ThinLensMeansDepthOfField) {
   const TransportSignature sig = transport_signature(*scene);
   EXPECT_EQ(sig.paths, "E D L");
   EXPECT_EQ(sig.features, unsigned(kTransportDeltaLights | kTransportLens));
-  EXPECT_EQ(cheapest_integrator(sig.features), "distributed");
+  // Whitted samples the lens at every pixel sample: the cheapest method that covers the lens.
+  EXPECT_EQ(cheapest(sig.features), "whitted");
 }
 
 TEST(Signature, RoughMirrorIsAGlossyBounce) {
@@ -151,16 +158,17 @@ TEST(Signature, InterreflectionOnlyWhenAskedFor) {
   asked.interreflection = true;
   const TransportSignature sig = transport_signature(*scene, asked);
   EXPECT_EQ(sig.paths, "E D* D L");
-  EXPECT_EQ(cheapest_integrator(sig.features), "path");
+  EXPECT_EQ(cheapest(sig.features), "path");
 }
 
 TEST(Signature, MethodsAndTheirDescriptions) {
-  EXPECT_EQ(cheapest_integrator(kTransportDeltaLights), "whitted");
-  EXPECT_EQ(cheapest_integrator(kTransportDeltaLights | kTransportMotion), "distributed");
-  EXPECT_EQ(cheapest_integrator(kTransportDeltaLights | kTransportCaustics), "light_tracer");
-  EXPECT_EQ(describe_method(kTransportDeltaLights | kTransportCaustics), "whitted + caustic photons");
-  EXPECT_EQ(describe_method(kTransportAreaLights | kTransportCaustics), "distributed + caustic photons");
-  EXPECT_EQ(cheapest_integrator(kTransportEnvironment), "path");
+  EXPECT_EQ(cheapest(kTransportDeltaLights), "whitted");
+  EXPECT_EQ(cheapest(kTransportDeltaLights | kTransportMotion), "distributed");
+  EXPECT_EQ(cheapest(kTransportDeltaLights | kTransportCaustics), "light_tracer");
+  EXPECT_EQ(test::plugins().find(PluginKind::Integrator, "light_tracer")->schema.coverage.method,
+            "whitted + caustic photons");
+  EXPECT_EQ(cheapest(kTransportAreaLights | kTransportCaustics), "path");
+  EXPECT_EQ(cheapest(kTransportEnvironment), "path");
 }
 
 TEST(Signature, TheProbesAreDeterministic) {
@@ -235,8 +243,8 @@ TEST(AutoIntegrator, NamesTheIntegratorItNeedsWhenItIsMissing) {
     FAIL() << "built without light_tracer";
   } catch (const SceneError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "test.json:1: auto needs the \"light_tracer\" integrator for E S* D S+ L (glass sphere \"ball\" over "
-              "diffuse \"floor\") and no plugin registers it (known integrators: auto, whitted)");
+              "test.json:1: auto needs an integrator that covers E S* D S+ L (glass sphere \"ball\" over "
+              "diffuse \"floor\") and no plugin registers one (known integrators: auto, whitted)");
   }
 }
 

@@ -3,7 +3,7 @@
 // limit normals against finite differences, and the level chosen from the camera.
 #include "test_util.h"
 
-#include "glint/sampling.h"
+#include "glint/math/sampling.h"
 
 #include <unistd.h>
 

@@ -1,9 +1,9 @@
 // Helpers for tests: the built-in plugins, and scenes built from inline JSON.
 #pragma once
 
-#include "glint/builder.h"
-#include "glint/plugin.h"
-#include "glint/scene.h"
+#include "glint/contract/plugin.h"
+#include "glint/frontend/builder.h"
+#include "glint/render/scene.h"
 
 #include <gtest/gtest.h>
 

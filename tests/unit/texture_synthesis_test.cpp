@@ -4,10 +4,10 @@
 // plugin's disk cache.
 #include "test_util.h"
 
-#include "glint/image_io.h"
-#include "glint/synthesis_cache.h"
-#include "glint/texture.h"
-#include "glint/texture_synthesis.h"
+#include "glint/contract/texture.h"
+#include "glint/kits/texturing/synthesis_cache.h"
+#include "glint/kits/texturing/texture_synthesis.h"
+#include "glint/render/image_io.h"
 
 #include <tbb/global_control.h>
 
@@ -254,7 +254,7 @@ class SynthesisCache : public ::testing::Test {
                                                    (dir_ / "example.png").string() +
                                                    R"(", "size": [48, 40], "levels": 2, "iterations": 2)" + extra + "}",
                                                "texture.json"));
-    BuildContext context(plugins(), FilmSettings{});
+    SceneBuildContext context(plugins(), FilmSettings{});
     return context.texture(Node{&documents.back()->root(), documents.back().get()});
   }
   std::vector<std::filesystem::path> entries() const {

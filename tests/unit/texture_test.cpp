@@ -3,9 +3,9 @@
 // supersampled reference, and errors that name the missing file. The images are made here.
 #include "test_util.h"
 
-#include "glint/image_io.h"
-#include "glint/render.h"
-#include "glint/texture_system.h"
+#include "glint/kits/texturing/texture_system.h"
+#include "glint/render/image_io.h"
+#include "glint/render/render.h"
 
 #include <filesystem>
 #include <fstream>
@@ -106,15 +106,7 @@ TEST(Texture, FilterWidthFollowsThePlanesAnalyticFootprint) {
   }
 }
 
-// The film's own spp says which samples the film holds; the options say how they are spread.
-Film render_scene(const std::string& json) {
-  auto scene = scene_from_json(json);
-  Film film(scene->film);
-  RenderOptions o;
-  o.spp = scene->film.spp;
-  scene->integrator().render(*scene, film, o);
-  return film;
-}
+Film render_scene(const std::string& json) { return render_image(*scene_from_json(json)); }
 
 // RMSE of a against b, and the variance of a, over the rows [y0, y1) of the red channel.
 struct Measure {

@@ -1,8 +1,8 @@
 // The polynomial root finder and the torus against analytic answers.
 #include "test_util.h"
 
-#include "glint/polynomial.h"
-#include "glint/sampling.h"
+#include "glint/math/polynomial.h"
+#include "glint/math/sampling.h"
 
 namespace glint::test {
 namespace {

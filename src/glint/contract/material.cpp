@@ -1,0 +1,49 @@
+#include "glint/contract/material.h"
+
+#include "glint/kits/texturing/bump.h"
+#include "glint/math/sampling.h"
+
+namespace glint {
+
+std::vector<ParamSpec> Material::base_params() {
+  return {
+      {"bump", ParamType::Texture, Default::none(), "Height field (a scalar texture) that perturbs the shading normal (Blinn)"},
+      {"bump_strength", ParamType::Float, 1.0, "Multiplies the bump height"},
+      {"normal_map", ParamType::Texture, Default::none(),
+       "Tangent-space normal map: rgb = (n + 1) / 2 in the frame of dp/du and the normal"},
+  };
+}
+
+void Material::apply_base_params(const Params& p) {
+  if (!p.has("bump") && !p.has("normal_map")) return;
+  auto perturbation = std::make_shared<NormalPerturbation>();
+  if (p.has("bump")) perturbation->bump = p.get_texture("bump");
+  if (p.has("normal_map")) perturbation->normal_map = p.get_texture("normal_map");
+  perturbation->bump_strength = p.get_float("bump_strength");
+  set_normal_perturbation(std::move(perturbation));
+}
+
+// The default sampling of the non-delta lobes: cosine-weighted about the facing shading normal.
+std::optional<ScatterSample> Material::sample(const Hit& hit, const Vec3& wo, const Vec2& u) const {
+  if (!(lobes() & (kLobeDiffuse | kLobeGlossy))) return std::nullopt;
+  Vec3 n = hit.ns;
+  if (glm::dot(n, wo) < 0) n = -n;
+  Vec3 t, b;
+  orthonormal_basis(n, t, b);
+  const Vec3 local = sample_cosine_hemisphere(u);
+  ScatterSample s;
+  s.wi = local.x * t + local.y * b + local.z * n;
+  s.pdf = cosine_hemisphere_pdf(local.z);
+  if (s.pdf <= 0) return std::nullopt;
+  s.weight = eval(hit, wo, s.wi) / s.pdf;
+  s.lobe = lobes() & (kLobeDiffuse | kLobeGlossy);
+  return s;
+}
+
+double Material::pdf(const Hit& hit, const Vec3& wo, const Vec3& wi) const {
+  Vec3 n = hit.ns;
+  if (glm::dot(n, wo) < 0) n = -n;
+  return cosine_hemisphere_pdf(glm::dot(n, wi));
+}
+
+}  // namespace glint

@@ -1,0 +1,260 @@
+#include "glint/frontend/builder.h"
+
+#include "glint/contract/plugin.h"
+#include "glint/frontend/gltf_scene.h"
+#include "glint/render/signature.h"
+
+namespace glint {
+namespace {
+
+const Schema kFilmSchema{
+    "film", "film", "Image size, samples per pixel and reconstruction filter.",
+    {
+        {"width", ParamType::Int, 640, "Image width in pixels", Range::closed(1, 32768)},
+        {"height", ParamType::Int, 480, "Image height in pixels", Range::closed(1, 32768)},
+        {"spp", ParamType::Int, 1, "Samples per pixel; 1 samples each pixel centre", Range::closed(1, 1 << 20)},
+        {"filter", ParamType::String, "gaussian", "Reconstruction filter", {}, {"box", "tent", "gaussian"}},
+        {"seed", ParamType::Int, 0, "Seed of every random sample", Range::non_negative()},
+        {"aov_depth", ParamType::Bool, false, "Write the camera-ray hit distance as channel Z"},
+        {"aov_normal", ParamType::Bool, false, "Write the shading normal as N.X, N.Y, N.Z"},
+        {"aov_albedo", ParamType::Bool, false, "Write the surface colour as albedo.R, .G, .B"},
+    }};
+
+const std::vector<std::string> kTopLevelKeys{"film",       "camera",        "integrator",  "materials", "shapes",
+                                             "lights",     "background",    "ambient_light", "include",  "description"};
+
+// The largest image the renderer agrees to hold in memory.
+constexpr double kMaxFilmPixels = 1 << 28;
+
+Color read_color(const Node& n, const std::string& key, const Color& fallback) {
+  if (n.json->is_null()) return fallback;
+  const Json& j = *n.json;
+  if (j.is_number() && std::isfinite(j.get<double>()) && j.get<double>() >= 0) return Color(j.get<double>());
+  if (j.is_array() && j.size() == 3 && j[0].is_number() && j[1].is_number() && j[2].is_number()) {
+    const Color c(j[0].get<double>(), j[1].get<double>(), j[2].get<double>());
+    if (is_finite(c) && min_component(c) >= 0) return c;
+  }
+  n.fail("\"" + key + "\" must be a colour: a number >= 0 or [r, g, b]");
+}
+
+}  // namespace
+
+Color read_background(const SceneDescription& d) { return read_color(d.background, "background", Color(0.0)); }
+Color read_ambient_light(const SceneDescription& d) {
+  return read_color(d.ambient_light, "ambient_light", Color(1.0));
+}
+
+std::shared_ptr<const Texture> SceneBuildContext::texture(const Node& value) {
+  const Json& j = *value.json;
+  if (j.is_number()) return std::make_shared<ConstantTexture>(Color(j.get<double>()));
+  if (j.is_array()) return std::make_shared<ConstantTexture>(Color(j[0].get<double>(), j[1].get<double>(), j[2].get<double>()));
+  return registry_.create<Texture>(value, this);
+}
+
+std::shared_ptr<const Material> SceneBuildContext::material(const Node& value) {
+  if (value.json->is_string()) {
+    const std::string name = value.json->get<std::string>();
+    const auto it = materials_.find(name);
+    if (it == materials_.end()) {
+      std::string known;
+      for (const auto& [k, m] : materials_) known += (known.empty() ? "" : ", ") + k;
+      value.fail("no material named \"" + name + "\" in \"materials\"" +
+                 (known.empty() ? std::string(" (there are none)") : " (known: " + known + ")"));
+    }
+    return it->second;
+  }
+  return registry_.create<Material>(value, this);
+}
+
+std::shared_ptr<Shape> SceneBuildContext::shape(const Node& value) { return registry_.create<Shape>(value, this); }
+
+namespace {
+
+void describe_into(SceneDescription& d, const std::shared_ptr<const Document>& document,
+                   std::vector<std::filesystem::path>& chain) {
+  const Node root{&document->root(), document.get()};
+  for (const auto& [key, v] : root.json->items())
+    if (std::find(kTopLevelKeys.begin(), kTopLevelKeys.end(), key) == kTopLevelKeys.end()) {
+      std::string known;
+      for (const auto& k : kTopLevelKeys) known += (known.empty() ? "" : ", ") + k;
+      Node{&v, document.get()}.fail("unknown top-level key \"" + key + "\" (known: " + known + ")");
+    }
+  const Node includes = root.member("include");
+  if (!includes.json->is_null()) {
+    if (!includes.json->is_array()) includes.fail("\"include\" must be an array of scene file paths");
+    for (const auto& entry : *includes.json) {
+      const Node inc{&entry, document.get()};
+      if (!entry.is_string()) inc.fail("\"include\" entries must be file paths");
+      const auto path = document->base_dir() / entry.get<std::string>();
+      std::error_code ec;
+      const auto canonical = std::filesystem::weakly_canonical(path, ec);
+      if (std::find(chain.begin(), chain.end(), canonical) != chain.end()) {
+        std::string cycle;
+        for (const auto& c : chain) cycle += c.filename().string() + " -> ";
+        inc.fail("the scene includes itself: " + cycle + canonical.filename().string());
+      }
+      if (chain.size() > 32) inc.fail("includes are nested more than 32 deep");
+      std::shared_ptr<const Document> child;
+      try {
+        child = Document::parse_file(path);
+      } catch (const SceneError& e) {
+        if (e.where().line > 0) throw;
+        inc.fail("cannot include " + path.string() + ": " + e.message());
+      }
+      chain.push_back(canonical);
+      describe_into(d, child, chain);
+      chain.pop_back();
+      d.included.push_back(child);
+    }
+  }
+  for (auto [key, slot] : {std::pair{"film", &d.film}, std::pair{"camera", &d.camera},
+                           std::pair{"integrator", &d.integrator}, std::pair{"background", &d.background},
+                           std::pair{"ambient_light", &d.ambient_light}}) {
+    const Node n = root.member(key);
+    if (!n.json->is_null()) *slot = n;
+  }
+  const Node materials = root.member("materials");
+  if (!materials.json->is_null()) {
+    if (!materials.json->is_object()) materials.fail("\"materials\" must be an object of named materials");
+    for (const auto& [name, m] : materials.json->items()) d.materials.emplace_back(name, Node{&m, document.get()});
+  }
+  for (const auto& [key, list] : {std::pair{"shapes", &d.shapes}, std::pair{"lights", &d.lights}}) {
+    const Node n = root.member(key);
+    if (n.json->is_null()) continue;
+    if (!n.json->is_array()) n.fail(std::string("\"") + key + "\" must be an array");
+    for (const auto& e : *n.json) list->push_back(Node{&e, document.get()});
+  }
+}
+
+}  // namespace
+
+SceneDescription describe_json_scene(std::shared_ptr<const Document> document) {
+  static const Json null_json;
+  SceneDescription d;
+  for (Node* n : {&d.film, &d.camera, &d.integrator, &d.background, &d.ambient_light}) *n = Node{&null_json, nullptr};
+  std::error_code ec;
+  std::vector<std::filesystem::path> chain{std::filesystem::weakly_canonical(document->name(), ec)};
+  describe_into(d, document, chain);
+  if (d.camera.json->is_null()) Node{&document->root(), document.get()}.fail("the scene has no \"camera\"");
+  d.document = std::move(document);
+  return d;
+}
+
+FilmSettings read_film(const SceneDescription& d, const BuildOverrides& overrides) {
+  static const Json empty = Json::object();
+  const Node node = d.film.json->is_null() ? Node{&empty, nullptr} : d.film;
+  const Params p(kFilmSchema, node, nullptr);
+  FilmSettings f;
+  f.width = overrides.width.value_or(p.get_int("width"));
+  f.height = overrides.height.value_or(p.get_int("height"));
+  f.spp = overrides.spp.value_or(p.get_int("spp"));
+  const std::string filter = p.get_string("filter");
+  f.filter = filter == "box" ? PixelFilter::Box : filter == "tent" ? PixelFilter::Tent : PixelFilter::Gaussian;
+  f.aov_depth = p.get_bool("aov_depth");
+  f.aov_normal = p.get_bool("aov_normal");
+  f.aov_albedo = p.get_bool("aov_albedo");
+  if (double(f.width) * f.height > kMaxFilmPixels)
+    node.fail("a film of " + std::to_string(f.width) + "x" + std::to_string(f.height) +
+              " pixels is larger than glint renders (at most 2^28 pixels)");
+  f.seed = overrides.seed.value_or(uint64_t(p.get_int("seed")));
+  return f;
+}
+
+std::unique_ptr<Scene> build_scene(const SceneDescription& d, const Registry& registry,
+                                   const BuildOverrides& overrides, std::vector<std::string>* warnings) {
+  auto scene = std::make_unique<Scene>();
+  scene->source = d.document->name();
+  scene->film = read_film(d, overrides);
+  scene->background = read_background(d);
+  scene->ambient_light = read_ambient_light(d);
+
+  SceneBuildContext context(registry, scene->film);
+  for (const auto& [name, node] : d.materials) {
+    auto m = registry.create<Material>(node, &context);
+    context.add_material(name, m);
+    scene->materials[name] = m;
+  }
+  auto camera = registry.create<Camera>(d.camera, &context);
+  context.set_camera(camera.get());
+  scene->set_camera(std::move(camera));
+
+  const std::string fallback = default_integrator(registry);
+  if (d.integrator.json->is_null() && fallback.empty())
+    Node{&d.document->root(), d.document.get()}.fail("the scene names no \"integrator\" and no plugin provides one");
+  const Json cheapest_node = {{"type", fallback}};
+  const Node integrator = d.integrator.json->is_null() ? Node{&cheapest_node, nullptr} : d.integrator;
+  auto integrator_object = registry.create<Integrator>(integrator, &context);
+  scene->set_integrator(integrator_object);
+
+  for (const Node& n : d.shapes) {
+    auto shape = context.shape(n);
+    if (!shape->material() && !shape->has_part_materials())
+      context.warn(n.location(), "shape has no \"material\"; it renders black");
+    scene->add_shape(std::move(shape));
+  }
+  for (const Node& n : d.lights) scene->add_light(registry.create<Light>(n, &context));
+  if (d.lights.empty()) context.warn(d.camera.location(), "the scene has no lights");
+
+  scene->finalize();
+  const SourceLocation integrator_at =
+      integrator.document ? integrator.location() : SourceLocation{d.document->name(), 0};
+  integrator_object->prepare(*scene, context);
+  // One warning when the chosen method lacks paths the scene has (Whitted on a caustic scene).
+  const TransportSignature signature = transport_signature(*scene);
+  const std::string missed = missing_paths(signature, integrator_object->transport());
+  if (!missed.empty()) {
+    const std::string name = integrator_object->plugin_name();
+    std::string others;
+    const Registry::Entry* cheapest = cheapest_integrator(registry, signature.features);
+    for (const std::string& other : {std::string("auto"), cheapest ? cheapest->schema.name : std::string("auto")})
+      if (other != name && others.find("\"" + other + "\"") == std::string::npos) others += (others.empty() ? "\"" : " or \"") + other + "\"";
+    context.warn(integrator_at, name + " misses " + missed + (others.empty() ? "" : "; try " + others));
+  }
+  // FNV-1a over the canonical text of every document: equal for equal scenes, whatever the
+  // formatting of the files, different after any --set.
+  uint64_t hash = 0xcbf29ce484222325ULL;
+  auto mix = [&](const Document& doc) {
+    for (unsigned char c : doc.root().dump()) hash = (hash ^ c) * 0x100000001b3ULL;
+    scene->inputs.push_back(doc.name());
+  };
+  mix(*d.document);
+  for (const auto& doc : d.included) mix(*doc);
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  scene->hash = hex;
+  scene->inputs.insert(scene->inputs.end(), context.inputs().begin(), context.inputs().end());
+  if (warnings) *warnings = context.warnings();
+  return scene;
+}
+
+SceneFile read_scene_file(const std::filesystem::path& file, const std::vector<std::string>& assignments) {
+  SceneFile out;
+  std::shared_ptr<Document> document;
+  if (is_gltf_path(file)) {
+    GltfScene gltf = translate_gltf_scene(file);
+    document = gltf.document;
+    out.warnings = std::move(gltf.warnings);
+    out.model = std::move(gltf.model);
+  } else {
+    document = Document::parse_file(file);
+  }
+  for (const auto& a : assignments) document->apply_override(a);
+  out.description = describe_json_scene(std::move(document));
+  return out;
+}
+
+std::unique_ptr<Scene> load_scene(const std::filesystem::path& file, const Registry& registry,
+                                  const std::vector<std::string>& assignments,
+                                  const BuildOverrides& overrides, std::vector<std::string>* warnings) {
+  const SceneFile parsed = read_scene_file(file, assignments);  // holds a glTF model while its meshes build
+  auto scene = build_scene(parsed.description, registry, overrides, warnings);
+  if (warnings) warnings->insert(warnings->begin(), parsed.warnings.begin(), parsed.warnings.end());
+  return scene;
+}
+
+std::string default_integrator(const Registry& registry) {
+  const auto by_cost = integrators_by_cost(registry);
+  return by_cost.empty() ? std::string() : by_cost.front()->schema.name;
+}
+
+}  // namespace glint

@@ -1,0 +1,286 @@
+#include "glint/frontend/gltf_scene.h"
+
+#include "glint/kits/geometry/gltf_file.h"
+
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <set>
+
+namespace glint {
+
+namespace fs = std::filesystem;
+
+bool is_gltf_path(const fs::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return ext == ".gltf" || ext == ".glb";
+}
+
+bool gltf_has_camera(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string_view text = bytes;
+  if (text.size() >= 20 && text.substr(0, 4) == "glTF") {  // a .glb: header, then the JSON chunk first
+    uint32_t length = 0;
+    std::memcpy(&length, bytes.data() + 12, 4);
+    if (text.substr(16, 4) != "JSON" || length > text.size() - 20) return true;
+    text = text.substr(20, length);
+  }
+  const Json root = Json::parse(text, nullptr, false);
+  if (root.is_discarded() || !root.is_object()) return true;
+  const auto nodes = root.find("nodes");
+  if (nodes == root.end() || !nodes->is_array()) return false;
+  return std::any_of(nodes->begin(), nodes->end(), [](const Json& n) { return n.is_object() && n.contains("camera"); });
+}
+
+namespace {
+
+constexpr int kDefaultFilmHeight = 480;
+
+Json vec3(const Vec3& v) { return Json::array({v.x, v.y, v.z}); }
+
+// glint's "matrix" transform step: 16 numbers row by row (glm stores columns).
+Json matrix_step(const Mat4& m) {
+  Json rows = Json::array();
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) rows.push_back(m[c][r]);
+  return Json::array({Json{{"matrix", rows}}});
+}
+
+// A number member of a glTF extension object, or the fallback when absent.
+double extension_number(const tinygltf::ExtensionMap& extensions, const std::string& extension, const std::string& key,
+                        double fallback) {
+  const auto it = extensions.find(extension);
+  if (it == extensions.end() || !it->second.IsObject() || !it->second.Has(key)) return fallback;
+  const tinygltf::Value& v = it->second.Get(key);
+  return v.IsNumber() ? v.GetNumberAsDouble() : fallback;
+}
+
+class Translator {
+ public:
+  Translator(const tinygltf::Model& model, const fs::path& path) : model_(model), path_(path), name_(path.string()) {}
+
+  std::shared_ptr<Document> translate() {
+    if (model_.scenes.empty()) fail("", "has no scene, so no camera to render from");
+    const int s = model_.defaultScene >= 0 ? model_.defaultScene : 0;
+    if (size_t(s) >= model_.scenes.size()) fail("", "the default scene " + std::to_string(s) + " does not exist");
+    for (int n : model_.scenes[size_t(s)].nodes) visit(n, Mat4(1.0), 0);
+    if (!camera_found_)
+      fail("", orthographic_seen_ ? "has no perspective camera in its default scene (orthographic cameras are not "
+                                    "supported)"
+                                  : "has no camera in its default scene; glint renders a glTF scene from its first "
+                                    "perspective camera");
+    Json root{{"film", film_}, {"camera", camera_}, {"materials", materials_}, {"shapes", shapes_},
+              {"lights", lights_}};
+    auto doc = Document::from_json(std::move(root), name_, path_.parent_path());
+    const Json& r = doc->root();
+    doc->locate(r["camera"], where(camera_label_));
+    doc->locate(r["film"], where(camera_label_));
+    for (const auto& [key, label] : material_labels_) doc->locate(r["materials"][key], where(label));
+    for (size_t i = 0; i < shape_labels_.size(); ++i) doc->locate(r["shapes"][i], where(shape_labels_[i]));
+    for (size_t i = 0; i < light_labels_.size(); ++i) doc->locate(r["lights"][i], where(light_labels_[i]));
+    return doc;
+  }
+
+  std::vector<std::string> warnings;
+
+ private:
+  SourceLocation where(const std::string& element) const {
+    return {element.empty() ? name_ : name_ + " (" + element + ")", 0};
+  }
+  [[noreturn]] void fail(const std::string& element, const std::string& message) const {
+    throw SceneError(where(element), message);
+  }
+  void warn_once(const std::string& topic, const std::string& element, const std::string& message) {
+    if (warned_.insert(topic).second) warnings.push_back(where(element).str() + ": warning: " + message);
+  }
+  static std::string label(const char* kind, size_t index, const std::string& name) {
+    return std::string(kind) + " " + std::to_string(index) + (name.empty() ? "" : " \"" + name + "\"");
+  }
+
+  void visit(int index, const Mat4& parent, int depth) {
+    if (index < 0 || size_t(index) >= model_.nodes.size()) fail("", "node " + std::to_string(index) + " does not exist");
+    const auto& node = model_.nodes[size_t(index)];
+    const std::string node_label = label("node", size_t(index), node.name);
+    if (depth > 256) fail(node_label, "the node hierarchy is deeper than 256 (a cycle?)");
+    const Mat4 world = parent * gltf_local_matrix(node);  // the parent's frame holds the child's
+    if (node.camera >= 0) camera(node.camera, world, node_label);
+    if (node.mesh >= 0) mesh(node.mesh, world, node_label);
+    if (const auto it = node.extensions.find("KHR_lights_punctual"); it != node.extensions.end())
+      if (it->second.IsObject() && it->second.Has("light")) {
+        const tinygltf::Value& v = it->second.Get("light");
+        const double light = v.IsNumber() ? v.GetNumberAsDouble() : -1;
+        if (!(light >= 0 && light < double(model_.lights.size()) && light == std::floor(light)))
+          fail(node_label, "names a KHR_lights_punctual light that does not exist");
+        this->light(size_t(light), world, node_label);
+      }
+    for (int child : node.children) visit(child, world, depth + 1);
+  }
+
+  // glTF cameras look down their local -Z with +Y up (glTF 2.0, 3.10.1).
+  void camera(int index, const Mat4& world, const std::string& node_label) {
+    if (size_t(index) >= model_.cameras.size()) fail(node_label, "names a camera that does not exist");
+    const auto& cam = model_.cameras[size_t(index)];
+    if (cam.type != "perspective") {
+      orthographic_seen_ = true;
+      warn_once("orthographic", node_label, "orthographic cameras are not supported; skipped");
+      return;
+    }
+    if (camera_found_) {
+      warn_once("cameras", node_label, "glint renders from the first perspective camera; the others are ignored");
+      return;
+    }
+    camera_found_ = true;
+    camera_label_ = node_label + ", " + label("camera", size_t(index), cam.name);
+    const Vec3 position(world[3]);
+    const Vec3 forward = Mat3(world) * Vec3(0, 0, -1), up = Mat3(world) * Vec3(0, 1, 0);
+    if (!(glm::length(forward) > 0) || !(glm::length(up) > 0) || !is_finite(position))
+      fail(camera_label_, "the camera's node transform is degenerate");
+    camera_ = {{"type", "pinhole"},
+               {"position", vec3(position)},
+               {"look_at", vec3(position + glm::normalize(forward))},
+               {"up", vec3(glm::normalize(up))},
+               {"fov", cam.perspective.yfov * 180 / kPi}};
+    if (cam.perspective.aspectRatio > 0) {
+      const double width = std::round(kDefaultFilmHeight * cam.perspective.aspectRatio);
+      film_ = {{"width", int(std::clamp(width, 1.0, 32768.0))}, {"height", kDefaultFilmHeight}};
+    }
+  }
+
+  void mesh(int index, const Mat4& world, const std::string& node_label) {
+    if (size_t(index) >= model_.meshes.size()) fail(node_label, "names a mesh that does not exist");
+    const auto& mesh = model_.meshes[size_t(index)];
+    for (size_t i = 0; i < mesh.primitives.size(); ++i) {
+      const auto& prim = mesh.primitives[i];
+      const std::string prim_label = node_label + ", " + label("mesh", size_t(index), mesh.name) + " primitive " +
+                                     std::to_string(i);
+      if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1) {
+        warn_once("mode", prim_label, "only triangle primitives are rendered; points, lines, strips and fans are not");
+        continue;
+      }
+      Json shape{{"type", "mesh"},
+                 {"file", path_.filename().string()},
+                 {"mesh", index},
+                 {"primitive", int(i)},
+                 {"transform", matrix_step(world)},
+                 {"material", material(prim.material, prim_label)},
+                 {"name", (mesh.name.empty() ? "mesh " + std::to_string(index) : mesh.name) +
+                              (mesh.primitives.size() > 1 ? "/" + std::to_string(i) : "")}};
+      shapes_.push_back(std::move(shape));
+      shape_labels_.push_back(prim_label);
+    }
+  }
+
+  // The name under "materials" of glTF material `index` (-1: glTF's default material).
+  std::string material(int index, const std::string& user) {
+    if (const auto it = material_keys_.find(index); it != material_keys_.end()) return it->second;
+    if (index >= 0 && size_t(index) >= model_.materials.size()) fail(user, "names a material that does not exist");
+    static const tinygltf::Material gltf_default;  // glTF 2.0, 3.9.6: metallic 1, roughness 1, white
+    const tinygltf::Material& m = index >= 0 ? model_.materials[size_t(index)] : gltf_default;
+    const std::string element = index >= 0 ? label("material", size_t(index), m.name) : "default material";
+    std::string key = m.name.empty() ? (index >= 0 ? "material " + std::to_string(index) : "default") : m.name;
+    while (materials_.contains(key)) key += "'";
+    material_keys_[index] = key;
+    materials_[key] = map_material(m, element);
+    material_labels_.emplace_back(key, element);
+    return key;
+  }
+
+  Json map_material(const tinygltf::Material& m, const std::string& element) {
+    const auto& pbr = m.pbrMetallicRoughness;
+    const auto& f = pbr.baseColorFactor;
+    const Json base = f.size() >= 3 ? Json::array({f[0], f[1], f[2]}) : Json::array({1.0, 1.0, 1.0});
+    if (pbr.baseColorTexture.index >= 0)
+      warn_once("baseColorTexture", element, "baseColorTexture is not mapped yet; the base colour factor is used");
+    if (pbr.metallicRoughnessTexture.index >= 0 || m.normalTexture.index >= 0 || m.occlusionTexture.index >= 0)
+      warn_once("textures", element, "metallic-roughness, normal and occlusion textures are not mapped; ignored");
+    const bool emissive = std::any_of(m.emissiveFactor.begin(), m.emissiveFactor.end(), [](double e) { return e != 0; });
+    if (emissive || m.emissiveTexture.index >= 0) warn_once("emissive", element, "emission is not rendered; ignored");
+
+    const double transmission = extension_number(m.extensions, "KHR_materials_transmission", "transmissionFactor", 0);
+    if (transmission >= 0.5)
+      return {{"type", "glass"}, {"ior", extension_number(m.extensions, "KHR_materials_ior", "ior", 1.5)}, {"tint", base}};
+    const double metallic = pbr.metallicFactor, roughness = pbr.roughnessFactor;
+    if (metallic >= 0.5 && roughness < 0.2) return {{"type", "mirror"}, {"tint", base}};
+    // A normalised Phong lobe as wide as the microfacet one: GGX alpha = roughness^2, the Blinn-Phong
+    // exponent of that width 2/alpha^2 - 2 (Walter et al. 2007), a quarter of it for a lobe around
+    // the reflected direction rather than the half vector; its peak (n + 2)/2 times F0, which is
+    // 0.04 for a dielectric and the mean base colour for a (rough) metal.
+    const double alpha = std::max(roughness * roughness, 0.05);
+    const double phong_size = (2 / (alpha * alpha) - 2) / 4;
+    double f0 = 0.04;
+    if (metallic >= 0.5 && f.size() >= 3) f0 = (f[0] + f[1] + f[2]) / 3;
+    return {{"type", "phong"}, {"color", base},         {"ambient", 0},
+            {"diffuse", 1},    {"phong", f0 * (phong_size + 2) / 2}, {"phong_size", phong_size}};
+  }
+
+  // KHR_lights_punctual: intensity is in candela (point, spot) or lux (directional). A surface
+  // facing the light receives E = I/d^2 (or E) lux; glint's irradiance is pi * colour (with
+  // inverse-square falloff for point and spot lights), so colour = glTF colour * intensity / pi,
+  // one photometric unit to one glint unit. "range" is ignored: the falloff is 1/d^2 everywhere.
+  void light(size_t index, const Mat4& world, const std::string& node_label) {
+    const auto& l = model_.lights[index];
+    const std::string element = node_label + ", " + label("light", index, l.name);
+    const Vec3 position(world[3]);
+    const Vec3 direction = Mat3(world) * Vec3(0, 0, -1);  // lights shine down their local -Z
+    const auto& c = l.color;
+    const double scale = l.intensity / kPi;
+    const Json color = c.size() >= 3 ? Json::array({c[0] * scale, c[1] * scale, c[2] * scale})
+                                     : Json::array({scale, scale, scale});
+    if (l.range > 0) warn_once("range", element, "a light's \"range\" is ignored; its falloff is 1/d^2 everywhere");
+    Json light;
+    if (l.type == "point") {
+      light = {{"type", "point"}, {"position", vec3(position)}, {"color", color}, {"falloff", "inverse_square"}};
+    } else if (l.type == "directional") {
+      light = {{"type", "directional"}, {"direction", vec3(direction)}, {"color", color}};
+    } else if (l.type == "spot") {
+      light = {{"type", "spot"},
+               {"position", vec3(position)},
+               {"direction", vec3(direction)},
+               {"color", color},
+               {"inner_angle", l.spot.innerConeAngle * 180 / kPi},
+               {"outer_angle", l.spot.outerConeAngle * 180 / kPi},
+               {"falloff", "inverse_square"}};
+    } else {
+      fail(element, "unknown KHR_lights_punctual type \"" + l.type + "\" (point, directional, spot)");
+    }
+    lights_.push_back(std::move(light));
+    light_labels_.push_back(element);
+  }
+
+  const tinygltf::Model& model_;
+  fs::path path_;
+  std::string name_;
+  bool camera_found_ = false, orthographic_seen_ = false;
+  std::string camera_label_;
+  Json film_ = Json::object(), camera_, materials_ = Json::object(), shapes_ = Json::array(), lights_ = Json::array();
+  std::map<int, std::string> material_keys_;
+  std::vector<std::pair<std::string, std::string>> material_labels_;
+  std::vector<std::string> shape_labels_, light_labels_;
+  std::set<std::string> warned_;
+};
+
+}  // namespace
+
+GltfScene translate_gltf_scene(const fs::path& path) {
+  std::shared_ptr<const tinygltf::Model> model;
+  try {
+    model = load_gltf_model(path);
+  } catch (const std::runtime_error& e) {
+    std::string message = e.what();  // "path: what went wrong"
+    if (message.rfind(path.string() + ": ", 0) == 0) message.erase(0, path.string().size() + 2);
+    throw SceneError({path.string(), 0}, message);
+  }
+  Translator translator(*model, path);
+  GltfScene scene;
+  scene.document = translator.translate();
+  scene.warnings = std::move(translator.warnings);
+  scene.model = model;
+  return scene;
+}
+
+}  // namespace glint

@@ -1,0 +1,33 @@
+// Reading glTF 2.0 files through tinygltf with glint's own file callbacks (no path expansion, no
+// folders read as files), shared by the mesh loader and the glTF scene front end.
+#pragma once
+
+#include "glint/kits/geometry/mesh_data.h"
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+namespace tinygltf {
+class Model;
+class Node;
+}  // namespace tinygltf
+
+namespace glint {
+
+// Parses a .gltf (JSON) or .glb (binary) file held in memory; base_dir resolves external buffers.
+// Throws std::runtime_error naming the file.
+std::shared_ptr<const tinygltf::Model> parse_gltf_model(const uint8_t* data, size_t size, const std::string& name,
+                                                        const std::filesystem::path& base_dir);
+// The same from a file. While a caller holds the model of the last file read (and its size and
+// time are unchanged) it is handed out again, so the mesh shapes of one glTF scene parse it once.
+std::shared_ptr<const tinygltf::Model> load_gltf_model(const std::filesystem::path& path);
+
+// A node's local matrix: its "matrix", or translation * rotation * scale (glTF 2.0, 5.25).
+Mat4 gltf_local_matrix(const tinygltf::Node& node);
+
+// The triangles of one mesh of a model in the mesh's own frame: every primitive, or only the
+// given one (primitive >= 0). Throws std::runtime_error naming `name`.
+MeshData gltf_mesh_primitives(const tinygltf::Model& model, const std::string& name, int mesh, int primitive);
+
+}  // namespace glint

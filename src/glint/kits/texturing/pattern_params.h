@@ -1,0 +1,31 @@
+// Parameters that several pattern textures share, declared once: the uv transform of 2D patterns,
+// POV-Ray's value-to-colour pipeline (frequency, phase, wave, colour map) and turbulence octaves.
+#pragma once
+
+#include "glint/contract/params.h"
+#include "glint/kits/texturing/filtered_pattern.h"
+#include "glint/math/color_map.h"
+#include "glint/math/noise.h"
+
+#include <vector>
+
+namespace glint {
+
+std::vector<ParamSpec> uv_transform_params();
+UvTransform get_uv_transform(const Params& p);
+
+// The value pipeline, with the wave and frequency a pattern uses when the scene names none
+// (frequency 0 leaves the value unwrapped, for values that may pass 1).
+std::vector<ParamSpec> color_pipeline_params(const char* default_wave, double default_frequency = 1.0);
+struct ColorPipeline {
+  ColorMap map;
+  Wave wave = Wave::Ramp;
+  double frequency = 1, phase = 0;
+  Color operator()(double v) const { return map(shape_wave(v, wave, frequency, phase)); }
+};
+ColorPipeline get_color_pipeline(const Params& p);
+
+std::vector<ParamSpec> octave_params();
+Octaves get_octaves(const Params& p);
+
+}  // namespace glint

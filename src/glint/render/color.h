@@ -1,0 +1,30 @@
+// Colour management through OpenColorIO: the film is scene-linear (lin_srgb); display images go
+// through a display/view transform of the shipped config, or of the user's $OCIO.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace glint {
+
+class ColorManager {
+ public:
+  // Loads $OCIO when set, else the config shipped in share/glint/ocio. Throws on a bad config.
+  ColorManager();
+  ~ColorManager();
+
+  std::string description() const;  // which config, from where
+  std::vector<std::string> views(const std::string& display = "") const;
+  std::string default_display() const;
+
+  // In place, on interleaved RGB floats in the scene-linear space. Throws std::runtime_error
+  // naming the display and view when they do not exist.
+  void to_display(std::vector<float>& rgb, const std::string& display, const std::string& view) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace glint

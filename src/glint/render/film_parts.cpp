@@ -1,0 +1,223 @@
+#include "glint/render/film_parts.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+
+namespace glint {
+namespace {
+
+// Channel layout of a part: each 128-bit sum as four 32-bit words (least significant first),
+// then the sample count and whether sample 0 is here, then depth and normal as floats.
+const char* const kSumNames[] = {"R", "G", "B"};
+constexpr int kWords = 4;
+constexpr int kUintChannels = 2 * 3 * kWords + 2;  // rgb and albedo sums, count, first
+constexpr int kChannels = kUintChannels + 4;       // + Z, N.X, N.Y, N.Z
+
+std::vector<std::string> channel_names() {
+  std::vector<std::string> names;
+  for (const char* prefix : {"sum", "albedo_sum"})
+    for (const char* c : kSumNames)
+      for (int w = 0; w < kWords; ++w) names.push_back(std::string(prefix) + "." + c + "." + std::to_string(w));
+  names.insert(names.end(), {"count", "first", "Z", "N.X", "N.Y", "N.Z"});
+  return names;
+}
+
+void put_words(uint32_t* out, __int128 v) {
+  const auto u = static_cast<unsigned __int128>(v);
+  for (int w = 0; w < kWords; ++w) out[w] = uint32_t(u >> (32 * w));
+}
+
+__int128 get_words(const uint32_t* in) {
+  unsigned __int128 u = 0;
+  for (int w = 0; w < kWords; ++w) u |= static_cast<unsigned __int128>(in[w]) << (32 * w);
+  return static_cast<__int128>(u);
+}
+
+std::string region_text(const FilmRegion& r) {
+  return "pixels (" + std::to_string(r.x0) + ", " + std::to_string(r.y0) + ") - (" + std::to_string(r.x1) + ", " +
+         std::to_string(r.y1) + "), samples " + std::to_string(r.sample_begin) + "-" + std::to_string(r.sample_end - 1);
+}
+
+bool overlap(const FilmRegion& a, const FilmRegion& b) {
+  return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1 && a.sample_begin < b.sample_end &&
+         b.sample_begin < a.sample_end;
+}
+
+}  // namespace
+
+FilmRegion tile_region(const FilmSettings& s, int index, int count) {
+  if (count < 1 || count > s.height)
+    throw std::invalid_argument("the film has " + std::to_string(s.height) + " rows: it splits into 1 to " +
+                                std::to_string(s.height) + " tiles, not " + std::to_string(count));
+  if (index < 0 || index >= count)
+    throw std::invalid_argument("tile " + std::to_string(index) + " of " + std::to_string(count) +
+                                " does not exist (tiles are numbered 0 to " + std::to_string(count - 1) + ")");
+  FilmRegion r = Film::whole(s);
+  r.y0 = int(int64_t(index) * s.height / count);
+  r.y1 = int(int64_t(index + 1) * s.height / count);
+  return r;
+}
+
+void write_film_part(const FilmPart& part, const std::filesystem::path& path,
+                     const std::vector<std::pair<std::string, std::string>>& metadata) {
+  const Film& film = part.film;
+  const FilmRegion& r = film.region();
+  const FilmSettings& s = film.settings();
+  OIIO::ImageSpec spec(r.width(), r.height(), kChannels, OIIO::TypeDesc::UINT32);
+  spec.x = r.x0;
+  spec.y = r.y0;
+  spec.full_width = s.width;
+  spec.full_height = s.height;
+  spec.channelnames = channel_names();
+  spec.channelformats.assign(kUintChannels, OIIO::TypeDesc::UINT32);
+  spec.channelformats.insert(spec.channelformats.end(), 4, OIIO::TypeDesc::FLOAT);
+  spec.attribute("compression", "zip");
+  for (const auto& [key, value] : metadata) spec.attribute(key, value);
+  spec.attribute("glint:scene_hash", part.scene_hash);
+  spec.attribute("glint:seed", std::to_string(part.seed));
+  spec.attribute("glint:label", part.label);
+  spec.attribute("glint:samples", std::to_string(r.sample_begin) + " " + std::to_string(r.sample_end));
+  spec.attribute("glint:film", std::to_string(s.spp) + " " + std::to_string(int(s.filter)) + " " +
+                                   std::to_string(s.aov_depth) + std::to_string(s.aov_normal) +
+                                   std::to_string(s.aov_albedo));
+  std::vector<uint32_t> data(size_t(r.width()) * r.height() * kChannels);
+  for (int y = r.y0; y < r.y1; ++y)
+    for (int x = r.x0; x < r.x1; ++x) {
+      const PixelSum& p = film.sum(x, y);
+      uint32_t* d = &data[(size_t(y - r.y0) * r.width() + (x - r.x0)) * kChannels];
+      for (int c = 0; c < 3; ++c) put_words(d + c * kWords, p.rgb[c]);
+      for (int c = 0; c < 3; ++c) put_words(d + (3 + c) * kWords, p.albedo[c]);
+      d[24] = p.count;
+      d[25] = p.has_first;
+      std::memcpy(d + 26, &p.depth, 4);
+      std::memcpy(d + 27, p.normal, 12);
+    }
+  // Atomically, like every output: a temporary beside the target, then a rename.
+  const auto tmp = path.parent_path() / ("." + path.stem().string() + ".tmp-" + std::to_string(getpid()) + ".exr");
+  auto out = OIIO::ImageOutput::create("exr");
+  if (!out || !out->open(tmp.string(), spec) || !out->write_image(OIIO::TypeDesc::UNKNOWN, data.data()) ||
+      !out->close()) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error("cannot write " + path.string() + ": " + (out ? out->geterror() : OIIO::geterror()));
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+FilmPart read_film_part(const std::filesystem::path& path) {
+  auto in = OIIO::ImageInput::open(path.string());
+  if (!in) throw std::runtime_error(path.string() + ": cannot read: " + OIIO::geterror());
+  const OIIO::ImageSpec& spec = in->spec();
+  const std::string hash = spec.get_string_attribute("glint:scene_hash");
+  // EXR keeps channels sorted by name: find each of ours by name.
+  const auto names = channel_names();
+  std::vector<int> at(kChannels, -1);
+  for (int c = 0; c < kChannels && spec.nchannels == kChannels; ++c)
+    for (int f = 0; f < spec.nchannels; ++f)
+      if (spec.channelnames[f] == names[c] && spec.channelformat(f).size() == 4) at[c] = f;
+  if (hash.empty() || std::find(at.begin(), at.end(), -1) != at.end())
+    throw std::runtime_error(path.string() + ": not a glint partial render (rendered with --tile or --spp-range)");
+  FilmSettings s;
+  s.width = spec.full_width;
+  s.height = spec.full_height;
+  int filter = 0, aovs = 0;
+  if (std::sscanf(spec.get_string_attribute("glint:film").c_str(), "%d %d %d", &s.spp, &filter, &aovs) != 3)
+    throw std::runtime_error(path.string() + ": damaged part metadata (glint:film)");
+  s.filter = PixelFilter(filter);
+  s.aov_depth = aovs / 100 % 10, s.aov_normal = aovs / 10 % 10, s.aov_albedo = aovs % 10;
+  FilmRegion r{spec.x, spec.y, spec.x + spec.width, spec.y + spec.height, 0, 0};
+  if (std::sscanf(spec.get_string_attribute("glint:samples").c_str(), "%d %d", &r.sample_begin, &r.sample_end) != 2)
+    throw std::runtime_error(path.string() + ": damaged part metadata (glint:samples)");
+  FilmPart part{hash, std::stoull(spec.get_string_attribute("glint:seed", "0")),
+                spec.get_string_attribute("glint:label"), Film(s, r)};
+  std::vector<uint32_t> data(size_t(spec.width) * spec.height * kChannels);
+  if (!in->read_image(0, 0, 0, kChannels, OIIO::TypeDesc::UNKNOWN, data.data()))
+    throw std::runtime_error(path.string() + ": cannot read: " + in->geterror());
+  for (int y = r.y0; y < r.y1; ++y)
+    for (int x = r.x0; x < r.x1; ++x) {
+      PixelSum& p = part.film.sum(x, y);
+      const uint32_t* file = &data[(size_t(y - r.y0) * r.width() + (x - r.x0)) * kChannels];
+      uint32_t d[kChannels];
+      for (int c = 0; c < kChannels; ++c) d[c] = file[at[c]];
+      for (int c = 0; c < 3; ++c) p.rgb[c] = get_words(d + c * kWords);
+      for (int c = 0; c < 3; ++c) p.albedo[c] = get_words(d + (3 + c) * kWords);
+      p.count = d[24];
+      p.has_first = d[25] != 0;
+      std::memcpy(&p.depth, d + 26, 4);
+      std::memcpy(p.normal, d + 27, 12);
+    }
+  return part;
+}
+
+Film merge_film_parts(const std::vector<std::filesystem::path>& paths) {
+  if (paths.empty()) throw std::runtime_error("no parts to merge");
+  std::vector<FilmPart> parts;
+  for (const auto& p : paths) parts.push_back(read_film_part(p));
+  const FilmPart& first = parts[0];
+  const FilmSettings& s = first.film.settings();
+  for (size_t i = 1; i < parts.size(); ++i) {
+    const FilmPart& p = parts[i];
+    const std::string name = paths[i].string();
+    if (p.scene_hash != first.scene_hash)
+      throw std::runtime_error(name + " is from another scene (scene hash " + p.scene_hash + "; " +
+                               paths[0].string() + " has " + first.scene_hash + ")");
+    if (p.seed != first.seed)
+      throw std::runtime_error(name + " was rendered with seed " + std::to_string(p.seed) + ", " +
+                               paths[0].string() + " with seed " + std::to_string(first.seed));
+    const FilmSettings& o = p.film.settings();
+    if (o.width != s.width || o.height != s.height || o.spp != s.spp)
+      throw std::runtime_error(name + " is a part of a " + std::to_string(o.width) + "x" + std::to_string(o.height) +
+                               " image at " + std::to_string(o.spp) + " spp, " + paths[0].string() + " of " +
+                               std::to_string(s.width) + "x" + std::to_string(s.height) + " at " +
+                               std::to_string(s.spp) + " spp");
+    for (size_t j = 0; j < i; ++j)
+      if (overlap(p.film.region(), parts[j].film.region()))
+        throw std::runtime_error(name + " (" + p.label + ") covers what " + paths[j].string() + " (" +
+                                 parts[j].label + ") covers: " + region_text(p.film.region()));
+  }
+  // No two parts overlap, so a pixel is complete when its parts' sample ranges add up to spp.
+  std::vector<int64_t> covered(size_t(s.width) * s.height, 0);
+  for (const FilmPart& p : parts) {
+    const FilmRegion& r = p.film.region();
+    for (int y = r.y0; y < r.y1; ++y)
+      for (int x = r.x0; x < r.x1; ++x) covered[size_t(y) * s.width + x] += r.sample_end - r.sample_begin;
+  }
+  // Parts that are all tiles of one split can name the tiles that are missing.
+  int tiles = 0;
+  std::vector<bool> present;
+  for (const FilmPart& p : parts) {
+    int i = -1, n = 0;
+    if (std::sscanf(p.label.c_str(), "tile %d/%d", &i, &n) != 2 || (tiles && n != tiles) || n < 1 || i < 0 || i >= n) {
+      tiles = -1;
+      break;
+    }
+    tiles = n;
+    present.resize(size_t(n), false);
+    present[size_t(i)] = true;
+  }
+  for (int y = 0; y < s.height; ++y)
+    for (int x = 0; x < s.width; ++x)
+      if (const int64_t n = covered[size_t(y) * s.width + x]; n != s.spp && tiles > 0) {
+        std::string missing;
+        for (int i = 0; i < tiles; ++i)
+          if (!present[size_t(i)]) missing += (missing.empty() ? "" : ", ") + std::to_string(i) + "/" + std::to_string(tiles);
+        throw std::runtime_error("the parts do not cover the image: tile " + missing + " is missing");
+      } else if (n != s.spp)
+        throw std::runtime_error("the parts do not cover the image: pixel (" + std::to_string(x) + ", " +
+                                 std::to_string(y) + ") has " + std::to_string(n) + " of its " +
+                                 std::to_string(s.spp) + " samples (is a part missing?)");
+  Film merged(s);
+  for (const FilmPart& p : parts) {  // in the order given; integer sums make the order immaterial
+    const FilmRegion& r = p.film.region();
+    for (int y = r.y0; y < r.y1; ++y)
+      for (int x = r.x0; x < r.x1; ++x) merged.sum(x, y).merge(p.film.sum(x, y));
+  }
+  return merged;
+}
+
+}  // namespace glint

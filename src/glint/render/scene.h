@@ -1,0 +1,88 @@
+// A built scene: camera, shapes in one acceleration structure, lights, and the settings the
+// integrator reads. Read-only while rendering.
+#pragma once
+
+#include "glint/contract/camera.h"
+#include "glint/contract/integrator.h"
+#include "glint/contract/light.h"
+#include "glint/contract/material.h"
+#include "glint/contract/shape.h"
+#include "glint/render/accel.h"
+#include "glint/render/film.h"
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace glint {
+
+class Scene {
+ public:
+  Scene() = default;
+  Scene(const Scene&) = delete;
+  Scene& operator=(const Scene&) = delete;
+
+  // Builds the acceleration structure and lets lights see the scene. Call once, after adding.
+  void finalize();
+
+  bool intersect(const Ray& ray, Hit& hit) const;
+  bool occluded(const Ray& ray) const;
+  // What reaches p from a light sample through the scene: 0 behind an opaque object, the product
+  // of filters and interior absorption through transparent ones (POV-Ray's shadow rule: no
+  // refraction on the way).
+  Color transmittance(const Hit& from, const LightSample& light) const;
+  // The radiance a ray leaving the scene sees: the sum of the environment lights' (Light::escaped),
+  // or the background colour in a scene without environment lights. Every integrator calls it.
+  Color escaped(const Ray& ray) const;
+
+  // The nearest area light a ray meets in (ray.tmin, tmax), the radiance it sends back along the
+  // ray, and which light it is. Lights are not in the acceleration structure and block nothing.
+  bool intersect_light(const Ray& ray, double tmax, double& t, Color& radiance, const Light** light) const;
+
+  // One light for a light sample, chosen by u in [0, 1): in proportion to power() when every
+  // light reports a finite power and none is at infinity, uniformly otherwise (POV-Ray's
+  // no-falloff lights have no power; a directional light's depends on the scene's bounds).
+  // light is null in a scene without lights.
+  struct LightChoice {
+    const Light* light = nullptr;
+    double probability = 0.0;
+  };
+  LightChoice choose_light(double u) const;
+  // The probability choose_light gives this light (0 for a light not in the scene), for MIS.
+  double light_probability(const Light* light) const;
+
+  const Camera& camera() const { return *camera_; }
+  const Integrator& integrator() const { return *integrator_; }
+  const std::vector<std::shared_ptr<Light>>& lights() const { return lights_; }
+  const std::vector<std::shared_ptr<Shape>>& shapes() const { return shapes_; }
+  Bounds3 bounds() const;
+
+  FilmSettings film;
+  Color background{0.0};
+  Color ambient_light{1.0};
+  std::string source;  // the scene file
+  std::string hash;    // of the scene's text after --set, and of every file it includes
+  std::vector<std::filesystem::path> inputs;  // the files it was built from, for --resume
+
+  void set_camera(std::shared_ptr<const Camera> c) { camera_ = std::move(c); }
+  void set_integrator(std::shared_ptr<const Integrator> i) { integrator_ = std::move(i); }
+  void add_light(std::shared_ptr<Light> l) { lights_.push_back(std::move(l)); }
+  void add_shape(std::shared_ptr<Shape> s) { shapes_.push_back(std::move(s)); }
+  std::map<std::string, std::shared_ptr<const Material>> materials;
+
+ private:
+  std::shared_ptr<const Camera> camera_;
+  std::shared_ptr<const Integrator> integrator_;
+  std::vector<std::shared_ptr<Light>> lights_;
+  std::vector<std::shared_ptr<Shape>> shapes_;
+  void build_light_distribution();
+
+  Accel accel_;
+  bool has_transparency_ = false;
+  std::vector<const Light*> environment_lights_;  // non-delta lights at infinity
+  std::vector<double> light_cdf_;  // of choose_light; light_cdf_[i] = P(index <= i)
+};
+
+}  // namespace glint
