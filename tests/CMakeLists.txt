@@ -43,6 +43,12 @@ else()
   message(WARNING "povray not found: the POV-Ray comparison tests are left out (tools/setup.sh installs it)")
 endif()
 
+# The POV-Ray exporter against glint's schemas: nothing it exports is missing from them, nothing
+# else is dropped in silence (tests/pov/export_coverage_test.py). It needs no POV-Ray.
+add_test(NAME pov.export_coverage COMMAND ${Python3_EXECUTABLE} -m unittest -v export_coverage_test
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/pov)
+set_tests_properties(pov.export_coverage PROPERTIES TIMEOUT 600 ENVIRONMENT "GLINT=$<TARGET_FILE:glint_app>")
+
 # glint's path integrator against Mitsuba 3 on Lambertian, mirror and glass surfaces with a point
 # and an area light (tools/compare_mitsuba.py); skipped where mitsuba is not installed
 # (tools/requirements-mitsuba.txt).

@@ -78,7 +78,7 @@ def main():
     mi.set_variant("scalar_rgb")
     width, height = (int(v) for v in args.resolution.split("x"))
     with tempfile.TemporaryDirectory(prefix="glint-mitsuba-") as work:
-        description = export(args.scene, work, args.max_depth, args.spp, mi)
+        description = export(args.scene, work, args.max_depth, args.spp, mi, args.glint)
         description["sensor"]["film"]["width"], description["sensor"]["film"]["height"] = width, height
         scene = mi.load_dict(description)
         mitsuba = [np.array(mi.render(scene, spp=args.spp, seed=seed), dtype=np.float64) for seed in (1, 2)]

@@ -16,14 +16,21 @@ The mapping, for scenes glint's path integrator and Mitsuba's path tracer both r
               on the side of cross(edge_u, edge_v); background -> constant environment.
   integrator  path with max_depth = glint's max_depth + 1 (Mitsuba counts the camera segment).
 Anything else is an error naming the value, never a silent approximation.
+
+glint reads the scene (`glint info --json --resolve`: includes merged, every parameter validated
+and written out with its default, transforms as matrices), so this file keeps no defaults, ranges
+or transform syntax of its own.
 """
 import argparse
 import json
 import math
+import os
 import struct
+import subprocess
 import sys
-import tempfile
 from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
 
 
 class ExportError(Exception):
@@ -46,33 +53,24 @@ def identity():
     return [[float(i == j) for j in range(4)] for i in range(4)]
 
 
-def transform_matrix(steps):
-    """glint's transform list (steps applied in the order written) as a 4x4 row-major matrix."""
-    m = identity()
-    for step in steps or []:
-        (kind, value), = step.items()
-        s = identity()
-        if kind == "translate":
-            for i in range(3):
-                s[i][3] = float(value[i])
-        elif kind == "scale":
-            v = vec3(value)
-            for i in range(3):
-                s[i][i] = v[i]
-        elif kind == "rotate":
-            axis, angle = vec3(value["axis"]), math.radians(float(value["angle"]))
-            n = math.sqrt(sum(a * a for a in axis))
-            x, y, z = (a / n for a in axis)
-            c, si, t = math.cos(angle), math.sin(angle), 1 - math.cos(angle)
-            s = [[t * x * x + c, t * x * y - si * z, t * x * z + si * y, 0],
-                 [t * x * y + si * z, t * y * y + c, t * y * z - si * x, 0],
-                 [t * x * z - si * y, t * y * z + si * x, t * z * z + c, 0], [0, 0, 0, 1]]
-        elif kind == "matrix":
-            s = [[float(value[4 * i + j]) for j in range(4)] for i in range(4)]
-        else:
-            raise ExportError(f"transform step {kind!r} has no Mitsuba export")
-        m = matmul(s, m)
-    return m
+IDENTITY16 = [float(i == j) for i in range(4) for j in range(4)]
+
+
+def transform_matrix(rows):
+    """A resolved glint transform (16 numbers, row by row) as a 4x4 row-major matrix."""
+    return [[float(rows[4 * i + j]) for j in range(4)] for i in range(4)]
+
+
+def resolved_scene(scene_path, glint=None):
+    """The scene as glint reads it (`glint info --json --resolve`)."""
+    glint = glint or os.environ.get("GLINT") or str(ROOT / "build" / "bin" / "glint")
+    out = subprocess.run([glint, "info", "--json", "--resolve", str(scene_path)], capture_output=True, text=True)
+    if out.returncode != 0:
+        raise ExportError(out.stderr.strip() or "glint info failed")
+    info = json.loads(out.stdout)["scenes"][0]
+    if "error" in info:
+        raise ExportError(info["error"])
+    return info["resolved"]
 
 
 def write_ply(path, positions, indices):
@@ -88,23 +86,23 @@ def write_ply(path, positions, indices):
 def export_material(name, m):
     kind = m.get("type")
     if kind == "phong":
-        if any(m.get(k, 0) for k in ("phong", "specular", "reflection")):
+        if m["phong"] or m["specular"] or any(vec3(m["reflection"])):
             raise ExportError(f"material {name!r}: a phong with highlights or reflection has no exact Mitsuba peer")
-        color = m.get("color", 1.0)
+        color = m["color"]
         if isinstance(color, dict):
             raise ExportError(f"material {name!r}: textured colours are not exported")
-        reflectance = [c * float(m.get("diffuse", 0.6)) for c in vec3(color)]
+        reflectance = [c * float(m["diffuse"]) for c in vec3(color)]
         return {"type": "diffuse", "reflectance": {"type": "rgb", "value": reflectance}}
     if kind == "mirror":
-        if m.get("roughness", 0) or m.get("fresnel", False):
+        if m["roughness"] or m["fresnel"] or isinstance(m["tint"], dict):
             raise ExportError(f"material {name!r}: only a perfect, tinted mirror is exported")
         return {"type": "conductor", "material": "none",
-                "specular_reflectance": {"type": "rgb", "value": vec3(m.get("tint", 1.0))}}
+                "specular_reflectance": {"type": "rgb", "value": vec3(m["tint"])}}
     if kind == "glass":
-        if m.get("roughness", 0) or any(vec3(m.get("absorption", 0))):
+        if m["roughness"] or any(vec3(m["absorption"])) or isinstance(m["tint"], dict):
             raise ExportError(f"material {name!r}: only clear, smooth glass is exported")
-        return {"type": "dielectric", "int_ior": float(m.get("ior", 1.5)), "ext_ior": 1.0,
-                "specular_transmittance": {"type": "rgb", "value": vec3(m.get("tint", 1.0))}}
+        return {"type": "dielectric", "int_ior": float(m["ior"]), "ext_ior": 1.0,
+                "specular_transmittance": {"type": "rgb", "value": vec3(m["tint"])}}
     raise ExportError(f"material {name!r} of type {kind!r} has no Mitsuba export")
 
 
@@ -112,25 +110,23 @@ def to_world(mi, matrix):
     return mi.ScalarTransform4f(matrix)
 
 
-def export(scene_path, mesh_dir, max_depth=None, spp=16, mi=None):
+def export(scene_path, mesh_dir, max_depth=None, spp=16, mi=None, glint=None):
     """The Mitsuba scene dictionary for the glint scene (mi: the mitsuba module, for transforms)."""
     if mi is None:
         import mitsuba as mi
-    scene = json.loads(Path(scene_path).read_text())
-    if "include" in scene:
-        raise ExportError("scenes with includes are not exported")
-    film = scene.get("film", {})
+    scene = resolved_scene(scene_path, glint)
+    film = scene["film"]
     cam = scene["camera"]
     out = {"type": "scene"}
-    integ = scene.get("integrator", {})
+    integ = scene["integrator"]
     depth = max_depth if max_depth is not None else int(integ.get("max_depth", 16))
     out["integrator"] = {"type": "path", "max_depth": depth + 1}
     sensor = {
         "type": {"pinhole": "perspective", "thin_lens": "thinlens"}.get(cam["type"]),
-        "fov": float(cam.get("fov", 45.0)), "fov_axis": "y",
-        "to_world": mi.ScalarTransform4f().look_at(origin=vec3(cam["position"]), target=vec3(cam.get("look_at", 0)),
-                                                   up=vec3(cam.get("up", [0, 1, 0]))),
-        "film": {"type": "hdrfilm", "width": int(film.get("width", 640)), "height": int(film.get("height", 480)),
+        "fov": float(cam["fov"]), "fov_axis": "y",
+        "to_world": mi.ScalarTransform4f().look_at(origin=vec3(cam["position"]), target=vec3(cam["look_at"]),
+                                                   up=vec3(cam["up"])),
+        "film": {"type": "hdrfilm", "width": int(film["width"]), "height": int(film["height"]),
                  "rfilter": {"type": "box"}, "pixel_format": "rgb"},
         "sampler": {"type": "independent", "sample_count": int(spp)},
     }
@@ -138,14 +134,15 @@ def export(scene_path, mesh_dir, max_depth=None, spp=16, mi=None):
         raise ExportError(f"camera {cam['type']!r} has no Mitsuba export")
     if cam["type"] == "thin_lens":
         sensor["aperture_radius"] = float(cam["aperture_radius"])
+        if "focus_distance" not in cam:
+            raise ExportError("a thin_lens camera needs its focus_distance written to export")
         sensor["focus_distance"] = float(cam["focus_distance"])
     out["sensor"] = sensor
 
-    materials = scene.get("materials", {})
-    for name, m in materials.items():
+    for name, m in scene["materials"].items():
         out["bsdf_" + name] = export_material(name, m)
 
-    for index, shape in enumerate(scene.get("shapes", [])):
+    for index, shape in enumerate(scene["shapes"]):
         mat = shape.get("material")
         if isinstance(mat, str):
             bsdf = {"type": "ref", "id": "bsdf_" + mat}
@@ -153,9 +150,11 @@ def export(scene_path, mesh_dir, max_depth=None, spp=16, mi=None):
             bsdf = export_material(f"shapes[{index}]", mat)
         else:
             raise ExportError(f"shape {index} has no material")
-        m = transform_matrix(shape.get("transform"))
+        if "transform_end" in shape:
+            raise ExportError(f"shape {index}: moving shapes are not exported")
+        m = transform_matrix(shape["transform"])
         if shape["type"] == "sphere":
-            c, r = vec3(shape.get("center", 0)), float(shape.get("radius", 1))
+            c, r = vec3(shape["center"]), float(shape["radius"])
             local = [[r, 0, 0, c[0]], [0, r, 0, c[1]], [0, 0, r, c[2]], [0, 0, 0, 1]]
             out[f"shape_{index}"] = {"type": "sphere", "to_world": to_world(mi, matmul(m, local)), "bsdf": bsdf}
         elif shape["type"] == "mesh" and "positions" in shape:
@@ -166,17 +165,18 @@ def export(scene_path, mesh_dir, max_depth=None, spp=16, mi=None):
         else:
             raise ExportError(f"shape {index} of type {shape['type']!r} has no Mitsuba export")
 
-    for index, light in enumerate(scene.get("lights", [])):
-        color = vec3(light.get("color", 1.0))
+    for index, light in enumerate(scene["lights"]):
+        color = vec3(light["color"])
         if light["type"] == "point":
-            if light.get("falloff", "none") != "inverse_square":
+            if light["falloff"] != "inverse_square":
                 raise ExportError(f"light {index}: a point light without inverse_square falloff has no physical peer")
             out[f"light_{index}"] = {"type": "point", "position": vec3(light["position"]),
                                      "intensity": {"type": "rgb", "value": [math.pi * c for c in color]}}
         elif light["type"] == "rect":
-            if light.get("transform") or light.get("power") is not None or light.get("two_sided"):
+            if transform_matrix(light.get("transform", IDENTITY16)) != identity() or "power" in light \
+                    or light.get("two_sided"):
                 raise ExportError(f"light {index}: only a one-sided rect given by center and edges is exported")
-            c, u, v = vec3(light["center"]), vec3(light.get("edge_u", [1, 0, 0])), vec3(light.get("edge_v", [0, 0, 1]))
+            c, u, v = vec3(light["center"]), vec3(light["edge_u"]), vec3(light["edge_v"])
             n = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]]
             length = math.sqrt(sum(x * x for x in n))
             n = [x / length for x in n]
@@ -189,7 +189,7 @@ def export(scene_path, mesh_dir, max_depth=None, spp=16, mi=None):
         else:
             raise ExportError(f"light {index} of type {light['type']!r} has no Mitsuba export")
 
-    background = vec3(scene.get("background", 0.0))
+    background = vec3(scene["background"])
     if any(background):
         out["environment"] = {"type": "constant", "radiance": {"type": "rgb", "value": background}}
     return out

@@ -1,20 +1,23 @@
 #!/usr/bin/env python3
 """Convert a glint JSON scene into an equivalent POV-Ray 3.7 scene (.pov).
 
-    python3 tools/export_pov.py SCENE.json [-o OUT.pov] [--width W --height H]
+    python3 tools/export_pov.py SCENE.json [-o OUT.pov] [--width W --height H] [--glint GLINT]
 
 The output follows POV-Ray's classic (non-radiosity) model as described in
-shared/reference/povray-model.md; glint's whitted integrator, phong/mirror/glass materials,
+docs/povray_model.md; glint's whitted integrator, phong/mirror/glass materials,
 point/directional lights and pinhole camera are defined to render the same image.
 
 glint is right-handed and POV-Ray left-handed, so every point, direction and normal is mirrored
 in z (S = diag(1, 1, -1)); object matrices become S M S and quadrics S Q S. A mirrored camera
 looking at the mirrored world gives the same (unmirrored) image.
 
-Scene includes are followed as glint does (included files first; later singletons and
-same-named materials win). The film's spp, filter and seed have no POV-Ray counterpart (render
-with -A for pixel centres). Anything that cannot be exported, or that glint would reject, is
-reported as "FILE: WHERE: WHAT" on stderr with exit status 2.
+glint itself reads the scene (`glint info --json --resolve`: includes merged, every parameter
+validated by its plugin's schema and written out with its default, transforms as matrices, paths
+absolute), so nothing here repeats a schema, a default, a range or the transform syntax. Each
+plugin the exporter translates lists the parameters it maps (EXPORTED); any other parameter that
+differs from its default (`glint plugins --json`) is refused, never dropped in silence. The film's
+spp, filter and seed have no POV-Ray counterpart (render with -A for pixel centres). Anything that
+cannot be exported, or that glint rejects, is reported on stderr with exit status 2.
 Standard library only.
 """
 
@@ -27,7 +30,9 @@ import math
 import os
 import re
 import struct
+import subprocess
 import sys
+from pathlib import Path
 
 # --------------------------------------------------------------------------------------------
 # Errors
@@ -194,155 +199,106 @@ def is_identity(m) -> bool:
 
 
 # --------------------------------------------------------------------------------------------
-# Parameter access with glint's schemas (types, defaults, unknown keys)
+# What glint says: the resolved scene and the plugins' schemas
 
-REQUIRED = object()
+ROOT = Path(__file__).resolve().parents[1]
 
-SCHEMAS = {
-    ("camera", "pinhole"): {"position": [0, 0, 5], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov": 45.0},
-    ("camera", "thin_lens"): {"position": [0, 0, 5], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov": 45.0,
-                              "aperture_radius": 0.05, "focus_distance": None},
-    ("integrator", "whitted"): {"max_depth": 5, "cutoff": 1.0 / 255, "max_rays": 10000},
-    ("light", "point"): {"position": REQUIRED, "color": 1.0, "falloff": "none", "shadows": True},
-    ("light", "directional"): {"direction": REQUIRED, "color": 1.0},
-    ("material", "phong"): {"color": [0.8, 0.8, 0.8], "ambient": 0.1, "diffuse": 0.6, "brilliance": 1.0,
-                            "phong": 0.0, "phong_size": 40.0, "specular": 0.0, "roughness": 0.05,
-                            "reflection": 0.0},
-    ("material", "mirror"): {"tint": 1.0, "fresnel": False, "ior": 1.5},
-    ("material", "glass"): {"ior": 1.5, "tint": 1.0, "absorption": 0.0},
-    ("shape", "sphere"): {"center": [0, 0, 0], "radius": 1.0, "transform": None},
-    ("shape", "quadric"): {"Q": None, "coefficients": None, "bounds_min": [-1, -1, -1],
-                           "bounds_max": [1, 1, 1], "transform": None},
-    ("shape", "plane"): {"normal": [0, 1, 0], "offset": 0.0, "two_sided": True, "transform": None},
-    ("shape", "disc"): {"center": [0, 0, 0], "normal": [0, 1, 0], "radius": 1.0, "inner_radius": 0.0,
-                        "transform": None},
-    ("shape", "box"): {"min": [-1, -1, -1], "max": [1, 1, 1], "transform": None},
-    ("shape", "torus"): {"major_radius": 1.0, "minor_radius": 0.25, "transform": None},
-    ("shape", "cylinder"): {"base": [0, 0, 0], "cap": [0, 1, 0], "radius": 1.0, "open": False, "transform": None},
-    ("shape", "cone"): {"base": [0, 0, 0], "base_radius": 1.0, "cap": [0, 1, 0], "cap_radius": 0.0, "open": False,
-                        "transform": None},
-    ("shape", "csg"): {"operation": REQUIRED, "shapes": REQUIRED, "inverse": False, "transform": None},
-    ("shape", "polygon"): {"points": REQUIRED, "holes": None, "hole_sizes": None, "transform": None},
-    ("shape", "bezier_patch"): {"points": None, "file": None, "tolerance_pixels": 0.5, "subdivisions": None,
-                                 "transform": None},
-    ("shape", "mesh"): {"file": None, "positions": None, "indices": None, "normals": None, "uvs": None,
-                        "smooth": False, "transform": None},
-    ("texture", "checker"): {"color1": [0, 0, 1], "color2": [0, 1, 0], "size": 1.0, "aa": False},
-    ("texture", "brick"): {"color1": 1.0, "color2": [1, 0, 0], "brick_size": [8, 3, 4.5], "mortar": 0.5, "aa": True},
-}
-# glint's Range for each numeric parameter: (lo, hi, lo_open, hi_open). Arrays are checked per
-# element; a texture parameter's range applies to a constant (a checker's entries have their own).
-INF = math.inf
-NON_NEG, POS, UNIT = (0, INF, False, False), (0, INF, True, False), (0, 1, False, False)
-RANGES = {
-    ("camera", "fov"): (0, 180, True, True), ("camera", "aperture_radius"): NON_NEG,
-    ("camera", "focus_distance"): POS,
-    ("integrator", "max_depth"): (1, 256, False, False), ("integrator", "cutoff"): UNIT,
-    ("light", "color"): NON_NEG,
-    ("phong", "color"): NON_NEG, ("phong", "ambient"): NON_NEG, ("phong", "diffuse"): NON_NEG,
-    ("phong", "brilliance"): NON_NEG, ("phong", "phong"): NON_NEG, ("phong", "phong_size"): NON_NEG,
-    ("phong", "specular"): NON_NEG, ("phong", "roughness"): POS, ("phong", "reflection"): UNIT,
-    ("mirror", "tint"): UNIT, ("mirror", "ior"): POS,
-    ("glass", "ior"): POS, ("glass", "tint"): UNIT, ("glass", "absorption"): NON_NEG,
-    ("sphere", "radius"): POS, ("mesh", "indices"): NON_NEG,
-    ("disc", "radius"): POS, ("disc", "inner_radius"): NON_NEG,
-    ("torus", "major_radius"): POS, ("torus", "minor_radius"): POS,
-    ("cylinder", "radius"): POS, ("cone", "base_radius"): NON_NEG, ("cone", "cap_radius"): NON_NEG,
-    ("bezier_patch", "tolerance_pixels"): POS, ("bezier_patch", "subdivisions"): (1, 256, False, False),
-    ("checker", "color1"): NON_NEG, ("checker", "color2"): NON_NEG, ("checker", "size"): POS,
-    ("brick", "color1"): NON_NEG, ("brick", "color2"): NON_NEG, ("brick", "brick_size"): POS, ("brick", "mortar"): POS,
+# The parameters each exported plugin translates. A resolved parameter outside its list must hold
+# its schema default, or the export is refused (a new parameter is an error, not a silent drop).
+SHAPE_BASE = {"transform", "material", "name"}
+EXPORTED = {
+    ("camera", "pinhole"): {"position", "look_at", "up", "fov"},
+    ("camera", "thin_lens"): {"position", "look_at", "up", "fov", "aperture_radius", "focus_distance"},
+    ("integrator", "whitted"): {"max_depth", "cutoff", "max_rays"},
+    ("light", "point"): {"position", "color", "falloff", "shadows"},
+    ("light", "directional"): {"direction", "color"},
+    ("material", "phong"): {"color", "ambient", "diffuse", "brilliance", "phong", "phong_size", "specular",
+                            "roughness", "reflection"},
+    ("material", "mirror"): {"tint", "fresnel", "ior"},
+    ("material", "glass"): {"ior", "tint", "absorption"},
+    ("shape", "sphere"): SHAPE_BASE | {"center", "radius"},
+    ("shape", "quadric"): SHAPE_BASE | {"Q", "coefficients", "bounds_min", "bounds_max"},
+    ("shape", "plane"): SHAPE_BASE | {"normal", "offset", "two_sided"},
+    ("shape", "disc"): SHAPE_BASE | {"center", "normal", "radius", "inner_radius"},
+    ("shape", "box"): SHAPE_BASE | {"min", "max"},
+    ("shape", "torus"): SHAPE_BASE | {"major_radius", "minor_radius"},
+    ("shape", "cylinder"): SHAPE_BASE | {"base", "cap", "radius", "open"},
+    ("shape", "cone"): SHAPE_BASE | {"base", "base_radius", "cap", "cap_radius", "open"},
+    ("shape", "csg"): SHAPE_BASE | {"operation", "shapes", "inverse"},
+    ("shape", "polygon"): SHAPE_BASE | {"points", "holes", "hole_sizes"},
+    ("shape", "bezier_patch"): SHAPE_BASE | {"points", "file", "tolerance_pixels", "subdivisions"},
+    ("shape", "mesh"): SHAPE_BASE | {"file", "positions", "indices", "normals", "uvs", "smooth"},
+    ("texture", "checker"): {"color1", "color2", "size", "aa"},
+    ("texture", "brick"): {"color1", "color2", "brick_size", "mortar", "aa"},
 }
 
 
-def describe_range(r):
-    lo, hi, lo_open, hi_open = r
-    def fmt(x):
-        return num(x) if math.isfinite(x) else "inf"
-    if hi == INF:
-        return (">" if lo_open else ">=") + " " + fmt(lo)
-    return f"in {'(' if lo_open else '['}{fmt(lo)}, {fmt(hi)}{')' if hi_open else ']'}"
+def default_glint():
+    """The glint program: $GLINT, else this tree's build, else glint on the PATH."""
+    if os.environ.get("GLINT"):
+        return os.environ["GLINT"]
+    built = ROOT / "build" / "bin" / "glint"
+    return str(built) if built.is_file() else "glint"
 
 
-def in_range(v, r):
-    lo, hi, lo_open, hi_open = r
-    return (v > lo if lo_open else v >= lo) and (v < hi if hi_open else v <= hi)
+def run_glint(glint, *args):
+    try:
+        out = subprocess.run([glint, *map(str, args)], capture_output=True, text=True, timeout=600)
+    except OSError as e:
+        fail("", f"cannot run {glint}: {e.strerror}")
+    if out.returncode != 0:
+        fail("", out.stderr.strip() or f"{glint} {args[0]} failed")
+    return json.loads(out.stdout)
 
 
-def check_range(key, v, r, where):
-    values = v if isinstance(v, list) else [v]
-    for x in values:
-        if isinstance(x, (int, float)) and not isinstance(x, bool):
-            if not math.isfinite(x):
-                fail(where, f"\"{key}\" must be a finite number")
-            if not in_range(x, r):
-                fail(where, f"\"{key}\" must be {describe_range(r)}, not {x:g}")
+class Glint:
+    """The schemas of every plugin glint loads, by (kind, name)."""
+
+    def __init__(self, glint):
+        self.program = glint
+        self.schemas = {(p["kind"], p["name"]): p for p in run_glint(glint, "plugins", "--json")["plugins"]}
+
+    def defaults(self, kind, name):
+        return {q["name"]: q.get("default") for q in self.schemas[(kind, name)]["params"]}
 
 
-# Keys every shape may carry besides its own parameters (read by the scene builder).
-SHAPE_COMMON = {"type", "name", "material"}
+GLINT = None  # set by export()
 
 
 class Params:
-    def __init__(self, kind: str, obj, where: str, extra_keys=()):
-        if not isinstance(obj, dict):
-            fail(where, f"a {kind} must be a JSON object")
+    """One resolved plugin node: every parameter present (defaults written out by glint)."""
+
+    def __init__(self, kind: str, obj, where: str):
         t = obj.get("type")
-        if not isinstance(t, str):
-            fail(where, f"a {kind} needs a \"type\"")
-        if (kind, t) not in SCHEMAS:
-            known = sorted(n for k, n in SCHEMAS if k == kind)
+        if (kind, t) not in EXPORTED:
+            known = sorted(n for k, n in EXPORTED if k == kind)
             fail(where, f"{kind} type \"{t}\" cannot be exported to POV-Ray (supported: {', '.join(known)})")
         self.kind, self.type, self.obj, self.where = kind, t, obj, where
-        self.schema = SCHEMAS[(kind, t)]
-        for key in obj:
-            if key != "type" and key not in self.schema and key not in extra_keys:
-                fail(f"{where}.{key}", f"unknown parameter \"{key}\" for {kind} \"{t}\"")
-        for key, default in self.schema.items():
-            if default is REQUIRED and key not in obj:
-                fail(where, f"{kind} \"{t}\" needs parameter \"{key}\"")
+        defaults = GLINT.defaults(kind, t)
         for key, v in obj.items():
-            r = RANGES.get((t, key)) or RANGES.get((kind, key))
-            if r is not None and v is not None and not isinstance(v, dict):
-                check_range(key, v, r, f"{where}.{key}")
+            if key != "type" and key not in EXPORTED[(kind, t)] and v != defaults.get(key):
+                fail(f"{where}.{key}", f"{kind} \"{t}\": parameter \"{key}\" has no POV-Ray export")
 
     def at(self, key):
         return f"{self.where}.{key}"
 
     def has(self, key):
-        return key in self.obj and self.obj[key] is not None
+        return self.obj.get(key) is not None
 
     def raw(self, key):
-        if self.has(key):
-            return self.obj[key]
-        return self.schema[key]
+        return self.obj.get(key)
 
     def float(self, key, positive=False, non_negative=False):
-        v = self.raw(key)
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-            fail(self.at(key), "must be a finite number")
-        if positive and not v > 0:
-            fail(self.at(key), f"must be > 0, not {v}")
-        if non_negative and not v >= 0:
-            fail(self.at(key), f"must be >= 0, not {v}")
-        return float(v)
+        return float(self.raw(key))
 
     def int(self, key):
-        v = self.raw(key)
-        if isinstance(v, bool) or not isinstance(v, int):
-            fail(self.at(key), "must be an integer")
-        return v
+        return int(self.raw(key))
 
     def bool(self, key):
-        v = self.raw(key)
-        if not isinstance(v, bool):
-            fail(self.at(key), "must be true or false")
-        return v
+        return bool(self.raw(key))
 
     def string(self, key):
-        v = self.raw(key)
-        if not isinstance(v, str):
-            fail(self.at(key), "must be a string")
-        return v
+        return str(self.raw(key))
 
     def vec3(self, key):
         return as_vec3(self.raw(key), self.at(key))
@@ -351,18 +307,10 @@ class Params:
         return as_color(self.raw(key), self.at(key))
 
     def floats(self, key):
-        v = self.raw(key)
-        if not isinstance(v, list) or any(isinstance(x, bool) or not isinstance(x, (int, float)) for x in v):
-            fail(self.at(key), "must be an array of numbers")
-        if any(not math.isfinite(x) for x in v):
-            fail(self.at(key), "must hold finite numbers")
-        return [float(x) for x in v]
+        return [float(x) for x in self.raw(key)]
 
     def ints(self, key):
-        v = self.raw(key)
-        if not isinstance(v, list) or any(isinstance(x, bool) or not isinstance(x, int) for x in v):
-            fail(self.at(key), "must be an array of integers")
-        return v
+        return list(self.raw(key))
 
 
 def as_vec3(v, where):
@@ -385,62 +333,13 @@ def as_color(v, where):
 
 
 # --------------------------------------------------------------------------------------------
-# Transforms (glint's parse_transform)
+# Transforms: glint resolves every transform to 16 numbers, row by row
 
 
 def parse_transform(v, where):
     if v is None:
         return [row[:] for row in IDENTITY]
-
-    def matrix16(a, w):
-        if not isinstance(a, list) or len(a) != 16:
-            fail(w, "\"matrix\" must be 16 numbers, row by row (the last row 0 0 0 1)")
-        if any(isinstance(x, bool) or not isinstance(x, (int, float)) for x in a):
-            fail(w, "\"matrix\" entries must be numbers")
-        m = [[float(a[r * 4 + c]) for c in range(4)] for r in range(4)]
-        if m[3] != [0.0, 0.0, 0.0, 1.0]:
-            fail(w, "\"matrix\" must be affine: its last row must be 0 0 0 1")
-        return check_transform(m, w)
-
-    def vec3_or_number(a, w, what):
-        if isinstance(a, (int, float)) and not isinstance(a, bool):
-            return [float(a)] * 3
-        if (not isinstance(a, list) or len(a) != 3
-                or any(isinstance(x, bool) or not isinstance(x, (int, float)) for x in a)):
-            fail(w, f"\"{what}\" must be an array of 3 numbers")
-        r = [float(x) for x in a]
-        if any(not math.isfinite(x) for x in r):
-            fail(w, f"\"{what}\" must be finite")
-        return r
-
-    if isinstance(v, list) and len(v) == 16 and isinstance(v[0], (int, float)) and not isinstance(v[0], bool):
-        return matrix16(v, where)
-    if not isinstance(v, list):
-        fail(where, "a transform is a list of steps such as [{\"scale\": 2}, {\"translate\": [0, 1, 0]}]")
-    total = [row[:] for row in IDENTITY]
-    for i, step in enumerate(v):
-        w = f"{where}[{i}]"
-        if not isinstance(step, dict) or len(step) != 1:
-            fail(w, "each transform step is an object with one key: translate, scale, rotate or matrix")
-        (op, arg), = step.items()
-        if op == "translate":
-            m = mat_translate(vec3_or_number(arg, w, op))
-        elif op == "scale":
-            m = check_transform(mat_scale(vec3_or_number(arg, w, op)), w)
-        elif op == "matrix":
-            m = matrix16(arg, w)
-        elif op == "rotate":
-            if (not isinstance(arg, dict) or "axis" not in arg or "angle" not in arg
-                    or isinstance(arg["angle"], bool) or not isinstance(arg["angle"], (int, float))):
-                fail(w, "\"rotate\" takes {\"axis\": [x, y, z], \"angle\": degrees}")
-            axis = vec3_or_number(arg["axis"], w, "axis")
-            if not length(axis) > 0:
-                fail(w, "bad transform: rotation axis has zero length")
-            m = mat_rotate(axis, float(arg["angle"]))
-        else:
-            fail(w, f"unknown transform step \"{op}\" (translate, scale, rotate, matrix)")
-        total = matmul(m, total)  # steps apply in the order written
-    return check_transform(total, where)
+    return [[float(v[r * 4 + c]) for c in range(4)] for r in range(4)]
 
 
 def mirrored_matrix(m):
@@ -1064,7 +963,7 @@ def csg_text(p, header, mat, tail, scene_dir, materials):
 
 
 def shape_text(obj, where, scene_dir, materials, operand=False):
-    p = Params("shape", obj, where, extra_keys=SHAPE_COMMON)
+    p = Params("shape", obj, where)
     name = obj.get("name")
     if name is not None and not isinstance(name, str):
         fail(f"{where}.name", "must be a string")
@@ -1224,7 +1123,7 @@ def light_text(obj, where, far):
             extra += "\n  // APPROXIMATION of glint inverse_square (1/d^2): POV gives 1/(d^2 + 0.5)"
             extra += f"\n  fade_distance {num(1 / math.sqrt(2))} fade_power 2"
         if not p.bool("shadows"):
-            # POV-Ray's shadowless light adds no phong/specular highlights (povray-model.md 2);
+            # POV-Ray's shadowless light adds no phong/specular highlights (docs/povray_model.md 2);
             # glint's shadows: false keeps them (see export() for the warning).
             extra += "\n  shadowless"
         return f"// {where} (point)\nlight_source {{ {vec(mirror(pos))}, color {rgb(c)}{extra}\n}}"
@@ -1239,175 +1138,65 @@ def light_text(obj, where, far):
     raise AssertionError(p.type)
 
 
-def has_highlights(desc):
+def has_highlights(scene):
     """Whether any phong material (named or inline) has a phong or specular highlight."""
-    found = [m for _, m, _ in desc.materials]
-    found += [sh["material"] for sh, _, _ in desc.shapes if isinstance(sh, dict) and isinstance(sh.get("material"), dict)]
-    return any(isinstance(m, dict) and m.get("type") == "phong"
-               and ((m.get("phong") or 0) > 0 or (m.get("specular") or 0) > 0) for m in found)
+    found = list(scene["materials"].values())
+    found += [sh["material"] for sh in scene["shapes"] if isinstance(sh.get("material"), dict)]
+    return any(m.get("type") == "phong" and (m.get("phong", 0) > 0 or m.get("specular", 0) > 0) for m in found)
 
 
-def scene_extent(desc):
+def scene_extent(scene):
     """A rough bound on the scene's size, for placing parallel lights far away."""
     def biggest(v):
         return max([abs(x) for x in v if isinstance(x, (int, float)) and not isinstance(x, bool)], default=0)
 
     r = 1.0
-    for s, _, _ in desc.shapes:
-        if not isinstance(s, dict):
-            continue
+    for s in scene["shapes"]:
         for key in ("center", "bounds_min", "bounds_max", "positions"):
             if isinstance(s.get(key), list):
                 r = max(r, biggest(s[key]))
-    cam = desc.camera[0]
-    if isinstance(cam, dict) and isinstance(cam.get("position"), list):
-        r = max(r, biggest(cam["position"]))
-    return r
-
-
-TOP_LEVEL = {"film", "camera", "integrator", "materials", "shapes", "lights", "background", "ambient_light",
-             "include", "description"}
-FILM_KEYS = {"width": 640, "height": 480, "spp": 1, "filter": "gaussian", "seed": 0, "aov_depth": False,
-             "aov_normal": False, "aov_albedo": False}
-SINGLETONS = ("film", "camera", "integrator", "background", "ambient_light")
-
-
-class SceneDescription:
-    """The scene after includes, as glint's describe_json_scene builds it: included files first
-    (depth first, in order), then the including file. A later film, camera, integrator,
-    background or ambient_light replaces an earlier one; materials, shapes and lights accumulate
-    (a later material of the same name wins). Each item keeps its location and the folder
-    relative paths in it are resolved against."""
-
-    def __init__(self):
-        self.singletons = {k: (None, k) for k in SINGLETONS}
-        self.materials = []  # (name, object, where)
-        self.shapes = []     # (object, where, base_dir)
-        self.lights = []     # (object, where)
-        self.description = None
-
-    @property
-    def camera(self):
-        return self.singletons["camera"]
+    return max(r, biggest(scene["camera"].get("position", [])))
 
 
 def read_json(path, where):
     try:
         with open(path, encoding="utf-8") as f:
-            text = f.read()
+            return json.load(f)
     except OSError as e:
         fail(where, f"cannot read {path}: {e.strerror}")
-    except UnicodeDecodeError:
-        fail(where, f"{path} is not UTF-8 text")
-    def no_duplicates(pairs):
-        obj = {}
-        for k, v in pairs:
-            if k in obj:
-                raise ExportError(where, f"duplicate key \"{k}\"")
-            obj[k] = v
-        return obj
-
-    try:
-        return json.loads(text, object_pairs_hook=no_duplicates)
-    except json.JSONDecodeError as e:
-        fail(where, f"invalid JSON at line {e.lineno}, column {e.colno}: {e.msg}")
+    except (UnicodeDecodeError, json.JSONDecodeError) as e:
+        fail(where, f"{path} is not a JSON file: {e}")
 
 
-def describe_into(desc, path, prefix, chain):
-    doc = read_json(path, prefix.rstrip(": "))
-    if not isinstance(doc, dict):
-        fail(prefix.rstrip(": "), "a scene must be a JSON object")
-    for key in doc:
-        if key not in TOP_LEVEL:
-            fail(prefix + key, f"unknown top-level key \"{key}\" (known: {', '.join(sorted(TOP_LEVEL))})")
-    base = os.path.dirname(os.path.abspath(path))
-    includes = doc.get("include")
-    if includes is not None:
-        if not isinstance(includes, list):
-            fail(prefix + "include", "\"include\" must be an array of scene file paths")
-        for i, entry in enumerate(includes):
-            w = f"{prefix}include[{i}]"
-            if not isinstance(entry, str):
-                fail(w, "\"include\" entries must be file paths")
-            child = os.path.join(base, entry)
-            canonical = os.path.realpath(child)
-            if canonical in chain:
-                cycle = " -> ".join(os.path.basename(c) for c in chain + [canonical])
-                fail(w, f"the scene includes itself: {cycle}")
-            if len(chain) > 32:
-                fail(w, "includes are nested more than 32 deep")
-            if not os.path.isfile(child):
-                fail(w, f"cannot include {child}: no such file")
-            shown = os.path.relpath(child)
-            if shown.startswith(".."):
-                shown = os.path.abspath(child)
-            describe_into(desc, child, f"{shown}: ", chain + [canonical])
-    for key in SINGLETONS:
-        if doc.get(key) is not None:
-            desc.singletons[key] = (doc[key], prefix + key)
-    mats = doc.get("materials")
-    if mats is not None:
-        if not isinstance(mats, dict):
-            fail(prefix + "materials", "\"materials\" must be an object of named materials")
-        desc.materials += [(name, m, f"{prefix}materials.{name}") for name, m in mats.items()]
-    for key, store in (("shapes", desc.shapes), ("lights", desc.lights)):
-        items = doc.get(key)
-        if items is None:
-            continue
-        if not isinstance(items, list):
-            fail(prefix + key, f"\"{key}\" must be an array")
-        for i, item in enumerate(items):
-            store.append((item, f"{prefix}{key}[{i}]", base) if key == "shapes" else (item, f"{prefix}{key}[{i}]"))
-    if desc.description is None and not prefix and isinstance(doc.get("description"), str):
-        desc.description = doc["description"]
+def resolve(scene_path, width, height, glint):
+    """The scene as glint reads it, and its description line."""
+    size = ["--resolution", f"{width}x{height}"] if width is not None and height is not None else []
+    info = run_glint(glint, "info", "--json", "--resolve", scene_path, *size)["scenes"]
+    if len(info) != 1:
+        fail("", f"{scene_path} is not one scene")
+    if "error" in info[0]:
+        fail("", info[0]["error"])
+    for w in info[0].get("warnings", []):
+        if ": warning: " in w:
+            warn(w)
+    return info[0]["resolved"]
 
 
-def export(scene_path, width=None, height=None):
-    desc = SceneDescription()
-    describe_into(desc, scene_path, "", [os.path.realpath(scene_path)])
-
-    film, film_where = desc.singletons["film"]
-    film = film if film is not None else {}
-    if not isinstance(film, dict):
-        fail(film_where, "must be a JSON object")
-    for key, v in film.items():
-        w = f"{film_where}.{key}"
-        if key not in FILM_KEYS:
-            fail(w, f"unknown parameter \"{key}\" for film")
-        if key in ("width", "height", "spp", "seed"):
-            if isinstance(v, bool) or not isinstance(v, int):
-                fail(w, f"\"{key}\" must be an integer, not {v!r}")
-            lo, hi = {"width": (1, 32768), "height": (1, 32768), "spp": (1, 1 << 20), "seed": (0, INF)}[key]
-            if not lo <= v <= hi:
-                fail(w, f"\"{key}\" must be {describe_range((lo, hi, False, False))}, not {v:g}")
-        elif key == "filter" and v not in ("box", "tent", "gaussian"):
-            fail(w, f"\"filter\" must be one of box, tent, gaussian, not {json.dumps(v)}")
-        elif key.startswith("aov_") and not isinstance(v, bool):
-            fail(w, f"\"{key}\" must be true or false")
-    W = width if width is not None else film.get("width", 640)
-    H = height if height is not None else film.get("height", 480)
-    for v, k in ((W, "width"), (H, "height")):
-        if isinstance(v, bool) or not isinstance(v, int) or not 1 <= v <= 32768:
-            fail(f"{film_where}.{k}", "must be an integer in [1, 32768]")
-    if W * H > 1 << 28:
-        fail(film_where, f"a film of {W}x{H} pixels is larger than glint renders (at most 2^28 pixels)")
-
-    camera, camera_where = desc.camera
-    if camera is None:
-        fail("", "the scene has no \"camera\"")
-    integ, integ_where = desc.singletons["integrator"]
-    ip = Params("integrator", integ if integ is not None else {"type": "whitted"}, integ_where)
-    max_depth = ip.int("max_depth")
-    if not 1 <= max_depth <= 256:
-        fail(ip.at("max_depth"), "must be in [1, 256]")
-    cutoff = ip.float("cutoff")
-    if not 0 <= cutoff <= 1:
-        fail(ip.at("cutoff"), "must be in [0, 1]")
-
-    bg, bg_where = desc.singletons["background"]
-    background = as_color(bg, bg_where) if bg is not None else [0, 0, 0]
-    amb, amb_where = desc.singletons["ambient_light"]
-    ambient = as_color(amb, amb_where) if amb is not None else [1, 1, 1]
+def export(scene_path, width=None, height=None, glint=None):
+    global GLINT
+    program = glint or default_glint()
+    if GLINT is None or GLINT.program != program:  # one `glint plugins --json` for many exports
+        GLINT = Glint(program)
+    if (width is None) != (height is None):
+        # glint's --resolution sets both; keep the film's other side.
+        film = resolve(scene_path, None, None, GLINT.program)["film"]
+        width, height = width or film["width"], height or film["height"]
+    scene = resolve(scene_path, width, height, GLINT.program)
+    film = scene["film"]
+    W, H = film["width"], film["height"]
+    ip = Params("integrator", scene["integrator"], "integrator")
+    max_depth, cutoff = ip.int("max_depth"), ip.float("cutoff")
+    background, ambient = scene["background"], scene["ambient_light"]
 
     out = [f"// Exported from {os.path.basename(scene_path)} by glint tools/export_pov.py",
            "// glint is right-handed, POV-Ray left-handed: every z is mirrored (same image).",
@@ -1415,47 +1204,61 @@ def export(scene_path, width=None, height=None):
            f"global_settings {{ assumed_gamma 1.0 max_trace_level {max_depth} adc_bailout {num(cutoff)} "
            f"ambient_light {rgb(ambient)} }}",
            f"background {{ color {rgb(background)} }}", ""]
-    if desc.description:
-        out.insert(1, "// " + desc.description.replace("\n", " "))
-    out.append(camera_text(camera, W, H, camera_where))
+    description = read_description(scene_path)
+    if description:
+        out.insert(1, "// " + description.replace("\n", " "))
+    out.append(camera_text(scene["camera"], W, H))
     out.append("")
 
-    # Every material is checked (glint builds them all); a later one of the same name wins.
     materials, used = {}, set()
-    for name, m, where in desc.materials:
+    for name, m in scene["materials"].items():
         ident = pov_ident(name, used)
-        body = material_body(m, where)
+        body = material_body(m, f"materials.{name}")
         materials[name] = MaterialOut(ident, f"#declare {ident} = material {{ {body} }}")
-        out.append(f"// material \"{name}\" ({where})")
+        out.append(f"// material \"{name}\"")
         out.append(materials[name].text)
     out.append("")
 
-    far = max(1e6, 1e3 * scene_extent(desc))
-    if not desc.lights:
+    far = max(1e6, 1e3 * scene_extent(scene))
+    if not scene["lights"]:
         warn("the scene has no lights")
-    highlights = has_highlights(desc)
-    for l, where in desc.lights:
-        out.append(light_text(l, where, far))
-        if isinstance(l, dict) and l.get("shadows") is False and highlights:
+    highlights = has_highlights(scene)
+    for i, light in enumerate(scene["lights"]):
+        where = f"lights[{i}]"
+        out.append(light_text(light, where, far))
+        if light.get("shadows") is False and highlights:
             warn(f"{where}: \"shadows\": false becomes POV-Ray's shadowless, which also drops phong and "
                  "specular highlights from this light; glint keeps them, so highlights will differ")
     out.append("")
 
-    for s, where, base in desc.shapes:
-        out.append(shape_text(s, where, base, materials))
+    for i, shape in enumerate(scene["shapes"]):
+        out.append(shape_text(shape, f"shapes[{i}]", "", materials))
     out.append("")
     return "\n".join(out)
 
 
+def read_description(scene_path):
+    """The scene file's own "description" line, for a comment (glTF files have none)."""
+    if Path(scene_path).suffix.lower() != ".json":
+        return None
+    try:
+        doc = read_json(scene_path, "")
+    except ExportError:
+        return None
+    return doc.get("description") if isinstance(doc, dict) and isinstance(doc.get("description"), str) else None
+
+
 def main(argv=None):
-    ap = argparse.ArgumentParser(description="Convert a glint JSON scene to a POV-Ray 3.7 .pov file.")
-    ap.add_argument("scene", help="glint scene (.json)")
+    ap = argparse.ArgumentParser(description="Convert a glint scene to a POV-Ray 3.7 .pov file.")
+    ap.add_argument("scene", help="glint scene (.json, .gltf, .glb)")
     ap.add_argument("-o", "--output", help="output .pov (default: standard output)")
     ap.add_argument("--width", type=int, help="image width (default: the scene's film)")
     ap.add_argument("--height", type=int, help="image height (default: the scene's film)")
+    ap.add_argument("--glint", help="the glint program that reads the scene (default: $GLINT, this tree's build, "
+                    "or glint on the PATH)")
     args = ap.parse_args(argv)
     try:
-        text = export(args.scene, args.width, args.height)
+        text = export(args.scene, args.width, args.height, args.glint)
     except ExportError as e:
         print(f"export_pov: error: {args.scene}: {e}", file=sys.stderr)
         return 2

@@ -16,8 +16,8 @@ on a real farm).
 """
 import argparse
 import ctypes
+import json
 import os
-import re
 import shlex
 import signal
 import subprocess
@@ -42,54 +42,39 @@ def run_command(cmd, *_dependencies):
     return shlex.join(cmd)
 
 
-def find_scenes(targets):
-    """(scene, output stem relative to OUTDIR) for every scene, as `glint render` names them."""
-    jobs = []
-    for target in map(Path, targets):
-        if target.is_dir():
-            for scene in sorted(target.rglob("*.json")):
-                jobs.append((scene, scene.relative_to(target).with_suffix("")))
-        elif target.is_file():
-            jobs.append((target, Path(target.stem)))
-        else:
+def describe_scenes(args, render_args):
+    """Every scene `glint render` would render for these targets, with its output stem (relative
+    to OUTDIR) and its parts, as `glint info --json` resolves them: glint finds the scenes, reads
+    each film and names the part files, so nothing here re-declares how."""
+    for target in map(Path, args.targets):
+        if not target.exists():
             sys.exit(f"glint farm: {target}: no such scene file or folder")
-    return jobs
-
-
-def scene_spp(glint, scene, render_args):
-    sets = [a for i, a in enumerate(render_args) if i > 0 and render_args[i - 1] == "--set"]
-    out = subprocess.run([glint, "info", str(scene), *[x for a in sets for x in ("--set", a)]],
+    split = ["--tiles", str(args.tiles)] if args.tiles else ["--passes", str(args.passes)] if args.passes else []
+    film_args = [a for i, a in enumerate(render_args)
+                 if a in ("--set", "--spp", "--resolution", "--seed")
+                 or (i > 0 and render_args[i - 1] in ("--set", "--spp", "--resolution", "--seed"))]
+    out = subprocess.run([args.glint, "info", "--json", *args.targets, "-o", "", *split, *film_args],
                          capture_output=True, text=True)
-    m = re.search(r"film: \d+x\d+, (\d+) spp", out.stdout)
-    if out.returncode != 0 or not m:
-        sys.exit(f"glint farm: {scene}: {out.stderr.strip() or 'cannot read the scene'}")
-    spp = int(m.group(1))
-    for i, a in enumerate(render_args):
-        if a == "--spp" and i + 1 < len(render_args):
-            spp = int(render_args[i + 1])
-    return spp
+    if out.returncode != 0:
+        sys.exit(f"glint farm: {out.stderr.strip() or 'glint info failed'}")
+    return json.loads(out.stdout)["scenes"]
 
 
 def plan(args, render_args):
     """The task list: [(key, command, [keys it waits for])], parts before their merge."""
     tasks = []
     out = Path(args.output)
-    for scene, stem in find_scenes(args.targets):
+    for described in describe_scenes(args, render_args):
+        scene, stem = described["scene"], Path(described["output_stem"])
         name = stem.as_posix()
-        base = [args.glint, "render", str(scene), "--quiet", *render_args]
-        if not args.tiles and not args.passes:
+        base = [args.glint, "render", scene, "--quiet", *render_args]
+        # A scene that does not build renders alone, so that its error is reported as a render's.
+        if (not args.tiles and not args.passes) or "error" in described:
             tasks.append((f"render:{name}", base + ["-o", str(out / stem.parent), "--format", args.format], []))
             continue
         parts_dir = out / ".parts" / stem.parent
-        if args.tiles:
-            splits = [["--tile", f"{i}/{args.tiles}"] for i in range(args.tiles)]
-            files = [parts_dir / f"{stem.name}.tile-{i}-of-{args.tiles}.exr" for i in range(args.tiles)]
-        else:
-            spp = scene_spp(args.glint, scene, render_args)
-            n = min(args.passes, spp)
-            bounds = [i * spp // n for i in range(n + 1)]
-            splits = [["--spp-range", f"{a}:{b}"] for a, b in zip(bounds, bounds[1:])]
-            files = [parts_dir / f"{stem.name}.spp-{a}-{b}.exr" for a, b in zip(bounds, bounds[1:])]
+        splits = [part["args"] for part in described["parts"]]
+        files = [out / ".parts" / part["file"] for part in described["parts"]]
         keys = []
         for i, split in enumerate(splits):
             keys.append(f"part:{name}:{i}")

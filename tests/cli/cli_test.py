@@ -164,6 +164,46 @@ class Commands(TempDirTest):
         self.assertRegex(out.stdout, r"plugins used:\n  pinhole +\S+camera_pinhole.so")
         self.assertIn("bounds: (-0.5, 0, -0.5) - (0.5, 1, 0.5)", out.stdout)
 
+    def test_info_json_resolves_scenes_as_render_finds_them(self):
+        scene = small_scene()
+        scene["shapes"][0]["transform"] = [{"translate": [1, 2, 3]}, {"scale": 2}]
+        self.write("in/a.json", scene)
+        self.write("in/sub/b.json", small_scene(film={"width": 8, "height": 8, "spp": 5}))
+        self.write("in/broken.json", "{")
+        out = glint("info", "--json", "--resolve", self.dir / "in", "-o", "o", "--passes", "2")
+        self.assertEqual(out.returncode, 0, out.stderr)
+        scenes = {Path(s["scene"]).name: s for s in json.loads(out.stdout)["scenes"]}
+        self.assertEqual(sorted(scenes), ["a.json", "b.json", "broken.json"])
+        self.assertIn("error", scenes["broken.json"])
+        a, b = scenes["a.json"], scenes["b.json"]
+        self.assertEqual(a["output_stem"], "o/a")
+        self.assertEqual(b["output_stem"], "o/sub/b")
+        self.assertEqual(a["film"]["spp"], 1)
+        self.assertEqual([p["args"] for p in a["parts"]], [["--spp-range", "0:1"]])  # one pass a sample at most
+        self.assertEqual([p["file"] for p in b["parts"]], ["o/sub/b.spp-0-2.exr", "o/sub/b.spp-2-5.exr"])
+        self.assertEqual(a["integrator"], "whitted")  # the cheapest, when the scene names none
+        self.assertEqual(a["signature"]["features"], ["delta_lights"])
+        resolved = a["resolved"]
+        self.assertEqual(resolved["film"]["filter"], "gaussian")
+        self.assertEqual(resolved["camera"]["fov"], 45)
+        self.assertEqual(resolved["materials"]["red"]["diffuse"], 0.6)
+        # Translate, then scale 2 (steps apply in the order written): row by row, the last row 0 0 0 1.
+        self.assertEqual(resolved["shapes"][0]["transform"], [2, 0, 0, 2, 0, 2, 0, 4, 0, 0, 2, 6, 0, 0, 0, 1])
+        self.assertEqual(resolved["integrator"]["type"], "whitted")
+
+    def test_plugins_json_has_every_schema(self):
+        out = glint("plugins", "--json")
+        self.assertEqual(out.returncode, 0, out.stderr)
+        plugins = {(p["kind"], p["name"]): p for p in json.loads(out.stdout)["plugins"]}
+        glass = {p["name"]: p for p in plugins[("material", "glass")]["params"]}
+        self.assertEqual(glass["ior"]["default"], 1.5)
+        self.assertEqual(glass["ior"]["min"], {"value": 0, "open": True})
+        self.assertIn("bump", glass)  # the parameters every material has
+        self.assertIn("transform_end", {p["name"] for p in plugins[("shape", "sphere")]["params"]})
+        whitted = plugins[("integrator", "whitted")]["coverage"]
+        self.assertEqual(whitted["transport"], ["delta_lights", "lens"])
+        self.assertNotIn("coverage", plugins[("integrator", "auto")])
+
     def test_plugins_list_and_describe(self):
         out = glint("plugins")
         self.assertEqual(out.returncode, 0)
@@ -210,6 +250,41 @@ class OutOfTreePlugin(TempDirTest):
         out = glint("render", path, "-o", self.dir / "out")
         self.assertEqual(out.returncode, 2)
         self.assertRegex(out.stderr, r'unknown texture type "gradient" \(known: [a-z_, ]*\bchecker\b')
+
+    def test_auto_picks_an_out_of_tree_integrator_where_it_is_cheapest(self):
+        build = self.dir / "integrator-build"
+        cfg = subprocess.run(["cmake", "-S", SOURCE / "tests" / "cli" / "out_of_tree_integrator", "-B", build,
+                              "-G", "Ninja", f"-Dglint_DIR={BUILD}", "-DCMAKE_BUILD_TYPE=Release"],
+                             capture_output=True, text=True)
+        self.assertEqual(cfg.returncode, 0, cfg.stdout + cfg.stderr)
+        b = subprocess.run(["cmake", "--build", build], capture_output=True, text=True)
+        self.assertEqual(b.returncode, 0, b.stdout + b.stderr)
+        sphere = {"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m"}
+        scene = {
+            "film": {"width": 8, "height": 8},
+            "camera": {"type": "pinhole", "position": [0, 0, 5], "look_at": [0, 0, 0], "fov": 10},
+            "integrator": {"type": "auto"},
+            "materials": {"m": {"type": "phong", "color": 0.5}},
+            "shapes": [sphere],
+            "lights": [{"type": "point", "position": [0, 4, 4]}],
+        }
+        path = self.write("s.json", scene)
+        listing = json.loads(glint("plugins", "--json", "--plugin-path", build).stdout)
+        flat = [p for p in listing["plugins"] if p["name"] == "flat"]
+        self.assertEqual(flat[0]["coverage"], {"transport": ["delta_lights", "lens"], "cost": 0.5, "method": ""})
+        # E S* D L with a point light: flat covers it and costs least.
+        out = glint("render", path, "-o", self.dir / "out", "--format", "exr", "--plugin-path", build)
+        self.assertEqual(out.returncode, 0, out.stderr)
+        self.assertRegex(out.stderr, r'signature: [^\n]*  ->  flat\b')
+        stats, _ = image_stats(self.dir / "out" / "s.exr")
+        self.assertAlmostEqual(stats["R"][2], 0.25, places=6)  # the brightest pixel is flat's grey
+        # An area light is beyond flat: auto moves on to the cheapest built-in that covers it.
+        scene["lights"] = [{"type": "sphere", "center": [0, 4, 4], "radius": 0.5}]
+        path = self.write("s.json", scene)
+        out = glint("info", path, "--plugin-path", build)
+        self.assertEqual(out.returncode, 0, out.stderr)
+        self.assertIn("integrator: auto", out.stdout)
+        self.assertIn("->  distributed", out.stdout)
 
 
 class Gltf(TempDirTest):

@@ -12,6 +12,7 @@ import unittest
 from pathlib import Path
 
 GLINT = os.environ.get("GLINT", "glint")
+SOURCE_DIR = os.environ.get("GLINT_SOURCE_DIR", str(Path(__file__).resolve().parents[2]))
 
 
 def glint(*args, **kw):
@@ -197,6 +198,24 @@ class Farm(TempDir):
             self.assertEqual(subprocess.run(cmd, shell=True).returncode, 0)
         glint("render", self.dir / "scenes" / "a.json", "-o", self.dir / "plain", "--format", "exr")
         identical(self, self.dir / "plain" / "a.exr", self.dir / "o" / "a.exr")
+
+    def test_emit_commands_finds_scenes_as_render_does(self):
+        """glTF scenes with a camera are scenes, as `glint render DIR` takes them; the farm asks
+        glint (`glint info --json`) instead of globbing itself."""
+        self.write("scenes/a.json", scene(spp=1, width=8, height=6))
+        self.write("scenes/sub/b.json", scene(spp=1, width=8, height=6))
+        shutil.copy(Path(SOURCE_DIR) / "scenes" / "gltf_scene.gltf", self.dir / "scenes" / "c.gltf")
+        out = subprocess.run([GLINT, "farm", self.dir / "scenes", "-o", self.dir / "o", "--emit-commands"],
+                             capture_output=True, text=True)
+        self.assertEqual(out.returncode, 0, out.stderr)
+        lines = [l for l in out.stdout.splitlines() if not l.startswith("#")]
+        rendered = sorted(Path(l.split(" render ")[1].split(" --quiet")[0].strip("'")).relative_to(self.dir / "scenes")
+                          .as_posix() for l in lines)
+        self.assertEqual(rendered, ["a.json", "c.gltf", "sub/b.json"])
+        plain = glint("render", self.dir / "scenes", "-o", self.dir / "plain", "--format", "exr", "--resolution", "8x6")
+        self.assertEqual(plain.returncode, 0, plain.stderr)
+        self.assertEqual(sorted(p.relative_to(self.dir / "plain").as_posix() for p in (self.dir / "plain").rglob("*.exr")),
+                         ["a.exr", "c.exr", "sub/b.exr"])
 
 
 if __name__ == "__main__":

@@ -6,7 +6,7 @@
 
 Both renders are linear EXR at the same resolution; glint samples pixel centres (--spp 1) unless
 told otherwise, as POV-Ray does without anti-aliasing. POV-Ray runs with the deterministic reference
-options of povray-model.md section 10 (+Fe -A -D), one thread. The RMSE (linear light, over all
+options of docs/povray_model.md section 10 (+Fe -A -D), one thread. The RMSE (linear light, over all
 pixels and RGB channels) comes from `glint compare`; the script exits 1 when it exceeds the
 threshold, 2 when something could not be run. It also prints how much of the squared error
 comes from a few strongly differing pixels (typically silhouettes).
@@ -177,7 +177,7 @@ def main(argv=None):
 
         # 2. export and POV-Ray (a private HOME: no user configuration file, no warning about it)
         log = run([sys.executable, EXPORTER, args.scene, "-o", pov_file, "--width", str(width), "--height",
-                   str(height)], "export_pov")
+                   str(height), "--glint", args.glint], "export_pov")
         for line in log.splitlines():
             if "warning" in line.lower():
                 print(line)

@@ -1,0 +1,136 @@
+"""The POV-Ray exporter against glint's own schemas (`glint plugins --json`), so that it cannot
+drift from them: every parameter it says it exports exists; every other parameter, set away from
+its default, is refused by name; a scene writing out every parameter of every exported plugin
+exports; and every bundled scene either exports or is refused with a reason."""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+GLINT = os.environ.get("GLINT", str(ROOT / "build" / "bin" / "glint"))
+sys.path.insert(0, str(ROOT / "tools"))
+import export_pov  # noqa: E402
+
+PLUGINS = {(p["kind"], p["name"]): p for p in json.loads(
+    subprocess.run([GLINT, "plugins", "--json"], capture_output=True, text=True, check=True).stdout)["plugins"]}
+
+# Values for parameters that have no default (required ones, and optional ones such as a mesh's
+# inline data): what a scene writing "every parameter" needs besides the defaults.
+TRIANGLE = {"positions": [-1, 0, -1, 1, 0, -1, 0, 0, 1], "indices": [0, 1, 2]}
+NO_DEFAULT = {
+    ("light", "point"): {"position": [0, 5, 0]},
+    ("light", "directional"): {"direction": [0, -1, 0]},
+    ("shape", "csg"): {"operation": "union", "shapes": [{"type": "sphere"}, {"type": "box"}]},
+    ("shape", "polygon"): {"points": [0, 0, 0, 1, 0, 0, 0, 1, 0]},
+    ("shape", "bezier_patch"): {"points": [float(x) for i in range(16) for x in (i % 4, i // 4, 0)]},
+    ("shape", "mesh"): TRIANGLE,
+    ("shape", "quadric"): {"coefficients": [1, 1, 1, 0, 0, 0, 0, 0, 0, -1]},
+}
+
+
+def defaults(kind, name):
+    """Every parameter that has a default, at its default, plus the values above."""
+    node = {"type": name}
+    for p in PLUGINS[(kind, name)]["params"]:
+        if "default" in p:
+            node[p["name"]] = p["default"]
+    node.update(NO_DEFAULT.get((kind, name), {}))
+    return node
+
+
+def scene_with(kind, node):
+    scene = {"film": {"width": 8, "height": 6}, "camera": {"type": "pinhole", "position": [0, 1, 5]},
+             "materials": {"m": {"type": "phong"}}, "shapes": [{"type": "sphere", "material": "m"}],
+             "lights": [{"type": "point", "position": [0, 5, 5]}]}
+    if kind == "camera":
+        scene["camera"] = node
+    elif kind == "integrator":
+        scene["integrator"] = node
+    elif kind == "light":
+        scene["lights"] = [node]
+    elif kind == "material":
+        scene["materials"] = {"m": node}
+    elif kind == "texture":
+        scene["materials"] = {"m": {"type": "phong", "color": node}}
+    elif kind == "shape":
+        scene["shapes"] = [dict(node, material="m")]
+    return scene
+
+
+def moved(p):
+    """A value away from the parameter's default that its schema accepts, or None."""
+    d = p.get("default")
+    if p["type"] == "bool":
+        return not d
+    if p["type"] in ("float", "int") and isinstance(d, (int, float)):
+        lo = p.get("min", {}).get("value", -1e9)
+        hi = p.get("max", {}).get("value", 1e9)
+        for v in (d + 1, d - 1, (d + hi) / 2 if p["type"] == "float" else None):
+            if v is not None and lo < v < hi and v != d:
+                return int(v) if p["type"] == "int" else v
+    return None
+
+
+class ExportCoverage(unittest.TestCase):
+    def setUp(self):
+        self.dir = Path(tempfile.mkdtemp(prefix="glint-export-"))
+
+    def export(self, scene):
+        path = self.dir / "s.json"
+        path.write_text(json.dumps(scene))
+        return export_pov.export(str(path), glint=GLINT)
+
+    def test_every_exported_parameter_is_in_the_schema(self):
+        for (kind, name), handled in export_pov.EXPORTED.items():
+            with self.subTest(plugin=name):
+                self.assertIn((kind, name), PLUGINS, f"{kind} {name} is exported but glint has no such plugin")
+                params = {p["name"] for p in PLUGINS[(kind, name)]["params"]}
+                self.assertEqual(handled - params, set(), f"{kind} {name}: exported parameters glint lacks")
+
+    def test_a_scene_with_every_parameter_of_every_exported_plugin_exports(self):
+        for kind, name in export_pov.EXPORTED:
+            with self.subTest(plugin=name):
+                self.assertIn("#version 3.7;", self.export(scene_with(kind, defaults(kind, name))))
+
+    def test_a_parameter_without_an_export_is_refused_by_name(self):
+        refused = []
+        for kind, name in export_pov.EXPORTED:
+            for p in PLUGINS[(kind, name)]["params"]:
+                if p["name"] in export_pov.EXPORTED[(kind, name)]:
+                    continue
+                value = moved(p)
+                if value is None:
+                    continue
+                node = dict(defaults(kind, name), **{p["name"]: value})
+                with self.subTest(plugin=name, parameter=p["name"]):
+                    with self.assertRaises(export_pov.ExportError) as e:
+                        self.export(scene_with(kind, node))
+                    self.assertIn(f'parameter "{p["name"]}" has no POV-Ray export', str(e.exception))
+                    refused.append(f"{name}.{p['name']}")
+        print("\nrefused when set: " + ", ".join(refused))
+        self.assertIn("mirror.roughness", refused)
+        self.assertIn("phong.bump_strength", refused)
+
+    def test_a_smooth_mirror_written_with_roughness_0_exports(self):
+        out = self.export(scene_with("material", {"type": "mirror", "roughness": 0}))
+        self.assertIn("reflection", out)
+
+    def test_every_bundled_scene_exports_or_is_refused_with_a_reason(self):
+        exported = []
+        for scene in sorted((ROOT / "scenes").glob("*.json")) + sorted((ROOT / "scenes").glob("*.gltf")):
+            with self.subTest(scene=scene.name):
+                try:
+                    export_pov.export(str(scene), 40, 30, glint=GLINT)
+                    exported.append(scene.name)
+                except export_pov.ExportError as e:
+                    self.assertRegex(str(e), r"cannot be exported|has no POV-Ray export", scene.name)
+        print(f"\n{len(exported)} bundled scenes export: {', '.join(exported)}")
+        self.assertIn("whitted.json", exported)
+
+
+if __name__ == "__main__":
+    unittest.main()
