@@ -4,7 +4,7 @@
 The mesh is a (p, q) torus knot tube, closed and seamless (no duplicated vertices), with analytic
 vertex normals, optionally with a bumpy displacement along the normal. It is written as one glTF
 mesh primitive with POSITION (float32 VEC3, with min/max), NORMAL (float32 VEC3) and uint32
-indices, the layout glint's loader (src/glint/mesh_data.cpp, tinygltf) reads.
+indices, the layout glint's loader (src/glint/kits/geometry/mesh_data.cpp, tinygltf) reads.
 
   python3 tools/make_mesh.py --triangles 1000000 -o knot.glb --scene knot.json
 
