@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Convert a glint JSON scene into an equivalent POV-Ray 3.7 scene (.pov).
+"""Convert a glint scene (JSON or glTF) into an equivalent POV-Ray 3.7 scene (.pov).
 
     python3 tools/export_pov.py SCENE.json [-o OUT.pov] [--width W --height H] [--glint GLINT]
 
@@ -24,12 +24,10 @@ Standard library only.
 from __future__ import annotations
 
 import argparse
-import base64
 import json
 import math
 import os
 import re
-import struct
 import subprocess
 import sys
 from pathlib import Path
@@ -64,72 +62,8 @@ def matmul(a, b):
     return [[sum(a[r][k] * b[k][c] for k in range(4)) for c in range(4)] for r in range(4)]
 
 
-def mat_translate(t):
-    m = [row[:] for row in IDENTITY]
-    m[0][3], m[1][3], m[2][3] = t
-    return m
-
-
-def mat_scale(s):
-    m = [row[:] for row in IDENTITY]
-    m[0][0], m[1][1], m[2][2] = s
-    return m
-
-
-def mat_rotate(axis, degrees):
-    # glm::rotate: right-handed rotation about the normalised axis.
-    n = math.sqrt(sum(a * a for a in axis))
-    x, y, z = (a / n for a in axis)
-    a = math.radians(degrees)
-    c, s = math.cos(a), math.sin(a)
-    t = 1.0 - c
-    return [
-        [c + t * x * x, t * x * y - s * z, t * x * z + s * y, 0.0],
-        [t * x * y + s * z, c + t * y * y, t * y * z - s * x, 0.0],
-        [t * x * z - s * y, t * y * z + s * x, c + t * z * z, 0.0],
-        [0.0, 0.0, 0.0, 1.0],
-    ]
-
-
-def det3(m):
-    return (m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
-            - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
-            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]))
-
-
-def inverse3(m):
-    d = det3(m)
-    inv = [[0.0] * 3 for _ in range(3)]
-    for r in range(3):
-        for c in range(3):
-            r1, r2 = [i for i in range(3) if i != c]
-            c1, c2 = [i for i in range(3) if i != r]
-            minor = m[r1][c1] * m[r2][c2] - m[r1][c2] * m[r2][c1]
-            inv[r][c] = (-1) ** (r + c) * minor / d
-    return inv
-
-
-def check_transform(m, where):
-    """glint's Transform constructor: finite and not singular."""
-    for row in m:
-        for v in row:
-            if not math.isfinite(v):
-                fail(where, "transform matrix has a NaN or infinite entry")
-    scale = max(math.sqrt(sum(m[r][c] ** 2 for r in range(3))) for c in range(3))
-    d = det3(m)
-    if scale == 0 or not abs(d) > 1e-12 * scale ** 3:
-        fail(where, f"transform matrix is singular (determinant {d:g})")
-    return m
-
-
 def xform_point(m, p):
     return [m[r][0] * p[0] + m[r][1] * p[1] + m[r][2] * p[2] + m[r][3] for r in range(3)]
-
-
-def xform_normal(m, n):
-    """Inverse transpose of the linear part, as glint's Transform::normal."""
-    inv = inverse3(m)
-    return [inv[0][r] * n[0] + inv[1][r] * n[1] + inv[2][r] * n[2] for r in range(3)]
 
 
 def mirror(v):
@@ -155,10 +89,6 @@ def length(a):
 def normalize(a):
     n = length(a)
     return [x / n for x in a]
-
-
-def f32(x):
-    return struct.unpack("f", struct.pack("f", x))[0]
 
 
 # --------------------------------------------------------------------------------------------
@@ -228,6 +158,9 @@ EXPORTED = {
     ("shape", "polygon"): SHAPE_BASE | {"points", "holes", "hole_sizes"},
     ("shape", "bezier_patch"): SHAPE_BASE | {"points", "file", "tolerance_pixels", "subdivisions"},
     ("shape", "mesh"): SHAPE_BASE | {"file", "positions", "indices", "normals", "uvs", "smooth"},
+    # Exported as the triangles glint refines it to, so every parameter of the refinement counts.
+    ("shape", "subdiv"): SHAPE_BASE | {"scheme", "file", "positions", "face_counts", "face_indices", "indices",
+                                       "creases", "corners", "boundary", "level", "edge_pixels", "limit"},
     ("texture", "checker"): {"color1", "color2", "size", "aa"},
     ("texture", "brick"): {"color1", "color2", "brick_size", "mortar", "aa"},
 }
@@ -500,299 +433,25 @@ def pov_ident(name, used):
     return ident
 
 
-# --------------------------------------------------------------------------------------------
-# glTF 2.0 (what glint's mesh_data.cpp reads)
-
-GLTF_COMPONENTS = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT2": 4, "MAT3": 9, "MAT4": 16}
-GLTF_TYPES = {5126: ("f", 4), 5125: ("I", 4), 5123: ("H", 2), 5121: ("B", 1)}
-
-
-def load_gltf(path, where):
-    name = str(path)
-
-    def gfail(what):
-        fail(where, f"{name}: {what}")
-
-    try:
-        with open(path, "rb") as f:
-            data = f.read()
-    except OSError as e:
-        gfail(f"cannot read glTF: {e.strerror}")
-    binary_chunk = None
-    # As glint: binary or JSON by content, whatever the extension.
-    if data[:4] == b"glTF":
-        if len(data) < 20:
-            gfail("cannot read glTF: the binary glTF header is truncated")
-        version, total = struct.unpack_from("<II", data, 4)
-        if version != 2:
-            gfail(f"cannot read glTF: version {version}, only 2 is supported")
-        off, doc = 12, None
-        while off + 8 <= min(total, len(data)):
-            clen, ctype = struct.unpack_from("<II", data, off)
-            chunk = data[off + 8: off + 8 + clen]
-            if ctype == 0x4E4F534A:
-                doc = chunk
-            elif ctype == 0x004E4942 and binary_chunk is None:
-                binary_chunk = chunk
-            off += 8 + clen + (-clen % 4)
-        if doc is None:
-            gfail("cannot read glTF: no JSON chunk")
-    else:
-        if not data.lstrip()[:1] == b"{":
-            gfail("not a glTF file (neither a binary glTF header nor JSON)")
-        doc = data
-    try:
-        model = json.loads(doc.decode("utf-8"))
-    except (UnicodeDecodeError, json.JSONDecodeError) as e:
-        gfail(f"cannot read glTF: {e}")
-    base = os.path.dirname(path)
-
-    buffers = []
-    for i, b in enumerate(model.get("buffers", [])):
-        uri = b.get("uri")
-        if uri is None:
-            if binary_chunk is None:
-                gfail(f"buffer {i} has no uri and there is no binary chunk")
-            buffers.append(binary_chunk)
-        elif uri.startswith("data:"):
-            try:
-                buffers.append(base64.b64decode(uri.split(",", 1)[1]))
-            except (IndexError, ValueError):
-                gfail(f"buffer {i} has a bad data: uri")
-        else:
-            from urllib.parse import unquote
-            try:
-                with open(os.path.join(base, unquote(uri)), "rb") as f:
-                    buffers.append(f.read())
-            except OSError as e:
-                gfail(f"buffer {i}: cannot read {uri}: {e.strerror}")
-
-    accessors = model.get("accessors", [])
-    views = model.get("bufferViews", [])
-
-    def read(index, components):
-        if not isinstance(index, int) or index < 0 or index >= len(accessors):
-            gfail(f"accessor {index} does not exist")
-        acc = accessors[index]
-        if "sparse" in acc:
-            gfail(f"accessor {index} is sparse (not supported)")
-        bv = acc.get("bufferView", -1)
-        if bv < 0 or bv >= len(views):
-            gfail(f"accessor {index} has no buffer view")
-        view = views[bv]
-        buf = view.get("buffer", -1)
-        if buf < 0 or buf >= len(buffers):
-            gfail("buffer view without a buffer")
-        buffer = buffers[buf]
-        n = GLTF_COMPONENTS.get(acc.get("type"), 0)
-        ctype = acc.get("componentType")
-        if n != components or ctype not in GLTF_TYPES:
-            if n == components:
-                gfail(f"accessor {index} has an unsupported component type")
-            gfail(f"accessor {index} has {n} components, expected {components}")
-        fmt, size = GLTF_TYPES[ctype]
-        stride = view.get("byteStride") or n * size
-        start = view.get("byteOffset", 0) + acc.get("byteOffset", 0)
-        count = acc.get("count", 0)
-        vend = view.get("byteOffset", 0) + view.get("byteLength", 0)
-        if count > 0 and (start + (count - 1) * stride + n * size > vend or vend > len(buffer)):
-            gfail(f"accessor {index} reads past the end of its buffer")
-        out = []
-        if stride == n * size:
-            out = list(struct.unpack_from(f"<{count * n}{fmt}", buffer, start))
-        else:
-            for i in range(count):
-                out.extend(struct.unpack_from(f"<{n}{fmt}", buffer, start + i * stride))
-        return [float(x) for x in out]
-
-    positions, normals, indices = [], [], []
-    any_normals = False
-
-    def primitive(prim):
-        mode = prim.get("mode", 4)
-        if mode != 4:
-            return None  # points and lines: no surface
-        attrs = prim.get("attributes", {})
-        if "POSITION" not in attrs:
-            gfail("a mesh primitive has no POSITION")
-        p = read(attrs["POSITION"], 3)
-        pos = [p[i:i + 3] for i in range(0, len(p), 3)]
-        nor = None
-        if "NORMAL" in attrs:
-            n = read(attrs["NORMAL"], 3)
-            nor = [n[i:i + 3] for i in range(0, len(n), 3)]
-            if len(nor) != len(pos):
-                gfail("NORMAL and POSITION counts differ")
-        if "TEXCOORD_0" in attrs:
-            t = read(attrs["TEXCOORD_0"], 2)
-            if len(t) // 2 != len(pos):
-                gfail("TEXCOORD_0 and POSITION counts differ")
-        if "indices" in prim and prim["indices"] is not None and prim["indices"] >= 0:
-            idx = [int(i) for i in read(prim["indices"], 1)]
-        else:
-            idx = list(range(len(pos)))
-        if len(idx) % 3:
-            gfail(f"a triangle primitive has {len(idx)} indices")
-        return pos, nor, idx
-
-    def append(prim_data, m):
-        nonlocal any_normals
-        pos, nor, idx = prim_data
-        base_index = len(positions)
-        check_transform(m, where)
-        for p in pos:
-            positions.append(xform_point(m, p))
-        if nor is not None or any_normals:
-            normals.extend([[0.0, 0.0, 0.0]] * (base_index - len(normals)))
-            if nor is not None:
-                for n in nor:
-                    tn = xform_normal(m, n)
-                    ln = length(tn)
-                    # glm::normalize of a zero vector is NaN in glint: the triangle shades flat.
-                    normals.append([x / ln for x in tn] if ln > 0 else [math.nan] * 3)
-            normals.extend([[0.0, 0.0, 0.0]] * (len(positions) - len(normals)))
-            any_normals = True
-        indices.extend(base_index + i for i in idx)
-
-    def node_matrix(node):
-        if isinstance(node.get("matrix"), list) and len(node["matrix"]) == 16:
-            a = [float(x) for x in node["matrix"]]  # column-major
-            return [[a[c * 4 + r] for c in range(4)] for r in range(4)]
-        m = [row[:] for row in IDENTITY]
-        if isinstance(node.get("translation"), list) and len(node["translation"]) == 3:
-            m = matmul(m, mat_translate([float(x) for x in node["translation"]]))
-        if isinstance(node.get("rotation"), list) and len(node["rotation"]) == 4:
-            x, y, z, w = (float(v) for v in node["rotation"])
-            r = [[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y), 0],
-                 [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x), 0],
-                 [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y), 0],
-                 [0, 0, 0, 1.0]]
-            m = matmul(m, r)
-        if isinstance(node.get("scale"), list) and len(node["scale"]) == 3:
-            m = matmul(m, mat_scale([float(x) for x in node["scale"]]))
-        return m
-
-    nodes, meshes = model.get("nodes", []), model.get("meshes", [])
-
-    def visit(index, parent, depth):
-        if not isinstance(index, int) or index < 0 or index >= len(nodes):
-            gfail(f"node {index} does not exist")
-        if depth > 256:
-            gfail("the node hierarchy is deeper than 256 (a cycle?)")
-        node = nodes[index]
-        m = matmul(parent, node_matrix(node))
-        mesh = node.get("mesh", -1)
-        if mesh >= 0:
-            if mesh >= len(meshes):
-                gfail(f"node {index} names a missing mesh")
-            for prim in meshes[mesh].get("primitives", []):
-                d = primitive(prim)
-                if d:
-                    append(d, m)
-        for child in node.get("children", []):
-            visit(child, m, depth + 1)
-
-    scenes = model.get("scenes", [])
-    if scenes:
-        s = model.get("scene", 0)
-        if not isinstance(s, int) or s < 0 or s >= len(scenes):
-            gfail("the default scene does not exist")
-        for n in scenes[s].get("nodes", []):
-            visit(n, IDENTITY, 0)
-    else:
-        for mesh in meshes:
-            for prim in mesh.get("primitives", []):
-                d = primitive(prim)
-                if d:
-                    append(d, IDENTITY)
-    if not indices:
-        gfail("holds no triangles")
-    return positions, (normals if any_normals else None), indices
-
-
-# --------------------------------------------------------------------------------------------
-# Shapes
-
-
-def mesh_text(p, scene_dir, mat):
+def mesh_text(p, triangles, mat):
+    """mesh2 of the triangles glint renders for this shape (`glint info --json --geometry`): world
+    space float vertices, degenerate triangles already left out, normals as glint shades with."""
     where = p.where
-    if p.has("file") == p.has("positions"):
-        fail(p.at("file" if p.has("file") else "positions"),
-             "give either \"file\" (glTF) or inline \"positions\" and \"indices\"")
     source = "file" if p.has("file") else "positions"
-    if p.has("file"):
-        path = p.string("file")
-        if not os.path.isabs(path):
-            path = os.path.join(scene_dir, path)
-        positions, normals, indices = load_gltf(path, p.at("file"))
-    else:
-        pos = p.floats("positions")
-        if len(pos) % 3:
-            fail(p.at("positions"), f"must hold x, y, z per vertex ({len(pos)} numbers)")
-        positions = [pos[i:i + 3] for i in range(0, len(pos), 3)]
-        if not p.has("indices"):
-            fail(p.at("positions"), "inline meshes need \"indices\" too")
-        indices = p.ints("indices")
-        for i in indices:
-            if i < 0 or i >= len(positions):
-                fail(p.at("indices"), f"index {i} is out of range (the mesh has {len(positions)} vertices)")
-        if len(indices) % 3:
-            fail(p.at("indices"), "must hold three indices per triangle")
-        normals = None
-        if p.has("normals"):
-            n = p.floats("normals")
-            if len(n) != len(pos):
-                fail(p.at("normals"), "must hold one normal per vertex")
-            normals = [n[i:i + 3] for i in range(0, len(n), 3)]
-        if p.has("uvs"):
-            t = p.floats("uvs")
-            if len(t) != len(pos) // 3 * 2:
-                fail(p.at("uvs"), "must hold one u, v pair per vertex")
-    m = parse_transform(p.raw("transform"), p.at("transform"))
-    # glint stores world-space float vertices; so does the export (no object transform is left,
-    # and patterns see world space, as glint's mesh hit.p_object).
-    world = []
-    for i, v in enumerate(positions):
-        w = [f32(x) for x in xform_point(m, v)]
-        if not all(math.isfinite(x) for x in w):
-            fail(p.at(source), f"vertex {i} is not finite (NaN or infinite)")
-        world.append(w)
-    wn = None
-    if normals is not None:
-        wn = []
-        for n in normals:
-            if any(math.isnan(x) for x in n):
-                wn.append(n)
-                continue
-            ln = length(n)
-            wn.append(normalize(xform_normal(m, n)) if ln > 0 else n)
-    for t in range(0, len(indices) - 2, 3):
-        a, b, c = indices[t:t + 3]
-        if max(a, b, c) >= len(world):
-            fail(p.at(source), f"triangle {t // 3} has an index out of range")
-    if wn is None and p.bool("smooth"):
-        acc = [[0.0, 0.0, 0.0] for _ in world]
-        for t in range(0, len(indices) - 2, 3):
-            a, b, c = indices[t:t + 3]
-            face = cross(sub(world[b], world[a]), sub(world[c], world[a]))
-            for k in (a, b, c):
-                acc[k] = [acc[k][i] + face[i] for i in range(3)]
-        wn = [normalize(v) if dot(v, v) > 0 else v for v in acc]
-
-    faces = []
-    degenerate = 0
-    for t in range(0, len(indices) - 2, 3):
-        a, b, c = indices[t:t + 3]
-        if length(cross(sub(world[b], world[a]), sub(world[c], world[a]))) == 0:
-            degenerate += 1
-            continue
-        faces.append((a, b, c))
-    if degenerate:
-        warn(f"{where}: skipped {degenerate} degenerate triangles")
+    pos = triangles["positions"]
+    positions = [pos[i:i + 3] for i in range(0, len(pos), 3)]
+    indices = triangles["indices"]
+    normals = None
+    if "normals" in triangles:
+        n = triangles["normals"]
+        normals = [n[i:i + 3] for i in range(0, len(n), 3)]
+    # Patterns see world space, as glint's mesh hit.p_object: no object transform is left.
+    world, wn = positions, normals
+    faces = [tuple(indices[t:t + 3]) for t in range(0, len(indices) - 2, 3)]
     if not faces:
-        fail(p.at(source), "the mesh has no triangle with a non-zero area")
+        fail(p.at(source), "the mesh has no triangle glint renders")
 
-    lines = [f"mesh2 {{"]
+    lines = ["mesh2 {"]
     lines.append(f"  vertex_vectors {{ {len(world)},")
     lines.extend("    " + vec(mirror(v)) + "," for v in world)
     lines[-1] = lines[-1].rstrip(",")
@@ -962,7 +621,7 @@ def csg_text(p, header, mat, tail, scene_dir, materials):
     return f"{header}\n{op} {{\n{body}{inverse}{mat_line}{tail}\n}}"
 
 
-def shape_text(obj, where, scene_dir, materials, operand=False):
+def shape_text(obj, where, scene_dir, materials, operand=False, triangles=None):
     p = Params("shape", obj, where)
     name = obj.get("name")
     if name is not None and not isinstance(name, str):
@@ -984,8 +643,10 @@ def shape_text(obj, where, scene_dir, materials, operand=False):
         fail(f"{where}.material", "must be a material name or a material object")
 
     header = f"// {where}" + (f": {name}" if name else "") + f" ({p.type})"
-    if p.type == "mesh":
-        return header + "\n" + mesh_text(p, scene_dir, mat)
+    if p.type in ("mesh", "subdiv"):
+        if triangles is None:
+            fail(where, "a mesh inside a csg or an instance cannot be exported")
+        return header + "\n" + mesh_text(p, triangles, mat)
     if p.type == "bezier_patch":
         return header + "\n" + bezier_patch_text(p, scene_dir, mat)
     m = parse_transform(p.raw("transform"), p.at("transform"))
@@ -1169,9 +830,9 @@ def read_json(path, where):
 
 
 def resolve(scene_path, width, height, glint):
-    """The scene as glint reads it, and its description line."""
+    """The scene as glint reads it, and the triangles of each top-level shape (or None)."""
     size = ["--resolution", f"{width}x{height}"] if width is not None and height is not None else []
-    info = run_glint(glint, "info", "--json", "--resolve", scene_path, *size)["scenes"]
+    info = run_glint(glint, "info", "--json", "--resolve", "--geometry", scene_path, *size)["scenes"]
     if len(info) != 1:
         fail("", f"{scene_path} is not one scene")
     if "error" in info[0]:
@@ -1179,7 +840,7 @@ def resolve(scene_path, width, height, glint):
     for w in info[0].get("warnings", []):
         if ": warning: " in w:
             warn(w)
-    return info[0]["resolved"]
+    return info[0]["resolved"], info[0]["geometry"]
 
 
 def export(scene_path, width=None, height=None, glint=None):
@@ -1189,9 +850,9 @@ def export(scene_path, width=None, height=None, glint=None):
         GLINT = Glint(program)
     if (width is None) != (height is None):
         # glint's --resolution sets both; keep the film's other side.
-        film = resolve(scene_path, None, None, GLINT.program)["film"]
+        film = resolve(scene_path, None, None, GLINT.program)[0]["film"]
         width, height = width or film["width"], height or film["height"]
-    scene = resolve(scene_path, width, height, GLINT.program)
+    scene, geometry = resolve(scene_path, width, height, GLINT.program)
     film = scene["film"]
     W, H = film["width"], film["height"]
     ip = Params("integrator", scene["integrator"], "integrator")
@@ -1232,7 +893,7 @@ def export(scene_path, width=None, height=None, glint=None):
     out.append("")
 
     for i, shape in enumerate(scene["shapes"]):
-        out.append(shape_text(shape, f"shapes[{i}]", "", materials))
+        out.append(shape_text(shape, f"shapes[{i}]", "", materials, triangles=geometry[i]))
     out.append("")
     return "\n".join(out)
 

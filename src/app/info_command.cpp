@@ -44,7 +44,7 @@ int image_info(const std::string& path) {
 // One scene as data: the resolved film, integrator, signature, parts, inputs, and where `glint
 // render` with the same options writes it. A scene that fails to build carries its error.
 Json scene_json(const Job& job, Registry& reg, const std::vector<std::string>& assignments,
-                const BuildOverrides& overrides, int tiles, int passes, bool resolve) {
+                const BuildOverrides& overrides, int tiles, int passes, bool resolve, bool geometry) {
   Json out = {{"scene", job.scene.string()}, {"output_stem", job.output_stem.string()}};
   try {
     std::vector<std::string> warnings;
@@ -68,6 +68,10 @@ Json scene_json(const Job& job, Registry& reg, const std::vector<std::string>& a
     for (const Part& part : split_parts(tiles, passes, f.spp))
       out["parts"].push_back({{"args", part.args()}, {"suffix", part.suffix()},
                               {"file", job.output_stem.string() + part.suffix() + ".exr"}});
+    if (geometry) {  // one entry per top-level shape: its triangles, or null
+      out["geometry"] = Json::array();
+      for (const auto& shape : scene->shapes()) out["geometry"].push_back(shape->triangles_json());
+    }
     if (resolve) out["resolved"] = resolve_scene(read_scene_file(job.scene, assignments).description, reg, overrides);
   } catch (const std::exception& e) {
     out["error"] = e.what();
@@ -85,13 +89,13 @@ int info_json(Args& args) {
   const int tiles = tiles_arg ? parse_int("--tiles", *tiles_arg, 1, 32768) : 0;
   const int passes = passes_arg ? parse_int("--passes", *passes_arg, 1, 1 << 20) : 0;
   if (tiles && passes) throw UsageError("--tiles and --passes split a scene two ways; give one");
-  const bool resolve = args.flag("--resolve");
+  const bool resolve = args.flag("--resolve"), geometry = args.flag("--geometry");
   const auto paths = args.positional();
   if (paths.empty()) throw UsageError("info --json needs scene files or folders");
   Registry& reg = registry(plugin_paths);
   Json scenes = Json::array();
   for (const Job& job : collect_jobs(paths, outdir))
-    scenes.push_back(scene_json(job, reg, assignments, overrides, tiles, passes, resolve));
+    scenes.push_back(scene_json(job, reg, assignments, overrides, tiles, passes, resolve, geometry));
   std::printf("%s\n", Json{{"scenes", scenes}}.dump(1).c_str());
   return kExitOk;
 }

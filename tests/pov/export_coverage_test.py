@@ -28,6 +28,9 @@ NO_DEFAULT = {
     ("shape", "polygon"): {"points": [0, 0, 0, 1, 0, 0, 0, 1, 0]},
     ("shape", "bezier_patch"): {"points": [float(x) for i in range(16) for x in (i % 4, i // 4, 0)]},
     ("shape", "mesh"): TRIANGLE,
+    ("shape", "subdiv"): {"positions": [x for i in range(8) for x in (i & 1, i >> 1 & 1, i >> 2 & 1)],
+                          "face_counts": [4] * 6,
+                          "face_indices": [0, 2, 3, 1, 4, 5, 7, 6, 0, 1, 5, 4, 2, 6, 7, 3, 0, 4, 6, 2, 1, 3, 7, 5]},
     ("shape", "quadric"): {"coefficients": [1, 1, 1, 0, 0, 0, 0, 0, 0, -1]},
 }
 

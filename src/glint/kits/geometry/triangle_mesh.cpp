@@ -52,6 +52,16 @@ std::vector<Vec3> TriangleMesh::smooth_normals(const MeshData& data) const {
   return n;
 }
 
+Json TriangleMesh::triangles_json() const {
+  Json out = {{"positions", std::vector<float>(positions_.begin(), positions_.end() - 1)}, {"indices", indices_}};
+  if (!normals_.empty()) {
+    Json normals = Json::array();
+    for (const Vec3& n : normals_) normals.insert(normals.end(), {n.x, n.y, n.z});
+    out["normals"] = normals;
+  }
+  return out;
+}
+
 void TriangleMesh::build(Accel& accel) {
   if (indices_.empty()) return;
   if (step_positions_.empty())
