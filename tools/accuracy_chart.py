@@ -26,7 +26,6 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-ALL_INTEGRATORS = ["whitted", "distributed", "light_tracer", "path"]
 
 
 def run(cmd, **kw):
@@ -37,16 +36,28 @@ def run(cmd, **kw):
 
 
 def scene_signature(glint, scene):
-    """The 'signature:' line of glint info, e.g. 'E S* D S+ L  (caustics: ...)'."""
-    for line in run([glint, "info", scene]).stdout.splitlines():
-        if line.startswith("signature: "):
-            return line[len("signature: "):]
-    return ""
+    """The scene's light-transport signature as glint reads it: {"paths": "E S* D S+ L", "features": [...]}."""
+    info = json.loads(run([glint, "info", "--json", scene]).stdout)["scenes"][0]
+    if "error" in info:
+        sys.exit(f"accuracy_chart: {info['error']}")
+    return info["signature"]
 
 
-def registered_integrators(glint):
-    text = run([glint, "plugins"]).stdout
-    return [name for name in ALL_INTEGRATORS if re.search(rf"\b{name}\b", text)]
+def integrators_to_chart(glint, features):
+    """The integrators that declare their coverage, cheapest first (as auto orders them), less any
+    that renders nothing here that a cheaper one does not. Diffuse interreflection counts as part
+    of every scene (the path-traced reference has it, whether or not the scene asks for it)."""
+    plugins = json.loads(run([glint, "plugins", "--json"]).stdout)["plugins"]
+    found = sorted((p for p in plugins if p["kind"] == "integrator" and "coverage" in p),
+                   key=lambda p: p["coverage"]["cost"])
+    present = set(features) | {"interreflection"}
+    chosen, seen = [], []
+    for p in found:
+        covers = set(p["coverage"]["transport"]) & present
+        if covers not in seen:
+            chosen.append(p["name"])
+            seen.append(covers)
+    return chosen
 
 
 def render(glint, scene, out_dir, integrator, spp, resolution, seed, photons=None, max_depth=None, passes=None):
@@ -127,10 +138,8 @@ def main():
     if args.integrators:
         integrators = args.integrators.split(",")
     else:
-        integrators = registered_integrators(glint)
-        if "caustics" not in signature:
-            integrators = [i for i in integrators if i != "light_tracer"]
-    print(f"{scene}: signature {signature}; integrators {', '.join(integrators)}", flush=True)
+        integrators = integrators_to_chart(glint, signature["features"])
+    print(f"{scene}: signature {signature['paths']}; integrators {', '.join(integrators)}", flush=True)
 
     if args.pov_reference:
         ref_exr, ref_png = pov_reference(scene, args.resolution, work)
@@ -138,7 +147,7 @@ def main():
         # Path tracing cannot find L S+ D paths from a point light through a delta surface (no
         # direction sampled at the floor reaches the point), so caustic scenes take as reference
         # the light tracer with many photons: biased by its kernel, a bias that shrinks with them.
-        caustics = "caustics" in signature
+        caustics = "caustics" in signature["features"]
         integrator = "light_tracer" if caustics else "path"
         spp = min(args.reference_spp, 64) if caustics else args.reference_spp
         ref_exr, ref_png, seconds = render(glint, scene, work / "reference", integrator, spp,
@@ -175,7 +184,7 @@ def main():
         writer = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
         writer.writeheader()
         writer.writerows(rows)
-    chart(rows, out / f"{scene.stem}.png", f"{scene.stem}: {signature}", args)
+    chart(rows, out / f"{scene.stem}.png", f"{scene.stem}: {signature['paths']}", args)
     print(f"wrote {csv_path} and {out / (scene.stem + '.png')}")
     if not args.work:
         shutil.rmtree(work, ignore_errors=True)
