@@ -18,7 +18,8 @@ usage:
   glint farm DIR|SCENE [--tiles N | --passes N] [--local WORKERS | --scheduler ADDRESS]
                        [-o OUTDIR] [--emit-commands]
   glint info SCENE|IMAGE
-  glint info --json PATH... [--resolve] [--geometry] [-o OUTDIR] [--tiles N | --passes N] [--spp N] [--resolution WxH] [--seed S] [--set KEY=VALUE]...
+  glint info --json PATH... [--resolve] [--geometry] [-o OUTDIR] [--tiles N | --passes N]
+                            [--spp N] [--resolution WxH] [--seed S] [--set KEY=VALUE]...
   glint compare A B [--diff OUT] [--threshold RMSE]
   glint plugins [--describe NAME] [--markdown] [--json]
   glint synth EXAMPLE -o OUT --size WxH [--seed S] [--tileable] [--levels N] [--iterations N]

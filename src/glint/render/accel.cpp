@@ -127,6 +127,22 @@ void user_occluded(const RTCOccludedFunctionNArguments* args) {
     RTCRayN_tfar(args->ray, args->N, 0) = -std::numeric_limits<float>::infinity();
 }
 
+// Shares the triangles' index buffer with Embree (three indices a triangle).
+void set_index_buffer(RTCGeometry geom, const std::vector<uint32_t>& indices) {
+  rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, indices.data(), 0,
+                             3 * sizeof(uint32_t), indices.size() / 3);
+}
+
+// The last step of every add_*: commit, attach, and remember which shape owns the geometry.
+unsigned attach(RTCScene scene, RTCGeometry geom, std::vector<const Shape*>& owners, const Shape* owner) {
+  rtcCommitGeometry(geom);
+  const unsigned id = rtcAttachGeometry(scene, geom);
+  rtcReleaseGeometry(geom);
+  if (owners.size() <= id) owners.resize(id + 1, nullptr);
+  owners[id] = owner;
+  return id;
+}
+
 }  // namespace
 
 struct Accel::Impl {
@@ -152,14 +168,8 @@ unsigned Accel::add_triangles(const std::vector<float>& positions, size_t vertex
   RTCGeometry geom = rtcNewGeometry(shared_device(), RTC_GEOMETRY_TYPE_TRIANGLE);
   rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, positions.data(), 0,
                              3 * sizeof(float), vertex_count);
-  rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, indices.data(), 0,
-                             3 * sizeof(uint32_t), indices.size() / 3);
-  rtcCommitGeometry(geom);
-  const unsigned id = rtcAttachGeometry(impl_->scene, geom);
-  rtcReleaseGeometry(geom);
-  if (owners_.size() <= id) owners_.resize(id + 1, nullptr);
-  owners_[id] = owner;
-  return id;
+  set_index_buffer(geom, indices);
+  return attach(impl_->scene, geom, owners_, owner);
 }
 
 unsigned Accel::add_moving_triangles(const std::vector<std::vector<float>>& positions, size_t vertex_count,
@@ -173,14 +183,8 @@ unsigned Accel::add_moving_triangles(const std::vector<std::vector<float>>& posi
   for (unsigned step = 0; step < positions.size(); ++step)
     rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, step, RTC_FORMAT_FLOAT3, positions[step].data(), 0,
                                3 * sizeof(float), vertex_count);
-  rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, indices.data(), 0,
-                             3 * sizeof(uint32_t), indices.size() / 3);
-  rtcCommitGeometry(geom);
-  const unsigned id = rtcAttachGeometry(impl_->scene, geom);
-  rtcReleaseGeometry(geom);
-  if (owners_.size() <= id) owners_.resize(id + 1, nullptr);
-  owners_[id] = owner;
-  return id;
+  set_index_buffer(geom, indices);
+  return attach(impl_->scene, geom, owners_, owner);
 }
 
 unsigned Accel::add_user_geometry(const UserGeometry* geometry, const Shape* owner) {
@@ -191,12 +195,7 @@ unsigned Accel::add_user_geometry(const UserGeometry* geometry, const Shape* own
   rtcSetGeometryBoundsFunction(geom, user_bounds, nullptr);
   rtcSetGeometryIntersectFunction(geom, user_intersect);
   rtcSetGeometryOccludedFunction(geom, user_occluded);
-  rtcCommitGeometry(geom);
-  const unsigned id = rtcAttachGeometry(impl_->scene, geom);
-  rtcReleaseGeometry(geom);
-  if (owners_.size() <= id) owners_.resize(id + 1, nullptr);
-  owners_[id] = owner;
-  return id;
+  return attach(impl_->scene, geom, owners_, owner);
 }
 
 unsigned Accel::add_instance(const Accel& prototype, const Transform& to_world, const Shape* owner,
@@ -207,11 +206,7 @@ unsigned Accel::add_instance(const Accel& prototype, const Transform& to_world, 
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 3; ++r) m[3 * c + r] = float(to_world.matrix()[c][r]);
   rtcSetGeometryTransform(geom, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, m);
-  rtcCommitGeometry(geom);
-  const unsigned id = rtcAttachGeometry(impl_->scene, geom);
-  rtcReleaseGeometry(geom);
-  if (owners_.size() <= id) owners_.resize(id + 1, nullptr);
-  owners_[id] = owner;
+  const unsigned id = attach(impl_->scene, geom, owners_, owner);
   impl_->transforms.resize(owners_.size(), nullptr);
   impl_->transforms[id] = &to_world;
   impl_->placements.resize(owners_.size(), kNoGeometry);
