@@ -16,9 +16,9 @@ std::string_view to_string(PluginKind kind);
 class Object {
  public:
   virtual ~Object() = default;
-  // Parameters every plugin of a kind has, owned by the kind's interface (Shape, Material hide
-  // these two): the registry appends base_params() to each schema and calls apply_base_params
-  // once the plugin's factory has made the object.
+  // Parameters every plugin of a kind has, owned by the kind's interface (Shape, Material and
+  // Integrator hide these): the registry appends base_params() to each schema and calls
+  // apply_base_params once the plugin's factory has made the object.
   static std::vector<ParamSpec> base_params() { return {}; }
   void apply_base_params(const Params&) {}
   // The plugin that made it ("pinhole") and the file it came from; set by the registry.
