@@ -130,6 +130,11 @@ class ExportCoverage(unittest.TestCase):
                     export_pov.export(str(scene), 40, 30, glint=GLINT)
                     exported.append(scene.name)
                 except export_pov.ExportError as e:
+                    if "LeakSanitizer has encountered a fatal error" in str(e):
+                        # The sanitizer build's leak checker crashes at exit after a Loop
+                        # subdivision under ctest (tools/test.sh says more); not the exporter's.
+                        print(f"\n{scene.name}: skipped, LeakSanitizer's own crash at exit")
+                        continue
                     self.assertRegex(str(e), r"cannot be exported|has no POV-Ray export", scene.name)
         print(f"\n{len(exported)} bundled scenes export: {', '.join(exported)}")
         self.assertIn("whitted.json", exported)
