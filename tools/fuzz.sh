@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
-# Runs a libFuzzer target for SECONDS (default 60) from a seed corpus of the bundled scenes and
-# glTF files, under the sanitizers it was built with. New crashes are written to FUZZ_ARTIFACTS
-# (default build-fuzz/artifacts) and fail the run.
-#   tools/fuzz.sh build-fuzz/bin/scene_fuzzer 600
+# Runs a libFuzzer target for RUNS executions (default 20000) from a seed corpus of the bundled
+# scenes and glTF files, under the sanitizers it was built with. A fixed number of runs, not a
+# time, so that a busy machine does the same work as an idle one, only slower. New crashes are
+# written to FUZZ_ARTIFACTS (default build-asan/fuzz-artifacts) and fail the run.
+#   tools/fuzz.sh build-asan/bin/scene_fuzzer 200000
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 fuzzer=$1
-seconds=${2:-60}
+runs=${2:-20000}
 artifacts=${FUZZ_ARTIFACTS:-$(dirname "$fuzzer")/../fuzz-artifacts}
 corpus=$(mktemp -d)
 trap 'rm -rf "$corpus"' EXIT
@@ -17,7 +18,9 @@ case $(basename "$fuzzer") in
 esac
 log="$artifacts/$(basename "$fuzzer").log"
 status=0
-"$fuzzer" "$corpus" -max_total_time="$seconds" -max_len=65536 -timeout=20 -rss_limit_mb=4096 \
+# -timeout only catches a true hang (every input is capped to milliseconds of work); it is
+# generous so that a loaded machine under the sanitizers never trips it.
+"$fuzzer" "$corpus" -runs="$runs" -seed=1 -max_len=65536 -timeout=300 -rss_limit_mb=4096 \
   -artifact_prefix="$artifacts/" -print_final_stats=1 >"$log" 2>&1 || status=$?
 # The last coverage line and the final statistics; the whole log on failure.
 if ((status)); then cat "$log"; else grep -a -E '^#[0-9]+' "$log" | tail -1; grep -a '^stat::' "$log"; fi

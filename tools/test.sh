@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The one command that tests: sets up and builds glint, then runs the whole test suite with ctest,
 # twice: a Release build, and a build under AddressSanitizer and UndefinedBehaviorSanitizer that
-# also runs the libFuzzer targets for 30 s each.
+# also runs the libFuzzer targets for a fixed number of executions.
 #   tools/test.sh            # both builds (what CI runs)
 #   tools/test.sh --quick    # the Release build only
 #   tools/test.sh --all      # both, plus the tests labelled "slow"

@@ -12,7 +12,8 @@ foreach(_target scene_fuzzer gltf_fuzzer)
   add_dependencies(${_target} camera_pinhole camera_thin_lens shape_sphere shape_quadric shape_mesh shape_plane shape_disc shape_box shape_torus shape_polygon material_phong
                    material_mirror material_glass texture_checker light_point light_directional integrator_whitted)
 endforeach()
-# A short run as a test: the seed corpus (every bundled scene) plus 30 s of mutation each.
-add_test(NAME fuzz.scene COMMAND ${PROJECT_SOURCE_DIR}/tools/fuzz.sh $<TARGET_FILE:scene_fuzzer> 30)
-add_test(NAME fuzz.gltf COMMAND ${PROJECT_SOURCE_DIR}/tools/fuzz.sh $<TARGET_FILE:gltf_fuzzer> 30)
+# A short run as a test: the seed corpus (every bundled scene) and then mutations, 30000
+# executions in all: the same work on any machine (about a minute under the sanitizers).
+add_test(NAME fuzz.scene COMMAND ${PROJECT_SOURCE_DIR}/tools/fuzz.sh $<TARGET_FILE:scene_fuzzer> 30000)
+add_test(NAME fuzz.gltf COMMAND ${PROJECT_SOURCE_DIR}/tools/fuzz.sh $<TARGET_FILE:gltf_fuzzer> 30000)
 set_tests_properties(fuzz.scene fuzz.gltf PROPERTIES TIMEOUT 300 LABELS fuzz)
