@@ -19,6 +19,10 @@ struct CameraFrame {
         {"look_at", ParamType::Vec3, Default::vec(0, 0, 0), "Point the camera looks at"},
         {"up", ParamType::Vec3, Default::vec(0, 1, 0), "Up direction (need not be orthogonal)"},
         {"fov", ParamType::Float, 45.0, "Vertical field of view in degrees", {0, 180, true, true}},
+        {"aspect", ParamType::Float, Default::none(),
+         "Width over height of the image plane; default the film's (a POV-Ray camera brings its own, and "
+         "then a film of another shape stretches the image)",
+         Range::positive()},
     };
   }
 
@@ -31,13 +35,14 @@ struct CameraFrame {
     if (glm::length(side) < 1e-9) p.fail("up", "is parallel to the viewing direction");
     const double height = 2.0 * std::tan(radians(p.get_float("fov")) / 2);
     const FilmSettings& film = p.context()->film();
-    right = glm::normalize(side) * height * film.aspect();
+    const double aspect = p.has("aspect") ? p.get_float("aspect") : film.aspect();
+    right = glm::normalize(side) * height * aspect;
     up = glm::normalize(glm::cross(side, forward)) * height;
     pixel_dx = right / double(film.width);
     pixel_dy = -up / double(film.height);
   }
 
-  // One pixel's height on the plane through p facing the camera (pixels are square).
+  // One pixel's height on the plane through p facing the camera.
   double pixel_footprint(const Vec3& p) const {
     return std::abs(glm::dot(p - position, forward)) * glm::length(pixel_dy);
   }

@@ -34,7 +34,7 @@ class PinholeCamera final : public Camera {
 
 GLINT_PLUGIN(registry) {
   using namespace glint;
-  registry.add<Camera>(Schema{"camera", "pinhole", "A pinhole camera; the aspect ratio follows the film.",
+  registry.add<Camera>(Schema{"camera", "pinhole", "A pinhole camera; the image plane has the film's shape unless aspect says otherwise.",
                               CameraFrame::params()},
                        [](const Params& p) { return std::make_unique<PinholeCamera>(p); });
 }

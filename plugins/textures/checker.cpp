@@ -13,10 +13,10 @@ class Checker final : public Texture {
  public:
   explicit Checker(const Params& p)
       : even_(p.get_texture("color1")), odd_(p.get_texture("color2")), size_(p.get_float("size")),
-        aa_(p.get_bool("aa")) {}
+        offset_(p.get_vec3("offset")), aa_(p.get_bool("aa")) {}
 
   Color evaluate(const Hit& hit) const override {
-    const Vec3 q = hit.p_object / size_ + 1e-10;
+    const Vec3 q = hit.p_object / size_ + offset_ + 1e-10;
     if (!aa_) {
       const double k = std::floor(q.x) + std::floor(q.y) + std::floor(q.z);
       return std::fmod(std::abs(k), 2.0) < 0.5 ? even_->evaluate(hit) : odd_->evaluate(hit);
@@ -30,6 +30,7 @@ class Checker final : public Texture {
  private:
   std::shared_ptr<const Texture> even_, odd_;
   double size_;
+  Vec3 offset_;
   bool aa_;
 };
 
@@ -44,6 +45,9 @@ GLINT_PLUGIN(registry) {
                  {"color1", ParamType::Texture, Default::vec(0, 0, 1), "Colour of the even cells", Range::non_negative()},
                  {"color2", ParamType::Texture, Default::vec(0, 1, 0), "Colour of the odd cells", Range::non_negative()},
                  {"size", ParamType::Float, 1.0, "Edge length of a cell", Range::positive()},
+                 {"offset", ParamType::Vec3, Default::vec(0, 0, 0),
+                  "Added to the point, in cells, before they are counted (the POV-Ray import uses it to keep "
+                  "POV-Ray's parity through the z mirror)"},
                  {"aa", ParamType::Bool, false,
                   "Average over the pixel's footprint (box filter, exact); off matches POV-Ray's point samples"},
              }},

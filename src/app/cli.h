@@ -43,5 +43,6 @@ int merge(int argc, char** argv);
 int farm(int argc, char** argv);
 int synth(int argc, char** argv);
 int maketx(int argc, char** argv);
+int convert(int argc, char** argv);
 
 }  // namespace glint::cli

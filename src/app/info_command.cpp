@@ -43,12 +43,12 @@ int image_info(const std::string& path) {
 
 // One scene as data: the resolved film, integrator, signature, parts, inputs, and where `glint
 // render` with the same options writes it. A scene that fails to build carries its error.
-Json scene_json(const Job& job, Registry& reg, const std::vector<std::string>& assignments,
+Json scene_json(const Job& job, Registry& reg, const SceneReadOptions& read,
                 const BuildOverrides& overrides, int tiles, int passes, bool resolve, bool geometry) {
   Json out = {{"scene", job.scene.string()}, {"output_stem", job.output_stem.string()}};
   try {
     std::vector<std::string> warnings;
-    auto scene = load_scene(job.scene, reg, assignments, overrides, &warnings);
+    auto scene = load_scene(job.scene, reg, read, overrides, &warnings);
     const FilmSettings& f = scene->film;
     const TransportSignature sig = transport_signature(*scene);
     Json features = Json::array();
@@ -72,7 +72,7 @@ Json scene_json(const Job& job, Registry& reg, const std::vector<std::string>& a
       out["geometry"] = Json::array();
       for (const auto& shape : scene->shapes()) out["geometry"].push_back(shape->triangles_json());
     }
-    if (resolve) out["resolved"] = resolve_scene(read_scene_file(job.scene, assignments).description, reg, overrides);
+    if (resolve) out["resolved"] = resolve_scene(read_scene_file(job.scene, read).description, reg, overrides);
   } catch (const std::exception& e) {
     out["error"] = e.what();
   }
@@ -81,7 +81,7 @@ Json scene_json(const Job& job, Registry& reg, const std::vector<std::string>& a
 
 // glint info --json PATH...: files and folders found as `glint render` finds them.
 int info_json(Args& args) {
-  const auto assignments = args.values("--set");
+  const SceneReadOptions read = parse_read_options(args);
   const auto plugin_paths = args.values("--plugin-path");
   const std::filesystem::path outdir = args.value("--output", "-o").value_or("out");
   const BuildOverrides overrides = parse_overrides(args);
@@ -95,7 +95,7 @@ int info_json(Args& args) {
   Registry& reg = registry(plugin_paths);
   Json scenes = Json::array();
   for (const Job& job : collect_jobs(paths, outdir))
-    scenes.push_back(scene_json(job, reg, assignments, overrides, tiles, passes, resolve, geometry));
+    scenes.push_back(scene_json(job, reg, read, overrides, tiles, passes, resolve, geometry));
   std::printf("%s\n", Json{{"scenes", scenes}}.dump(1).c_str());
   return kExitOk;
 }
@@ -105,15 +105,15 @@ int info_json(Args& args) {
 int info(int argc, char** argv) {
   Args args(argc, argv, 2);
   if (args.flag("--json")) return info_json(args);
-  const auto assignments = args.values("--set");
+  const SceneReadOptions read = parse_read_options(args);
   const auto plugin_paths = args.values("--plugin-path");
   const auto paths = args.positional();
   if (paths.size() != 1) throw UsageError("info needs one scene or image file");
   const std::filesystem::path path(paths[0]);
-  if (path.extension() != ".json" && !is_gltf_path(path)) return image_info(paths[0]);
+  if (path.extension() != ".json" && !is_gltf_path(path) && !is_pov_path(path)) return image_info(paths[0]);
   Registry& reg = registry(plugin_paths);
   std::vector<std::string> warnings;
-  auto scene = load_scene(paths[0], reg, assignments, {}, &warnings);
+  auto scene = load_scene(paths[0], reg, read, {}, &warnings);
   for (const auto& w : warnings) std::printf("%s\n", w.c_str());
 
   const auto& f = scene->film;

@@ -14,6 +14,8 @@ usage:
                        [--set KEY=VALUE]... [--display D] [--view V] [--format LIST]
                        [--tile I/N] [--spp-range A:B] [--resume] [--quiet]
                        [--texture-cache-mb MB] [--texture-stats]
+                       [--pov-include DIR]... [--pov-lenient]
+  glint convert SCENE -o OUT.json [--set KEY=VALUE]... [--pov-include DIR]... [--pov-lenient]
   glint merge PARTS... -o OUT [--format LIST]
   glint farm DIR|SCENE [--tiles N | --passes N] [--local WORKERS | --scheduler ADDRESS]
                        [-o OUTDIR] [--emit-commands]
@@ -26,6 +28,8 @@ usage:
   glint maketx IN OUT [--colorspace auto|sRGB|linear|raw|NAME] [--environment]
 
 every command takes --plugin-path DIR (repeatable); GLINT_PLUGIN_PATH adds folders too.
+scenes: glint JSON (.json), glTF with a camera (.gltf, .glb), POV-Ray 3.7 (.pov; --set clock=T,
+  standard includes from --pov-include, GLINT_POV_INCLUDE or POV-Ray's install).
 exit status: 0 success, 1 bad command line, 2 a scene or image failed.
 )";
 
@@ -47,6 +51,7 @@ int main(int argc, char** argv) {
     if (command == "farm") return glint::cli::farm(argc, argv);
     if (command == "synth") return glint::cli::synth(argc, argv);
     if (command == "maketx") return glint::cli::maketx(argc, argv);
+    if (command == "convert") return glint::cli::convert(argc, argv);
     std::fprintf(stderr, "glint: unknown command \"%s\"\n\n%s", command.c_str(), kUsage);
     return glint::cli::kExitUsage;
   } catch (const glint::cli::UsageError& e) {

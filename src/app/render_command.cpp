@@ -40,7 +40,7 @@ int render(int argc, char** argv) {
   const BuildOverrides overrides = parse_overrides(args);
   const auto threads_arg = args.value("--threads");
   const int threads = threads_arg ? parse_int("--threads", *threads_arg, 1, 1024) : 0;
-  const auto assignments = args.values("--set");
+  const SceneReadOptions read = parse_read_options(args);
   const auto plugin_paths = args.values("--plugin-path");
   const std::string display = args.value("--display").value_or("");
   const std::string view = args.value("--view").value_or("");
@@ -63,13 +63,12 @@ int render(int argc, char** argv) {
   if (!quiet) std::fprintf(stderr, "glint: colour: %s\n", colors.description().c_str());
 
   const auto jobs = collect_jobs(paths, outdir);
-  if (jobs.empty()) throw UsageError("no scene files (*.json) found");
+  if (jobs.empty()) throw UsageError("no scene files (*.json, *.pov, *.gltf/*.glb with a camera) found");
   std::vector<std::pair<fs::path, std::string>> failures;
   const bool tty = isatty(STDERR_FILENO) && !quiet;
 
   // What decides the image besides the files: the command line's overrides.
-  std::string settings;
-  for (const auto& a : assignments) settings += "--set " + a + " ";
+  std::string settings = describe_read_options(read);
   if (overrides.spp) settings += "--spp " + std::to_string(*overrides.spp) + " ";
   if (overrides.width) settings += "--resolution " + std::to_string(*overrides.width) + "x" + std::to_string(*overrides.height) + " ";
   if (overrides.seed) settings += "--seed " + std::to_string(*overrides.seed) + " ";
@@ -87,7 +86,7 @@ int render(int argc, char** argv) {
     }
     try {
       std::vector<std::string> warnings;
-      auto scene = load_scene(job.scene, reg, assignments, overrides, &warnings);
+      auto scene = load_scene(job.scene, reg, read, overrides, &warnings);
       for (const auto& w : warnings) std::fprintf(stderr, "%s\n", w.c_str());
       const auto loaded = Clock::now();
       Progress progress(job.scene.string(), tty);

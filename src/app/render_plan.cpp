@@ -3,6 +3,7 @@
 #include "cli.h"
 
 #include "glint/frontend/gltf_scene.h"
+#include "glint/frontend/pov_scene.h"
 #include "glint/render/film_parts.h"
 #include "glint/render/image_io.h"
 
@@ -25,7 +26,8 @@ std::vector<Job> collect_jobs(const std::vector<std::string>& paths, const fs::p
         if (ec) break;
         if (!it->is_regular_file(ec)) continue;
         // A glTF file without a camera is an asset that scenes use (a mesh), not a scene.
-        if (it->path().extension() == ".json" || (is_gltf_path(it->path()) && gltf_has_camera(it->path())))
+        if (it->path().extension() == ".json" || is_pov_path(it->path()) ||
+            (is_gltf_path(it->path()) && gltf_has_camera(it->path())))
           found.push_back(it->path());
       }
       std::sort(found.begin(), found.end());
@@ -76,6 +78,21 @@ BuildOverrides parse_overrides(Args& args) {
     overrides.height = parse_int("--resolution", v->substr(x + 1), 1, 32768);
   }
   return overrides;
+}
+
+SceneReadOptions parse_read_options(Args& args) {
+  SceneReadOptions options(args.values("--set"));
+  for (const auto& dir : args.values("--pov-include")) options.pov.include_dirs.emplace_back(dir);
+  options.pov.lenient = args.flag("--pov-lenient");
+  return options;
+}
+
+std::string describe_read_options(const SceneReadOptions& options) {
+  std::string s;
+  for (const auto& a : options.assignments) s += "--set " + a + " ";
+  for (const auto& d : options.pov.include_dirs) s += "--pov-include " + d.string() + " ";
+  if (options.pov.lenient) s += "--pov-lenient ";
+  return s;
 }
 
 std::vector<Part> split_parts(int tiles, int passes, int spp) {

@@ -39,6 +39,10 @@ std::vector<Part> split_parts(int tiles, int passes, int spp);
 class Args;
 // --spp, --seed and --resolution: what a command line overrides of every scene's film.
 BuildOverrides parse_overrides(Args& args);
+// --set KEY=VALUE (repeatable), --pov-include DIR (repeatable), --pov-lenient.
+SceneReadOptions parse_read_options(Args& args);
+// The read options as command-line text, for the settings an output records.
+std::string describe_read_options(const SceneReadOptions& options);
 
 // A scene's outputs are up to date when each exists and is newer than every file the render that
 // wrote it read (listed in its glint:inputs), and was written with the same settings.

@@ -19,7 +19,11 @@ add_library(glint SHARED
   kits/texturing/texture_synthesis.cpp kits/texturing/texture_system.cpp
   kits/geometry/mesh_data.cpp kits/geometry/triangle_mesh.cpp
   # Front ends: scene files (glint JSON, glTF) to plugin nodes, and the one builder.
-  frontend/builder.cpp frontend/gltf_scene.cpp frontend/resolve.cpp)
+  frontend/builder.cpp frontend/gltf_scene.cpp frontend/resolve.cpp
+  # The POV-Ray 3.7 scene language: tokens, the running language, scene items, the writer.
+  frontend/pov/pov_lexer.cpp frontend/pov/pov_language.cpp frontend/pov/pov_expressions.cpp
+  frontend/pov/pov_objects.cpp frontend/pov/pov_textures.cpp frontend/pov/pov_scene_items.cpp
+  frontend/pov/pov_scene_writer.cpp)
 add_library(glint::glint ALIAS glint)
 target_include_directories(glint PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:include>)

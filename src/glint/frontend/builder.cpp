@@ -4,6 +4,10 @@
 #include "glint/frontend/gltf_scene.h"
 #include "glint/render/signature.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
 namespace glint {
 namespace {
 
@@ -227,10 +231,30 @@ std::unique_ptr<Scene> build_scene(const SceneDescription& d, const Registry& re
   return scene;
 }
 
-SceneFile read_scene_file(const std::filesystem::path& file, const std::vector<std::string>& assignments) {
+SceneFile read_scene_file(const std::filesystem::path& file, const SceneReadOptions& options) {
   SceneFile out;
   std::shared_ptr<Document> document;
-  if (is_gltf_path(file)) {
+  std::vector<std::string> assignments = options.assignments;
+  if (is_pov_path(file)) {
+    PovImportOptions pov = options.pov;
+    // clock=VALUE is POV-Ray's clock, read while the scene runs; the rest go to the document.
+    std::vector<std::string> rest;
+    for (const auto& a : assignments) {
+      if (a.rfind("clock=", 0) != 0) {
+        rest.push_back(a);
+        continue;
+      }
+      char* end = nullptr;
+      pov.clock = std::strtod(a.c_str() + 6, &end);
+      if (end == a.c_str() + 6 || *end || !std::isfinite(pov.clock))
+        throw SceneError({file.string(), 0}, "--set " + a + ": the clock must be a number");
+    }
+    assignments = std::move(rest);
+    PovScene scene = translate_pov_scene(file, pov);
+    document = scene.document;
+    out.warnings = std::move(scene.warnings);
+    out.inputs = std::move(scene.inputs);
+  } else if (is_gltf_path(file)) {
     GltfScene gltf = translate_gltf_scene(file);
     document = gltf.document;
     out.warnings = std::move(gltf.warnings);
@@ -244,10 +268,14 @@ SceneFile read_scene_file(const std::filesystem::path& file, const std::vector<s
 }
 
 std::unique_ptr<Scene> load_scene(const std::filesystem::path& file, const Registry& registry,
-                                  const std::vector<std::string>& assignments,
+                                  const SceneReadOptions& options,
                                   const BuildOverrides& overrides, std::vector<std::string>* warnings) {
-  const SceneFile parsed = read_scene_file(file, assignments);  // holds a glTF model while its meshes build
+  const SceneFile parsed = read_scene_file(file, options);  // holds a glTF model while its meshes build
   auto scene = build_scene(parsed.description, registry, overrides, warnings);
+  // A .pov file's includes are inputs too (--resume redoes the image when one changes).
+  for (const auto& input : parsed.inputs)
+    if (std::find(scene->inputs.begin(), scene->inputs.end(), input) == scene->inputs.end())
+      scene->inputs.push_back(input);
   if (warnings) warnings->insert(warnings->begin(), parsed.warnings.begin(), parsed.warnings.end());
   return scene;
 }

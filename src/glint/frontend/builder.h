@@ -7,6 +7,7 @@
 #include "glint/contract/build_context.h"
 #include "glint/contract/document.h"
 #include "glint/contract/texture.h"
+#include "glint/frontend/pov_scene.h"
 #include "glint/render/film.h"
 #include "glint/render/scene.h"
 
@@ -76,14 +77,24 @@ FilmSettings read_film(const SceneDescription& d, const BuildOverrides& override
 // The builder. Throws SceneError on the first problem; warnings go to *warnings.
 std::unique_ptr<Scene> build_scene(const SceneDescription& d, const Registry& registry,
                                    const BuildOverrides& overrides, std::vector<std::string>* warnings);
-// A scene file through its front end (.gltf/.glb through glTF, anything else as JSON), with --set
-// assignments applied.
+// How scene files are read: --set assignments (KEY=VALUE into the scene document; for a .pov
+// file, clock=VALUE sets POV-Ray's clock), and the POV-Ray front end's own options.
+struct SceneReadOptions {
+  std::vector<std::string> assignments;
+  PovImportOptions pov;
+  SceneReadOptions() = default;
+  SceneReadOptions(std::vector<std::string> a) : assignments(std::move(a)) {}  // NOLINT: implicit on purpose
+  SceneReadOptions(std::initializer_list<std::string> a) : assignments(a) {}
+};
+// A scene file through its front end (.gltf/.glb through glTF, .pov through POV-Ray's scene
+// language, anything else as JSON), with --set assignments applied.
 struct SceneFile {
   SceneDescription description;
   std::vector<std::string> warnings;    // the front end's own
   std::shared_ptr<const void> model;    // a parsed glTF file: hold it while its meshes build
+  std::vector<std::filesystem::path> inputs;  // files the front end read besides the scene (.pov includes)
 };
-SceneFile read_scene_file(const std::filesystem::path& file, const std::vector<std::string>& assignments);
+SceneFile read_scene_file(const std::filesystem::path& file, const SceneReadOptions& options);
 // The scene's background and ambient light colours, validated (black and white when unwritten).
 Color read_background(const SceneDescription& d);
 Color read_ambient_light(const SceneDescription& d);
@@ -91,7 +102,7 @@ Color read_ambient_light(const SceneDescription& d);
 std::string default_integrator(const Registry& registry);
 // Parse, apply --set assignments, build.
 std::unique_ptr<Scene> load_scene(const std::filesystem::path& file, const Registry& registry,
-                                  const std::vector<std::string>& assignments,
+                                  const SceneReadOptions& options,
                                   const BuildOverrides& overrides, std::vector<std::string>* warnings);
 
 }  // namespace glint

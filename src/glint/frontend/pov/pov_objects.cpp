@@ -1,0 +1,565 @@
+// Objects: the finite and infinite solids, polygons and meshes, CSG, and the object modifiers
+// (docs/povray_import.md, "Objects").
+#include "glint/frontend/pov/pov_parser.h"
+#include "glint/frontend/pov/pov_transforms.h"
+
+#include <cmath>
+#include <set>
+
+namespace glint::pov {
+
+namespace {
+
+Json json_vec(const Vec3& v) { return Json::array({v.x, v.y, v.z}); }
+
+const std::set<std::string>& translated_shapes() {
+  static const std::set<std::string> s = {"sphere", "box", "cylinder", "cone", "plane", "torus", "disc", "polygon",
+                                          "triangle", "smooth_triangle", "mesh", "mesh2", "quadric",
+                                          "bicubic_patch", "union", "merge", "intersection", "difference", "object"};
+  return s;
+}
+
+const std::set<std::string>& later_shapes() {
+  static const std::set<std::string> s = {"blob", "height_field", "isosurface", "julia_fractal", "lathe", "lemon",
+                                          "ovus", "parametric", "prism", "quartic", "poly", "polynomial", "cubic",
+                                          "sor", "sphere_sweep", "superellipsoid", "text", "light_group"};
+  return s;
+}
+
+}  // namespace
+
+bool Parser::is_object_keyword(const std::string& word) const {
+  return translated_shapes().count(word) || later_shapes().count(word);
+}
+
+std::shared_ptr<const Object> Parser::object_item() {
+  const Token k = next();
+  if (later_shapes().count(k.text)) throw Unsupported(here_of(k), k.text + " is not supported yet");
+  if (k.text == "union" || k.text == "merge" || k.text == "intersection" || k.text == "difference")
+    return csg(k.text);
+  if (k.text == "object") {
+    expect("{");
+    std::shared_ptr<Object> o;
+    const Token t = peek();
+    if (t.kind == TokenKind::Identifier && is_object_keyword(t.text)) {
+      o = std::make_shared<Object>(*object_item());
+    } else if (t.kind == TokenKind::Identifier) {
+      next();
+      const Value& v = identifier_value(t);
+      if (v.type != Value::Type::Object) fail_at(t, "\"" + t.text + "\" is a " + type_name(v.type) + ", not an object");
+      o = std::make_shared<Object>(*v.object);
+    } else {
+      fail_at(t, "object { } needs an object identifier or an object, found " + t.describe());
+    }
+    object_modifiers(*o);
+    return o;
+  }
+  auto o = shape(k.text);
+  o->where = here_of(k);
+  return o;
+}
+
+SourceLocation Parser::here_of(const Token& t) const { return {frames_.back().file->file, t.line}; }
+
+std::shared_ptr<Object> Parser::shape(const std::string& k) {
+  auto o = std::make_shared<Object>();
+  expect("{");
+  Json& p = o->params;
+  if (k == "sphere") {
+    o->type = "sphere";
+    p["center"] = json_vec(vector_expr());
+    expect(",");
+    p["radius"] = float_expr();
+  } else if (k == "box") {
+    o->type = "box";
+    p["min"] = json_vec(vector_expr());
+    expect(",");
+    p["max"] = json_vec(vector_expr());
+  } else if (k == "cylinder") {
+    o->type = "cylinder";
+    p["base"] = json_vec(vector_expr());
+    expect(",");
+    p["cap"] = json_vec(vector_expr());
+    expect(",");
+    p["radius"] = float_expr();
+  } else if (k == "cone") {
+    o->type = "cone";
+    p["base"] = json_vec(vector_expr());
+    expect(",");
+    p["base_radius"] = float_expr();
+    expect(",");
+    p["cap"] = json_vec(vector_expr());
+    expect(",");
+    p["cap_radius"] = float_expr();
+  } else if (k == "plane") {
+    o->type = "plane";
+    p["normal"] = json_vec(vector_expr());
+    expect(",");
+    p["offset"] = float_expr();
+  } else if (k == "torus") {
+    o->type = "torus";
+    p["major_radius"] = float_expr();
+    expect(",");
+    p["minor_radius"] = float_expr();
+  } else if (k == "disc") {
+    o->type = "disc";
+    p["center"] = json_vec(vector_expr());
+    expect(",");
+    p["normal"] = json_vec(vector_expr());
+    expect(",");
+    p["radius"] = float_expr();
+    if (accept(",")) p["inner_radius"] = float_expr();
+  } else if (k == "polygon") {
+    polygon_points(*o);
+  } else if (k == "triangle" || k == "smooth_triangle") {
+    o->type = "mesh";
+    mesh_normals_.clear();
+    triangles(*o, k == "smooth_triangle");
+    set_mesh_normals(*o, k == "smooth_triangle");
+  } else if (k == "mesh") {
+    o->type = "mesh";
+    mesh_body(*o);
+  } else if (k == "mesh2") {
+    o->type = "mesh";
+    mesh2_body(*o);
+  } else if (k == "quadric") {
+    o->type = "quadric";
+    Json c = Json::array();
+    for (int i = 0; i < 3; ++i) {
+      for (double v : vector_n(3)) c.push_back(v);
+      expect(",");
+    }
+    c.push_back(float_expr());
+    p["coefficients"] = c;
+  } else if (k == "bicubic_patch") {
+    bicubic_patch_body(*o);
+  } else {
+    fail("\"" + k + "\" is not an object");
+  }
+  object_modifiers(*o);
+  return o;
+}
+
+void Parser::polygon_points(Object& o) {
+  o.type = "polygon";
+  const double n = float_expr();
+  if (n < 3 || n > 1e6 || n != std::floor(n)) fail("a polygon needs a whole number of points, at least 3");
+  std::vector<Vec3> pts;
+  for (int i = 0; i < int(n); ++i) {
+    expect(",");
+    const auto v = vector_n(3);
+    pts.emplace_back(v[0], v[1], v[2]);
+  }
+  // POV-Ray closes each loop by repeating its first point; the first loop is the outline, any
+  // others are holes in it.
+  std::vector<std::vector<Vec3>> loops;
+  std::vector<Vec3> cur;
+  for (const Vec3& q : pts) {
+    if (!cur.empty() && cur.size() >= 3 && q == cur.front()) {
+      loops.push_back(cur);
+      cur.clear();
+      continue;
+    }
+    cur.push_back(q);
+  }
+  if (!cur.empty()) loops.push_back(cur);  // a last loop left open: POV-Ray closes it
+  auto flat = [](const std::vector<Vec3>& loop, Json& out) {
+    for (const Vec3& q : loop) out.push_back(q.x), out.push_back(q.y), out.push_back(q.z);
+  };
+  Json outline = Json::array(), holes = Json::array(), sizes = Json::array();
+  flat(loops[0], outline);
+  for (size_t i = 1; i < loops.size(); ++i) {
+    flat(loops[i], holes);
+    sizes.push_back(loops[i].size());
+  }
+  o.params["points"] = outline;
+  if (!sizes.empty()) {
+    o.params["holes"] = holes;
+    o.params["hole_sizes"] = sizes;
+  }
+}
+
+// triangle { a, b, c } or smooth_triangle { a, na, b, nb, c, nc }, appended to a mesh's arrays.
+void Parser::triangles(Object& o, bool smooth) {
+  Json& p = o.params;
+  if (!p.contains("positions")) {
+    p["positions"] = Json::array();
+    p["indices"] = Json::array();
+  }
+  const size_t base = p["positions"].size() / 3;
+  Vec3 v[3], n[3];
+  for (int i = 0; i < 3; ++i) {
+    if (i > 0) expect(",");
+    v[i] = vector_expr();
+    if (smooth) {
+      expect(",");
+      n[i] = vector_expr();
+    }
+  }
+  if (!smooth) {
+    const Vec3 f = glm::cross(v[1] - v[0], v[2] - v[0]);
+    for (auto& x : n) x = glm::length(f) > 0 ? glm::normalize(f) : Vec3(0);
+  }
+  for (int i = 0; i < 3; ++i) {
+    for (int c = 0; c < 3; ++c) p["positions"].push_back(v[i][c]);
+    p["indices"].push_back(base + size_t(i));
+    mesh_normals_.push_back(n[i]);
+  }
+}
+
+// Smooth meshes get a normal per corner (flat triangles among them their face normal).
+void Parser::set_mesh_normals(Object& o, bool smooth) {
+  if (smooth) {
+    Json normals = Json::array();
+    for (const Vec3& n : mesh_normals_) normals.push_back(n.x), normals.push_back(n.y), normals.push_back(n.z);
+    o.params["normals"] = normals;
+    o.params["smooth"] = true;
+  }
+  mesh_normals_.clear();
+}
+
+void Parser::mesh_body(Object& o) {
+  mesh_normals_.clear();
+  bool smooth = false;
+  while (peek().is_word("triangle") || peek().is_word("smooth_triangle")) {
+    const bool s = next().text == "smooth_triangle";
+    smooth |= s;
+    expect("{");
+    triangles(o, s);
+    if (peek().is_word("texture")) unsupported("a texture on one triangle of a mesh");
+    expect("}");
+  }
+  if (!o.params.contains("positions")) fail("a mesh needs at least one triangle");
+  set_mesh_normals(o, smooth);
+}
+
+void Parser::mesh2_body(Object& o) {
+  auto vector_list = [&](size_t dims) {
+    expect("{");
+    const double n = float_expr();
+    if (n < 0 || n > 5e7) fail("a list size must be 0 to 50000000");
+    std::vector<std::vector<double>> out;
+    for (int i = 0; i < int(n); ++i) {
+      expect(",");
+      out.push_back(vector_n(dims));
+    }
+    accept(",");
+    expect("}");
+    return out;
+  };
+  std::vector<std::vector<double>> vertices, normals, faces, normal_faces;
+  for (;;) {
+    const Token& t = peek();
+    if (t.is_word("vertex_vectors")) {
+      next();
+      vertices = vector_list(3);
+    } else if (t.is_word("normal_vectors")) {
+      next();
+      normals = vector_list(3);
+    } else if (t.is_word("uv_vectors")) {
+      next();
+      vector_list(2);  // only image maps and uv patterns use them, and neither is translated yet
+    } else if (t.is_word("texture_list")) {
+      unsupported("mesh2 texture_list (a texture per triangle)");
+    } else if (t.is_word("face_indices")) {
+      next();
+      expect("{");
+      const double n = float_expr();
+      if (n < 0 || n > 5e7) fail("a list size must be 0 to 50000000");
+      for (int i = 0; i < int(n); ++i) {
+        expect(",");
+        faces.push_back(vector_n(3));
+        if (peek().is(",") && !peek_after_comma_is_vector()) unsupported("mesh2 texture indices in face_indices");
+      }
+      accept(",");
+      expect("}");
+    } else if (t.is_word("normal_indices")) {
+      next();
+      normal_faces = vector_list(3);
+    } else if (t.is_word("uv_indices")) {
+      next();
+      vector_list(3);
+    } else {
+      break;
+    }
+  }
+  if (vertices.empty() || faces.empty()) fail("a mesh2 needs vertex_vectors and face_indices");
+  auto check = [&](double i, size_t n, const char* what) {
+    if (i < 0 || i >= double(n) || i != std::floor(i))
+      fail(std::string(what) + " index " + std::to_string(i) + " is not one of the " + std::to_string(n) + " listed");
+    return size_t(i);
+  };
+  Json pos = Json::array(), idx = Json::array(), nrm = Json::array();
+  const bool smooth = !normals.empty();
+  if (smooth && !normal_faces.empty() && normal_faces.size() != faces.size())
+    fail("mesh2 normal_indices must list as many triangles as face_indices");
+  // One vertex per triangle corner: positions and normals may be indexed separately.
+  for (size_t f = 0; f < faces.size(); ++f) {
+    for (int c = 0; c < 3; ++c) {
+      const size_t vi = check(faces[f][size_t(c)], vertices.size(), "face");
+      for (int k = 0; k < 3; ++k) pos.push_back(vertices[vi][size_t(k)]);
+      idx.push_back(f * 3 + size_t(c));
+      if (smooth) {
+        const size_t ni = normal_faces.empty() ? check(faces[f][size_t(c)], normals.size(), "normal")
+                                               : check(normal_faces[f][size_t(c)], normals.size(), "normal");
+        for (int k = 0; k < 3; ++k) nrm.push_back(normals[ni][size_t(k)]);
+      }
+    }
+  }
+  o.params["positions"] = pos;
+  o.params["indices"] = idx;
+  if (smooth) {
+    o.params["normals"] = nrm;
+    o.params["smooth"] = true;
+  }
+}
+
+// After a face's <a, b, c>: whether the ',' that follows leads to the next face (a vector) rather
+// than to a texture index.
+bool Parser::peek_after_comma_is_vector() {
+  const Frame& f = frames_.back();
+  const auto& toks = f.file->tokens;
+  return f.pos + 1 < toks.size() && (toks[f.pos + 1].is("<") || toks[f.pos + 1].is("}"));
+}
+
+void Parser::bicubic_patch_body(Object& o) {
+  o.type = "bezier_patch";
+  int steps = 3;
+  for (;;) {
+    const Token& t = peek();
+    if (t.is_word("type")) {
+      next();
+      float_expr();
+    } else if (t.is_word("flatness")) {
+      next();
+      float_expr();
+    } else if (t.is_word("u_steps") || t.is_word("v_steps")) {
+      next();
+      steps = std::max(steps, int(float_expr()));
+    } else if (t.is_word("accuracy")) {
+      next();
+      float_expr();
+    } else {
+      break;
+    }
+  }
+  Json pts = Json::array();
+  for (int i = 0; i < 16; ++i) {
+    if (i > 0) expect(",");
+    for (double v : vector_n(3)) pts.push_back(v);
+  }
+  o.params["points"] = pts;
+  o.params["subdivisions"] = 1 << std::clamp(steps, 0, 8);
+}
+
+std::shared_ptr<Object> Parser::csg(const std::string& op) {
+  auto o = std::make_shared<Object>();
+  o->type = op;
+  o->where = here();
+  expect("{");
+  for (;;) {
+    const Token& t = peek();
+    if (t.kind == TokenKind::Identifier && is_object_keyword(t.text)) {
+      o->children.push_back(object_item());
+    } else if (t.is_word("light_source")) {
+      next();
+      o->lights.push_back(light_block());
+    } else {
+      break;
+    }
+  }
+  object_modifiers(*o);
+  if (o->children.empty() && o->lights.empty()) fail(op + " needs at least one object");
+  return o;
+}
+
+bool Parser::transform_modifier(Mat4& m) {
+  const Token& t = peek();
+  if (t.kind != TokenKind::Identifier) return false;
+  if (t.text == "translate") {
+    next();
+    m = translation(vector_expr()) * m;
+  } else if (t.text == "rotate") {
+    next();
+    m = rotation(vector_expr()) * m;
+  } else if (t.text == "scale") {
+    next();
+    Vec3 s = vector_expr();
+    for (int i = 0; i < 3; ++i) {
+      if (s[i] == 0) {
+        scene_.messages.push_back(here().str() + ": warning: scale by 0 in one direction is taken as 1");
+        s[i] = 1;
+      }
+    }
+    m = scaling(s) * m;
+  } else if (t.text == "matrix") {
+    next();
+    expect("<");
+    ++no_greater_;
+    double v[12];
+    for (int i = 0; i < 12; ++i) {
+      if (i > 0) expect(",");
+      v[i] = float_expr();
+    }
+    --no_greater_;
+    expect(">");
+    m = row_matrix(v) * m;
+  } else if (t.text == "transform") {
+    next();
+    m = transform_block() * m;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+// transform { ... } or transform Id, at the token after `transform`.
+Mat4 Parser::transform_block() {
+  const Token t = peek();
+  if (t.kind == TokenKind::Identifier && !t.is_word("translate")) {
+    const Value* v = lookup(t.text);
+    if (v) {
+      next();
+      if (v->type != Value::Type::Transform) fail_at(t, "\"" + t.text + "\" is a " + type_name(v->type) + ", not a transform");
+      return v->transform;
+    }
+  }
+  expect("{");
+  Mat4 m(1.0);
+  for (;;) {
+    const Token& u = peek();
+    if (u.is("}")) break;
+    if (u.is_word("inverse")) {
+      next();
+      m = glm::inverse(m);
+      continue;
+    }
+    if (u.kind == TokenKind::Identifier) {
+      const Value* v = lookup(u.text);
+      if (v && v->type == Value::Type::Transform) {
+        next();
+        m = v->transform * m;
+        continue;
+      }
+    }
+    if (!transform_modifier(m)) fail_at(u, "expected a transformation, found " + u.describe());
+  }
+  expect("}");
+  if (std::abs(glm::determinant(m)) < 1e-300) fail("this transform is singular");
+  return m;
+}
+
+void Parser::object_modifiers(Object& o) {
+  int textures = 0;
+  for (;;) {
+    const Token t = peek();
+    if (t.is("}")) {
+      next();
+      return;
+    }
+    if (t.kind != TokenKind::Identifier) fail_at(t, "expected an object modifier or '}', found " + t.describe());
+    Mat4 m(1.0);
+    if (transform_modifier(m)) {
+      o.transform = m * o.transform;
+      continue;
+    }
+    const std::string& w = t.text;
+    if (w == "texture") {
+      next();
+      if (++textures > 1) unsupported("layered textures (several texture { } on one object)");
+      attach_texture(o, texture_block());
+    } else if (w == "pigment" || w == "finish" || w == "normal") {
+      // Parts of the object's own texture.
+      next();
+      auto tex = std::make_shared<Texture>(o.texture ? *o.texture : *default_texture());
+      if (w == "pigment") tex->pigment = pigment_block();
+      if (w == "finish") {
+        expect("{");
+        finish_block(tex->finish);
+      }
+      if (w == "normal") normal_block();
+      if (!o.texture) attach_texture(o, tex);
+      else o.texture = tex;
+    } else if (w == "interior") {
+      next();
+      o.interior = interior_block();
+    } else if (w == "material") {
+      next();
+      material_block(o);
+    } else if (w == "inverse") {
+      next();
+      o.inverse = !o.inverse;
+    } else if (w == "hollow" || w == "no_shadow" || w == "no_image" || w == "no_reflection" ||
+               w == "double_illuminate" || w == "sturm" || w == "open" || w == "no_radiosity" ||
+               w == "smooth" || w == "split_union" || w == "cutaway_textures") {
+      next();
+      bool on = true;
+      const Token& b = peek();
+      if (w == "hollow" || w == "sturm" || w == "split_union" || w == "open") {
+        if (b.is_word("on") || b.is_word("off") || b.is_word("true") || b.is_word("false") ||
+            b.is_word("yes") || b.is_word("no") || b.kind == TokenKind::Number)
+          on = float_expr() != 0;
+      }
+      if (w == "no_shadow" || w == "no_image" || w == "no_reflection")
+        drop(w + " (glint's shapes are seen by every kind of ray)");
+      if (w == "open") o.params["open"] = on;
+    } else if (w == "bounded_by") {
+      // Only a speed-up in POV-Ray; Embree bounds every object itself.
+      next();
+      expect("{");
+      while (!accept("}")) {
+        if (peek().is_word("clipped_by")) {
+          next();
+          continue;
+        }
+        object_item();
+      }
+    } else if (w == "clipped_by") {
+      next();
+      clipped_by(o);
+    } else if (w == "photons" || w == "radiosity") {
+      // Object-level photon and radiosity settings do nothing without the global ones, which
+      // are refused where they are given.
+      next();
+      skip_block();
+    } else if (w == "inside_vector") {
+      next();
+      vector_expr();
+    } else if (w == "hierarchy") {
+      next();
+      if (peek().kind == TokenKind::Number || peek().is_word("on") || peek().is_word("off")) float_expr();
+    } else if (w == "uv_mapping" || w == "interior_texture") {
+      unsupported(w);
+    } else {
+      const Value* v = lookup(w);
+      if (v) fail_at(t, "a " + std::string(type_name(v->type)) + " identifier (\"" + w +
+                            "\") cannot stand alone in an object; wrap it (texture { " + w + " }, ...)");
+      unsupported("\"" + w + "\" in an object");
+    }
+  }
+}
+
+void Parser::clipped_by(Object& o) {
+  expect("{");
+  if (o.type != "quadric") unsupported("clipped_by (except a box around a quadric)");
+  const Token t = peek();
+  if (!t.is_word("box")) unsupported("clipped_by with anything but a box");
+  auto b = object_item();
+  expect("}");
+  if (b->transform != Mat4(1.0) || b->texture) unsupported("a clipping box with its own transform or texture");
+  o.params["bounds_min"] = b->params["min"];  // both in the quadric's own space
+  o.params["bounds_max"] = b->params["max"];
+}
+
+void Parser::skip_block() {
+  expect("{");
+  int depth = 1;
+  while (depth > 0) {
+    const Token t = next();
+    if (t.kind == TokenKind::End) fail("this block is never closed");
+    if (t.is("{")) ++depth;
+    if (t.is("}")) --depth;
+  }
+}
+
+}  // namespace glint::pov

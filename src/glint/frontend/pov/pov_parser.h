@@ -1,0 +1,210 @@
+// The parser of POV-Ray 3.7's scene description language. It runs the language as POV-Ray does,
+// while reading (directives, macros, loops, expressions), and collects the scene's items: the
+// camera, lights, objects and settings. pov_scene.h turns those into a glint scene document.
+//
+// One class, in files by job: pov_language.cpp (token stream, directives, identifiers, macros),
+// pov_expressions.cpp (float, vector, colour and string expressions), pov_objects.cpp (shapes,
+// CSG, object modifiers), pov_textures.cpp (texture, pigment, finish, interior) and
+// pov_scene_items.cpp (camera, lights, global settings, background).
+#pragma once
+
+#include "glint/frontend/pov/pov_lexer.h"
+#include "glint/frontend/pov/pov_values.h"
+
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace glint::pov {
+
+struct Options {
+  std::vector<std::filesystem::path> include_dirs;  // searched after the scene's own folder
+  bool lenient = false;                             // unsupported features: warn and drop
+  double clock = 0;
+  int image_width = 320, image_height = 240;        // image_width/image_height in the scene
+};
+
+// A feature glint does not translate. In lenient mode it becomes a warning and the item is
+// dropped; otherwise it is the scene's error.
+class Unsupported : public SceneError {
+ public:
+  using SceneError::SceneError;
+};
+
+// What a scene file says, once run.
+struct ParsedScene {
+  std::optional<Camera> camera;
+  std::vector<std::shared_ptr<const Light>> lights;
+  std::vector<std::shared_ptr<const Object>> objects;
+  Color5 background{0, 0, 0, 0, 0};
+  std::optional<SourceLocation> sky_sphere;  // given (glint translates only a plain background)
+  std::optional<double> assumed_gamma;
+  double version = 3.7;
+  bool version_given = false;
+  int max_trace_level = 5;
+  double adc_bailout = 1.0 / 255;
+  Vec3 ambient_light{1.0};
+  std::vector<std::string> messages;  // #warning, #debug and lenient drops: "file:line: text"
+  std::vector<std::filesystem::path> inputs;  // every file read
+};
+
+class Parser {
+ public:
+  explicit Parser(Options options) : options_(std::move(options)) {}
+  // Runs the scene file. Throws SceneError (file and line) on a syntax or type error, an
+  // unknown identifier, #error, a runaway loop or recursion, or (unless lenient) Unsupported.
+  ParsedScene parse_file(const std::filesystem::path& path);
+  ParsedScene parse_text(const std::string& text, const std::string& name, const std::filesystem::path& dir);
+
+ private:
+  // ---- pov_language.cpp: tokens, directives, identifiers, macros
+  struct Block {
+    enum Kind { If, Else, While, For, Switch } kind;
+    explicit Block(Kind k) : kind(k) {}
+    size_t start = 0;  // While/For: the token after the condition's ')' to loop back to
+    size_t condition = 0;
+    std::string counter;
+    double end = 0, step = 1;
+  };
+  struct Scope {
+    std::map<std::string, Value> values;
+  };
+  struct Frame {
+    std::shared_ptr<const TokenFile> file;
+    size_t pos = 0;
+    bool is_macro = false, standard_include = false, opens_scope = false;
+    std::vector<Block> blocks;
+    std::filesystem::path dir;
+  };
+  struct Macro {
+    std::shared_ptr<const TokenFile> file;
+    size_t body = 0;
+    std::vector<std::string> params;
+    std::filesystem::path dir;
+    int line = 0;
+  };
+
+  void run();
+  const Token& peek();  // runs directives and expands macros until a plain token is next
+  Token next();
+  const Token& raw_peek() const { return frames_.back().file->tokens[frames_.back().pos]; }
+  Token raw_next();
+  SourceLocation here() const;
+  [[noreturn]] void fail(const std::string& message) const;
+  [[noreturn]] void fail_at(const Token& t, const std::string& message) const;
+  [[noreturn]] void unsupported(const std::string& feature) const;
+  void expect(const char* symbol);
+  bool accept(const char* symbol);
+  bool accept_word(const char* word);
+  std::string expect_identifier();
+  void count_step();
+  SourceLocation here_of(const Token& t) const;
+  void skip_balanced();                 // raw: a keyword's { ... }
+  void drop(const std::string& feature);  // lenient: a warning; else Unsupported
+  void drop_block_or_refuse(const SourceLocation& where, const std::string& feature);
+
+  void directive(const Token& t);
+  void declare(bool local);
+  void include(const std::string& name);
+  void push_file(std::shared_ptr<const TokenFile> file, const std::filesystem::path& dir, bool standard);
+  void if_directive(bool taken);
+  void skip_branch(bool to_end_only);
+  void end_directive();
+  void while_directive(size_t at);
+  void for_directive();
+  void switch_directive();
+  void macro_definition();
+  void call_macro(const std::string& name, const Macro& m);
+  void message_directive(const std::string& kind);
+  void default_directive();
+  void pop_frame();
+
+  const Value* lookup(const std::string& name) const;
+  Value* lookup_mutable(const std::string& name);
+  void assign(const std::string& name, Value value, bool local);
+  bool is_defined(const std::string& name) const;
+  const Value& identifier_value(const Token& t);
+  Value parse_rvalue();
+  void skip_rvalue();
+
+  // ---- pov_expressions.cpp
+  Value expression();          // any value (numbers, strings, items by identifier)
+  double float_expr();
+  Vec3 vector_expr();           // a float promotes to <f, f, f>
+  std::vector<double> vector_n(size_t n);
+  Color5 color_expr();          // `color ...`, `rgb ...`, an identifier, a float or vector
+  std::string string_expr();
+  Value conditional();
+  Value logical_or();
+  Value logical_and();
+  Value comparison();
+  Value additive();
+  Value multiplicative();
+  Value unary();
+  Value postfix(Value v);
+  Value primary();
+  Value vector_literal();
+  Value color_literal(bool bare_float_is_rgb);
+  double float_expr_additive();
+  Value builtin(const std::string& name, bool& found);
+  Value array_value();
+  std::vector<double> as_vector(const Value& v, size_t n) const;
+  double as_float(const Value& v) const;
+
+  // ---- pov_objects.cpp
+  bool is_object_keyword(const std::string& word) const;
+  std::shared_ptr<const Object> object_item();  // at the keyword
+  std::shared_ptr<Object> shape(const std::string& keyword);
+  std::shared_ptr<Object> csg(const std::string& op);
+  void polygon_points(Object& o);
+  void triangles(Object& o, bool smooth);
+  void set_mesh_normals(Object& o, bool smooth);
+  void mesh_body(Object& o);
+  void mesh2_body(Object& o);
+  bool peek_after_comma_is_vector();
+  void bicubic_patch_body(Object& o);
+  void object_modifiers(Object& o);
+  void clipped_by(Object& o);
+  bool transform_modifier(Mat4& m);
+  Mat4 transform_block();
+  void skip_block();  // a { ... } glint ignores
+
+  // ---- pov_textures.cpp
+  std::shared_ptr<const Texture> texture_block();
+  std::shared_ptr<const Pigment> pigment_block();
+  void pigment_body(Pigment& p);
+  void finish_block(Finish& f);
+  void normal_block();
+  Interior interior_block();
+  void material_block(Object& o);
+  void attach_texture(Object& o, std::shared_ptr<const Texture> t);
+  std::shared_ptr<const Texture> default_texture() const;
+
+  // ---- pov_scene_items.cpp
+  Camera camera_block();
+  std::shared_ptr<const Light> light_block();
+  void global_settings();
+  void background();
+  void sky_sphere();
+  void top_level_item();
+
+  Options options_;
+  ParsedScene scene_;
+  std::filesystem::path scene_dir_;
+  std::vector<std::shared_ptr<const TokenFile>> files_;
+  std::map<std::string, std::shared_ptr<const TokenFile>> include_cache_;
+  std::vector<Frame> frames_;
+  std::vector<Scope> scopes_;  // [0]: the global scope
+  std::map<std::string, Macro> macros_;
+  std::shared_ptr<Texture> default_texture_;
+  std::map<int, uint64_t> random_streams_;
+  std::vector<Vec3> mesh_normals_;  // the corner normals of the mesh being read
+  int macro_depth_ = 0;
+  int no_greater_ = 0;          // inside <...> a '>' ends the vector, not a comparison
+  uint64_t steps_ = 0;
+};
+
+}  // namespace glint::pov

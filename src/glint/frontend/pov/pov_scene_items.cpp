@@ -1,0 +1,263 @@
+// The scene's top level: camera, light sources, global settings, background and sky
+// (docs/povray_import.md, "Scene").
+#include "glint/frontend/pov/pov_parser.h"
+
+namespace glint::pov {
+
+void Parser::top_level_item() {
+  const Token t = peek();
+  const size_t depth = frames_.size();
+  const Frame saved = frames_.back();
+  const size_t scopes = scopes_.size();
+  try {
+    if (t.kind != TokenKind::Identifier) fail_at(t, "expected a scene item, found " + t.describe());
+    const std::string& w = t.text;
+    if (is_object_keyword(w)) {
+      scene_.objects.push_back(object_item());
+    } else if (w == "camera") {
+      next();
+      scene_.camera = camera_block();
+    } else if (w == "light_source") {
+      next();
+      scene_.lights.push_back(light_block());
+    } else if (w == "global_settings") {
+      next();
+      global_settings();
+    } else if (w == "background") {
+      next();
+      background();
+    } else if (w == "sky_sphere") {
+      next();
+      sky_sphere();
+    } else if (w == "fog" || w == "rainbow" || w == "media" || w == "photons" || w == "radiosity") {
+      unsupported(w);
+    } else if (lookup(w)) {
+      fail_at(t, "\"" + w + "\" cannot stand alone at the top level; use object { " + w + " } (or camera, light_source...)");
+    } else {
+      fail_at(t, "expected a scene item (an object, camera, light_source, ...), found " + t.describe());
+    }
+  } catch (const Unsupported& e) {
+    if (!options_.lenient) throw;
+    // Lenient: say what is dropped and go on after the item. Only an item that starts in the
+    // scene's own text can be skipped cleanly.
+    while (frames_.size() > depth) pop_frame();
+    scopes_.resize(scopes);
+    frames_.back() = saved;
+    no_greater_ = 0;
+    scene_.messages.push_back(e.where().str() + ": warning: " + e.message() + " (dropped: --pov-lenient)");
+    raw_next();
+    if (raw_peek().is("{")) skip_balanced();
+  }
+}
+
+void Parser::skip_balanced() {
+  int depth = 0;
+  do {
+    const Token t = raw_next();
+    if (t.kind == TokenKind::End) return;
+    if (t.is("{")) ++depth;
+    if (t.is("}")) --depth;
+  } while (depth > 0);
+}
+
+void Parser::drop(const std::string& feature) {
+  if (!options_.lenient) unsupported(feature);
+  scene_.messages.push_back(here().str() + ": warning: " + feature + " is not supported yet (dropped: --pov-lenient)");
+}
+
+// After a block's '{': skips to its '}' (lenient) or refuses the feature.
+void Parser::drop_block_or_refuse(const SourceLocation& where, const std::string& feature) {
+  if (!options_.lenient) throw Unsupported(where, feature + " is not supported yet");
+  scene_.messages.push_back(where.str() + ": warning: " + feature + " is not supported yet (dropped: --pov-lenient)");
+  int depth = 1;
+  while (depth > 0) {
+    const Token t = next();
+    if (t.kind == TokenKind::End) fail("this block is never closed");
+    if (t.is("{")) ++depth;
+    if (t.is("}")) --depth;
+  }
+}
+
+Camera Parser::camera_block() {
+  expect("{");
+  Camera c;
+  c.where = here();
+  const Token first = peek();
+  if (first.kind == TokenKind::Identifier && lookup(first.text)) {
+    const Value& v = identifier_value(first);
+    if (v.type == Value::Type::Camera) {
+      next();
+      c = *v.camera;
+    }
+  }
+  for (;;) {
+    const Token k = peek();
+    if (k.is("}")) break;
+    Mat4 m(1.0);
+    if (transform_modifier(m)) {
+      c.transform = m * c.transform;
+      continue;
+    }
+    next();
+    const std::string& w = k.text;
+    if (w == "perspective" || w == "orthographic") {
+      c.kind = w;
+    } else if (w == "fisheye" || w == "ultra_wide_angle" || w == "omnimax" || w == "panoramic" || w == "cylinder" ||
+               w == "spherical" || w == "mesh_camera") {
+      unsupported("the " + w + " camera");
+    } else if (w == "location") {
+      c.location = vector_expr();
+    } else if (w == "look_at") {
+      c.look_at = vector_expr();
+    } else if (w == "right") {
+      c.right = vector_expr();
+    } else if (w == "up") {
+      c.up = vector_expr();
+    } else if (w == "direction") {
+      c.direction = vector_expr();
+    } else if (w == "sky") {
+      c.sky = vector_expr();
+    } else if (w == "angle") {
+      c.angle = float_expr();
+      if (accept(",")) float_expr();  // the vertical angle: POV-Ray uses it for spherical cameras only
+    } else if (w == "aperture") {
+      c.aperture = float_expr();
+    } else if (w == "focal_point") {
+      c.focal_point = vector_expr();
+    } else if (w == "blur_samples") {
+      float_expr();
+      if (accept(",")) float_expr();
+    } else if (w == "confidence" || w == "variance") {
+      float_expr();
+    } else if (w == "normal") {
+      normal_block();
+    } else {
+      fail_at(k, "expected a camera item or '}', found " + k.describe());
+    }
+  }
+  expect("}");
+  return c;
+}
+
+std::shared_ptr<const Light> Parser::light_block() {
+  expect("{");
+  auto l = std::make_shared<Light>();
+  l->where = here();
+  const Token first = peek();
+  if (first.kind == TokenKind::Identifier && lookup(first.text) && lookup(first.text)->type == Value::Type::Light) {
+    next();
+    *l = *identifier_value(first).light;
+  } else {
+    l->location = vector_expr();
+    accept(",");
+    l->color = color_expr();
+  }
+  for (;;) {
+    const Token k = peek();
+    if (k.is("}")) break;
+    Mat4 m(1.0);
+    if (transform_modifier(m)) {
+      l->transform = m * l->transform;
+      continue;
+    }
+    next();
+    const std::string& w = k.text;
+    if (w == "color" || w == "colour") {
+      l->color = color_expr();  // the rest of the colour
+    } else if (w == "spotlight") {
+      l->kind = "spotlight";
+    } else if (w == "point_at") {
+      l->point_at = vector_expr();
+    } else if (w == "radius") {
+      l->radius = float_expr();
+    } else if (w == "falloff") {
+      l->falloff = float_expr();
+    } else if (w == "tightness") {
+      l->tightness = float_expr();
+    } else if (w == "parallel") {
+      l->parallel = true;
+    } else if (w == "shadowless") {
+      l->shadowless = true;
+    } else if (w == "fade_distance") {
+      l->fade_distance = float_expr();
+    } else if (w == "fade_power") {
+      l->fade_power = float_expr();
+    } else if (w == "media_interaction" || w == "media_attenuation") {
+      const Token& b = peek();
+      if (b.kind == TokenKind::Number || b.is_word("on") || b.is_word("off")) float_expr();
+    } else if (w == "photons") {
+      skip_block();
+    } else if (w == "area_light" || w == "looks_like" || w == "projected_through" || w == "cylinder" ||
+               w == "circular" || w == "orient" || w == "jitter" || w == "adaptive" || w == "area_illumination") {
+      unsupported(w + " in a light_source");
+    } else {
+      fail_at(k, "expected a light_source item or '}', found " + k.describe());
+    }
+  }
+  expect("}");
+  return l;
+}
+
+void Parser::global_settings() {
+  expect("{");
+  for (;;) {
+    const Token k = next();
+    if (k.is("}")) return;
+    const std::string& w = k.text;
+    if (w == "assumed_gamma") {
+      scene_.assumed_gamma = float_expr();
+    } else if (w == "max_trace_level") {
+      scene_.max_trace_level = int(float_expr());
+    } else if (w == "adc_bailout") {
+      scene_.adc_bailout = float_expr();
+    } else if (w == "ambient_light") {
+      const Color5 c = color_expr();
+      scene_.ambient_light = Vec3(c[0], c[1], c[2]);
+    } else if (w == "max_intersections" || w == "number_of_waves" || w == "noise_generator" || w == "hf_gray_16" ||
+               w == "mm_per_unit") {
+      if (peek().kind == TokenKind::Number || peek().is("(") || peek().kind == TokenKind::Identifier) float_expr();
+    } else if (w == "charset") {
+      next();
+    } else if (w == "irid_wavelength") {
+      color_expr();
+    } else if (w == "radiosity" || w == "photons" || w == "subsurface") {
+      const SourceLocation where = here();
+      expect("{");
+      drop_block_or_refuse(where, "global_settings " + w);
+    } else {
+      fail_at(k, "expected a global setting or '}', found " + k.describe());
+    }
+  }
+}
+
+void Parser::background() {
+  expect("{");
+  scene_.background = color_expr();
+  expect("}");
+}
+
+// A sky_sphere of one plain colour is a background; a gradient is not translated yet.
+void Parser::sky_sphere() {
+  const SourceLocation where = here();
+  expect("{");
+  std::shared_ptr<const Pigment> pigment;
+  for (;;) {
+    Mat4 m(1.0);
+    if (transform_modifier(m)) continue;  // a plain colour looks the same turned any way
+    const Token k = next();
+    if (k.is("}")) break;
+    if (k.is_word("pigment")) {
+      if (pigment) unsupported("a sky_sphere of several pigments");
+      pigment = pigment_block();
+    } else if (k.is_word("emission")) {
+      color_expr();
+    } else {
+      fail_at(k, "expected pigment or a transformation in sky_sphere, found " + k.describe());
+    }
+  }
+  if (!pigment) return;
+  if (!pigment->pattern.empty()) throw Unsupported(where, "a sky_sphere with a pigment pattern is not supported yet");
+  scene_.background = pigment->color;
+}
+
+}  // namespace glint::pov

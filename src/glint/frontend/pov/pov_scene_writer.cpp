@@ -1,0 +1,426 @@
+// What a .pov file describes, written as a glint scene document (docs/povray_import.md,
+// "Mapping"). POV-Ray is left-handed and glint right-handed: every point and direction is
+// mirrored in z (S = diag(1, 1, -1)), every matrix M becomes S M S, and the image is the same.
+#include "glint/frontend/pov_scene.h"
+
+#include "glint/frontend/pov/pov_parser.h"
+#include "glint/frontend/pov/pov_transforms.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+namespace glint {
+
+namespace fs = std::filesystem;
+
+bool is_pov_path(const fs::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return ext == ".pov";
+}
+
+std::vector<fs::path> standard_pov_include_dirs() {
+  std::vector<fs::path> candidates;
+  if (const char* env = std::getenv("GLINT_POV_INCLUDE"); env && *env) candidates.emplace_back(env);
+  candidates.insert(candidates.end(), {"/usr/share/povray-3.7/include", "/usr/local/share/povray-3.7/include",
+                                       "/usr/share/povray/include"});
+  std::vector<fs::path> out;
+  for (const auto& c : candidates) {
+    std::error_code ec;
+    if (fs::is_directory(c, ec)) out.push_back(c);
+  }
+  return out;
+}
+
+namespace {
+
+using pov::Object;
+using pov::Unsupported;
+
+Vec3 mirror(const Vec3& v) { return {v.x, v.y, -v.z}; }
+Mat4 mirror(const Mat4& m) {
+  const Mat4 s = pov::scaling({1, 1, -1});
+  return s * m * s;
+}
+Json vec(const Vec3& v) { return Json::array({v.x, v.y, v.z}); }
+Vec3 vec_of(const Json& j) { return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()}; }
+Json rgb(const pov::Color5& c) {
+  if (c[0] == c[1] && c[1] == c[2]) return c[0];
+  return Json::array({c[0], c[1], c[2]});
+}
+Json rgb(const Vec3& c) {
+  if (c.x == c.y && c.y == c.z) return c.x;
+  return vec(c);
+}
+
+// glint's "matrix" transform step: 16 numbers row by row (glm stores columns).
+Json matrix_steps(const Mat4& m) {
+  if (m == Mat4(1.0)) return Json::array();
+  Json rows = Json::array();
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) rows.push_back(m[c][r]);
+  return Json::array({Json{{"matrix", rows}}});
+}
+
+// A uniform scale s > 0 and nothing else; 0 when it is not one.
+double uniform_scale(const Mat4& m) {
+  const double s = m[0][0];
+  const double tol = 1e-9 * std::max(1.0, std::abs(s));
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) {
+      const double want = r != c ? 0.0 : (r == 3 ? 1.0 : s);
+      if (std::abs(m[c][r] - want) > tol) return 0;
+    }
+  return s > 0 ? s : 0;
+}
+
+class Writer {
+ public:
+  Writer(const pov::ParsedScene& scene, int width, int height) : scene_(scene), width_(width), height_(height) {}
+
+  Json write() {
+    Json root = Json::object();
+    root["film"] = {{"width", width_}, {"height", height_}, {"spp", 1}};
+    root["integrator"] = {{"type", "whitted"},
+                          {"max_depth", std::clamp(scene_.max_trace_level, 1, 256)},
+                          {"cutoff", std::max(0.0, scene_.adc_bailout)}};
+    root["background"] = rgb(scene_.background);
+    root["ambient_light"] = rgb(scene_.ambient_light);
+    root["camera"] = camera();
+    locate("/camera", scene_.camera ? scene_.camera->where : SourceLocation{});
+    lights_ = Json::array();
+    shapes_ = Json::array();
+    materials_ = Json::object();
+    for (const auto& l : scene_.lights) light(*l, Mat4(1.0));
+    for (const auto& o : scene_.objects) top_level(*o, Mat4(1.0), nullptr, Mat4(1.0), std::nullopt);
+    root["materials"] = materials_;
+    root["shapes"] = shapes_;
+    root["lights"] = lights_;
+    if (scene_.assumed_gamma && std::abs(*scene_.assumed_gamma - 1) > 1e-9)
+      warnings.push_back("assumed_gamma " + std::to_string(*scene_.assumed_gamma) +
+                         ": POV-Ray works on these colours in a gamma space; glint reads them as linear light");
+    else if (!scene_.assumed_gamma && scene_.version < 3.7)
+      warnings.push_back("a scene for POV-Ray " + std::to_string(scene_.version).substr(0, 3) +
+                         " without assumed_gamma: POV-Ray writes its colours without gamma handling; glint reads "
+                         "them as linear light");
+    return root;
+  }
+
+  std::vector<std::pair<std::string, SourceLocation>> locations;  // JSON pointer, outermost first
+  std::vector<std::string> warnings;
+
+ private:
+  void locate(const std::string& pointer, const SourceLocation& where) {
+    if (!where.file.empty()) locations.emplace_back(pointer, where);
+  }
+
+  // ---- camera (docs/povray_model.md section 1)
+  Json camera() {
+    const pov::Camera c = scene_.camera.value_or(pov::Camera{});
+    if (c.kind == "orthographic") throw Unsupported(c.where, "the orthographic camera is not supported yet");
+    Vec3 d = c.direction, r = c.right, u = c.up;
+    if (c.angle) {
+      if (!(*c.angle > 0 && *c.angle < 180)) throw SceneError(c.where, "camera angle must be in (0, 180)");
+      d = glm::normalize(d) * glm::length(r) / (2 * std::tan(radians(*c.angle) / 2));
+    }
+    if (c.look_at) {
+      const double h = glm::dot(glm::cross(u, d), r) < 0 ? -1.0 : 1.0;
+      const Vec3 view = *c.look_at - c.location;
+      if (glm::length(view) == 0) throw SceneError(c.where, "the camera's look_at is its location");
+      const Vec3 dh = glm::normalize(view);
+      const Vec3 side = glm::cross(c.sky, dh);
+      if (glm::length(side) < 1e-12) throw SceneError(c.where, "the camera looks along its sky vector");
+      r = glm::normalize(side) * glm::length(r) * h;
+      u = glm::normalize(glm::cross(dh, glm::normalize(side))) * glm::length(u);
+      d = dh * glm::length(d);
+    }
+    const Vec3 loc = pov::apply_point(c.transform, c.location);
+    d = pov::apply_vector(c.transform, d);
+    r = pov::apply_vector(c.transform, r);
+    u = pov::apply_vector(c.transform, u);
+    if (glm::length(d) == 0 || glm::length(r) == 0 || glm::length(u) == 0)
+      throw SceneError(c.where, "the camera's direction, right and up must not be zero");
+    const double tol = 1e-6;
+    if (std::abs(glm::dot(glm::normalize(d), glm::normalize(r))) > tol ||
+        std::abs(glm::dot(glm::normalize(d), glm::normalize(u))) > tol ||
+        std::abs(glm::dot(glm::normalize(r), glm::normalize(u))) > tol)
+      throw Unsupported(c.where, "a camera whose direction, right and up are not perpendicular is not supported yet");
+    if (glm::dot(glm::cross(u, d), r) < 0)
+      throw Unsupported(c.where, "a mirror-image camera (right against the left-handed convention) is not supported yet");
+    Json j = {{"type", "pinhole"},
+              {"position", vec(mirror(loc))},
+              {"look_at", vec(mirror(loc + d))},
+              {"up", vec(mirror(u))},
+              {"fov", 2 * std::atan(glm::length(u) / (2 * glm::length(d))) * 180 / kPi},
+              {"aspect", glm::length(r) / glm::length(u)}};
+    if (c.aperture > 0) {
+      j["type"] = "thin_lens";
+      j["aperture_radius"] = c.aperture / 4;  // section 1: the lens radius is aperture/4
+      j["focus_distance"] = c.focal_point ? glm::length(pov::apply_point(c.transform, *c.focal_point) - loc)
+                                          : glm::length(d);
+    }
+    return j;
+  }
+
+  // ---- lights (section 2)
+  void light(const pov::Light& l, const Mat4& parent) {
+    const Mat4 m = parent * l.transform;
+    const Vec3 at = pov::apply_point(m, l.location);
+    const Vec3 target = pov::apply_point(m, l.point_at);
+    if (l.fade_power > 0 && l.fade_distance != 0)
+      throw Unsupported(l.where, "light fade_distance and fade_power are not supported yet");
+    Json j;
+    const Json color = rgb(pov::Color5{l.color[0], l.color[1], l.color[2], 0, 0});
+    if (l.parallel) {
+      if (l.kind == "spotlight") throw Unsupported(l.where, "a parallel spotlight is not supported yet");
+      if (l.shadowless) throw Unsupported(l.where, "a shadowless parallel light is not supported yet");
+      if (glm::length(target - at) == 0) throw SceneError(l.where, "a parallel light's point_at is its location");
+      j = {{"type", "directional"}, {"direction", vec(mirror(target - at))}, {"color", color}};
+    } else if (l.kind == "spotlight") {
+      if (glm::length(target - at) == 0) throw SceneError(l.where, "a spotlight's point_at is its location");
+      j = {{"type", "spot"},
+           {"position", vec(mirror(at))},
+           {"direction", vec(mirror(target - at))},
+           {"inner_angle", std::clamp(std::min(l.radius, l.falloff), 0.0, 180.0)},
+           {"outer_angle", std::clamp(l.falloff, 0.0, 180.0)},
+           {"tightness", l.tightness},
+           {"color", color},
+           {"shadows", !l.shadowless}};
+    } else {
+      j = {{"type", "point"}, {"position", vec(mirror(at))}, {"color", color}, {"shadows", !l.shadowless}};
+    }
+    if (l.shadowless)
+      warnings.push_back(l.where.str() + ": warning: a shadowless light: POV-Ray gives it no highlights, glint does");
+    locate("/lights/" + std::to_string(lights_.size()), l.where);
+    lights_.push_back(std::move(j));
+  }
+
+  // ---- objects (section 7)
+
+  // A top-level union only groups its parts: each becomes a shape of its own.
+  void top_level(const Object& o, const Mat4& parent, const pov::Texture* texture, const Mat4& texture_space,
+                 const std::optional<pov::Interior>& interior) {
+    const Mat4 world = parent * o.transform;
+    const pov::Texture* tex = o.texture ? o.texture.get() : texture;
+    // Where the texture sits, seen from this object's own space.
+    const Mat4 tex_space = o.texture ? o.texture_to_object : glm::inverse(o.transform) * texture_space;
+    const std::optional<pov::Interior> in = o.interior ? o.interior : interior;
+    for (const auto& l : o.lights) light(*l, world);
+    if (o.type == "union" && !o.inverse) {
+      for (const auto& c : o.children) top_level(*c, world, tex, tex_space, in);
+      return;
+    }
+    const std::string pointer = "/shapes/" + std::to_string(shapes_.size());
+    Json j = shape(o, world, tex, tex_space, in, pointer, true);
+    shapes_.push_back(std::move(j));
+  }
+
+  Json shape(const Object& o, const Mat4& transform, const pov::Texture* tex, const Mat4& tex_space,
+             const std::optional<pov::Interior>& interior, const std::string& pointer, bool top) {
+    locate(pointer, o.where);
+    Json j = {{"type", o.type}};
+    const Json& p = o.params;
+    if (o.type == "sphere") {
+      j["center"] = vec(mirror(vec_of(p["center"])));
+      j["radius"] = p["radius"];
+    } else if (o.type == "box") {
+      const Vec3 a = mirror(vec_of(p["min"])), b = mirror(vec_of(p["max"]));
+      j["min"] = vec(glm::min(a, b));
+      j["max"] = vec(glm::max(a, b));
+    } else if (o.type == "cylinder" || o.type == "cone") {
+      j["base"] = vec(mirror(vec_of(p["base"])));
+      j["cap"] = vec(mirror(vec_of(p["cap"])));
+      for (const char* k : {"radius", "base_radius", "cap_radius", "open"})
+        if (p.contains(k)) j[k] = p[k];
+    } else if (o.type == "plane") {
+      j["normal"] = vec(mirror(vec_of(p["normal"])));
+      j["offset"] = p["offset"];
+    } else if (o.type == "torus") {
+      j["major_radius"] = p["major_radius"];
+      j["minor_radius"] = p["minor_radius"];
+    } else if (o.type == "disc") {
+      j["center"] = vec(mirror(vec_of(p["center"])));
+      j["normal"] = vec(mirror(vec_of(p["normal"])));
+      j["radius"] = p["radius"];
+      if (p.contains("inner_radius")) j["inner_radius"] = p["inner_radius"];
+    } else if (o.type == "polygon" || o.type == "mesh" || o.type == "bezier_patch") {
+      for (auto it = p.begin(); it != p.end(); ++it) {
+        const std::string& k = it.key();
+        if (k == "positions" || k == "normals" || k == "points" || k == "holes") {
+          Json flat = it.value();
+          for (size_t i = 2; i < flat.size(); i += 3) flat[i] = -flat[i].get<double>();
+          j[k] = flat;
+        } else {
+          j[k] = it.value();
+        }
+      }
+    } else if (o.type == "quadric") {
+      if (!p.contains("bounds_min"))
+        throw Unsupported(o.where, "a quadric without clipped_by { box { ... } } is not supported yet "
+                                   "(glint's quadrics are bounded)");
+      Json k = p["coefficients"];
+      for (int i : {4, 5, 8}) k[size_t(i)] = -k[size_t(i)].get<double>();  // the terms odd in z
+      j["coefficients"] = k;
+      const Vec3 a = mirror(vec_of(p["bounds_min"])), b = mirror(vec_of(p["bounds_max"]));
+      j["bounds_min"] = vec(glm::min(a, b));
+      j["bounds_max"] = vec(glm::max(a, b));
+    } else {  // merge, intersection, difference, and a union inside one of them or inverted
+      j["type"] = "csg";
+      j["operation"] = o.type;
+      if (o.inverse) j["inverse"] = true;
+      Json parts = Json::array();
+      for (const auto& c : o.children) {
+        const pov::Texture* ct = c->texture ? c->texture.get() : tex;
+        const Mat4 cs = c->texture ? c->texture_to_object : glm::inverse(c->transform) * tex_space;
+        const std::optional<pov::Interior> ci = c->interior ? c->interior : interior;
+        parts.push_back(shape(*c, c->transform, ct, cs, ci, pointer + "/shapes/" + std::to_string(parts.size()), false));
+      }
+      if (!o.lights.empty() && !top) throw Unsupported(o.where, "a light_source inside a nested CSG is not supported yet");
+      j["shapes"] = parts;
+    }
+    if (o.inverse && j["type"] != "csg") {
+      if (interior && interior->ior != 1)
+        throw Unsupported(o.where, "inverse on a single clear object is not supported yet");
+    }
+    const Json steps = matrix_steps(mirror(transform));
+    if (!steps.empty()) j["transform"] = steps;
+    j["material"] = material(tex, tex_space, interior, o.where);
+    return j;
+  }
+
+  // ---- materials (section 3)
+
+  // A glint texture value for a pigment seen from object space through `space`.
+  Json pigment(const pov::Pigment* p, const Mat4& space, const SourceLocation& where) {
+    if (!p || p->pattern.empty()) return rgb(p ? p->color : pov::Color5{0, 0, 0, 0, 0});
+    if (p->pattern != "checker") throw Unsupported(p->where, "the pigment pattern " + p->pattern + " is not supported yet");
+    const Mat4 to_object = space * p->transform;
+    const double size = uniform_scale(to_object);
+    if (size == 0)
+      throw Unsupported(p->where, "a checker moved, turned or stretched relative to its object is not supported yet "
+                                  "(only a uniform scale is)");
+    for (const auto& e : p->entries)
+      if (!e->pattern.empty() || e->color[3] != 0 || e->color[4] != 0)
+        throw Unsupported(p->where, "a checker of patterns or clear colours is not supported yet");
+    (void)where;
+    // POV-Ray counts floor(a), a = z + 1e-10, where glint sees -z. Shifted by one cell less 2e-10,
+    // glint counts floor(1 - a) = -floor(a): the same parity, on the cell walls (z whole) too.
+    return {{"type", "checker"}, {"color1", rgb(p->entries[0]->color)}, {"color2", rgb(p->entries[1]->color)},
+            {"size", size}, {"offset", Json::array({0.0, 0.0, 1 - 2e-10})}};
+  }
+
+  std::string material(const pov::Texture* t, const Mat4& space, std::optional<pov::Interior> interior,
+                       const SourceLocation& where) {
+    static const pov::Texture plain;
+    const pov::Texture& tex = t ? *t : plain;
+    const pov::Finish& f = tex.finish;
+    const SourceLocation at = t ? tex.where : where;
+    if (tex.normal) throw Unsupported(*tex.normal, "normal patterns are not supported yet");
+    if (f.metallic != 0) throw Unsupported(f.where, "finish metallic is not supported yet");
+    if (f.emission != Vec3(0)) throw Unsupported(f.where, "finish emission is not supported yet");
+    if (f.reflection_exponent != 1) throw Unsupported(f.where, "reflection exponent is not supported yet");
+    if (f.reflection_metallic != 0) throw Unsupported(f.where, "reflection metallic is not supported yet");
+    if (!f.fresnel && f.reflection_min != f.reflection_max)
+      throw Unsupported(f.where, "variable reflection (reflection { min, max }) is not supported yet");
+    if (f.ior > 0 && !interior) {  // the pre-3.5 place of ior
+      interior = pov::Interior{};
+      interior->ior = f.ior;
+    }
+    const pov::Pigment* pg = tex.pigment.get();
+    const pov::Color5 c = pg && pg->pattern.empty() ? pg->color : pov::Color5{0, 0, 0, 0, 0};
+    const Mat4 pattern_space = space * tex.transform;
+    Json m;
+    if (c[3] == 0 && c[4] == 0) {
+      if (f.fresnel) {
+        if (f.diffuse != 0 || f.ambient != Vec3(0) || f.phong != 0 || f.specular != 0 || f.reflection_min != Vec3(0))
+          throw Unsupported(f.where, "fresnel reflection on a surface that is not a pure mirror is not supported yet");
+        m = {{"type", "mirror"}, {"tint", rgb(f.reflection_max)}, {"fresnel", true},
+             {"ior", interior ? interior->ior : 1.0}};
+      } else {
+        m = {{"type", "phong"},
+             {"color", pigment(pg, pattern_space, at)},
+             {"ambient", rgb(f.ambient)},
+             {"diffuse", f.diffuse},
+             {"brilliance", f.brilliance},
+             {"phong", f.phong},
+             {"phong_size", f.phong_size},
+             {"specular", f.specular},
+             {"roughness", f.roughness},
+             {"reflection", rgb(f.reflection_max)}};
+      }
+    } else {
+      if (std::abs(1 - c[3] - c[4]) > 1e-9)
+        throw Unsupported(pg->where, "a partly clear pigment (filter + transmit below 1) is not supported yet");
+      if (f.phong != 0 || f.specular != 0)
+        throw Unsupported(f.where, "highlights (phong, specular) on a clear surface are not supported yet");
+      if (!(f.fresnel && f.reflection_min == Vec3(0) && f.reflection_max == Vec3(1) && f.conserve_energy))
+        throw Unsupported(f.where, "a clear surface is supported only as glass: "
+                                   "reflection { 0, 1 fresnel on } conserve_energy");
+      const Vec3 tint = Vec3(c[0], c[1], c[2]) * c[3] + Vec3(c[4]);
+      m = {{"type", "glass"}, {"ior", interior ? interior->ior : 1.0}, {"tint", rgb(tint)}};
+      if (interior && interior->fade_distance != 0) {
+        if (interior->fade_power < 1000)
+          throw Unsupported(interior->where, "interior fade_power below 1000 is not supported yet (glint's "
+                                             "absorption is exponential)");
+        m["absorption"] = rgb((Vec3(1) - interior->fade_color) / interior->fade_distance);
+      }
+    }
+    const std::string key = m.dump();
+    auto it = material_names_.find(key);
+    if (it != material_names_.end()) return it->second;
+    const std::string name = "m" + std::to_string(material_names_.size());
+    material_names_[key] = name;
+    materials_[name] = m;
+    locate("/materials/" + name, at);
+    return name;
+  }
+
+  const pov::ParsedScene& scene_;
+  int width_, height_;
+  Json lights_, shapes_, materials_;
+  std::map<std::string, std::string> material_names_;
+};
+
+PovScene finish(pov::ParsedScene parsed, const std::string& name, const fs::path& dir,
+                const pov::Options& options) {
+  Writer w(parsed, options.image_width, options.image_height);
+  Json root = w.write();
+  PovScene out;
+  out.document = Document::from_json(std::move(root), name, dir);
+  for (const auto& [pointer, where] : w.locations) {
+    const Json& node = out.document->root().at(Json::json_pointer(pointer));
+    out.document->locate(node, where);
+  }
+  out.warnings = std::move(parsed.messages);
+  out.warnings.insert(out.warnings.end(), w.warnings.begin(), w.warnings.end());
+  out.inputs = std::move(parsed.inputs);
+  return out;
+}
+
+pov::Options parser_options(const PovImportOptions& options) {
+  pov::Options o;
+  o.include_dirs = options.include_dirs;
+  const auto standard = standard_pov_include_dirs();
+  o.include_dirs.insert(o.include_dirs.end(), standard.begin(), standard.end());
+  o.lenient = options.lenient;
+  o.clock = options.clock;
+  return o;
+}
+
+}  // namespace
+
+PovScene translate_pov_scene(const fs::path& path, const PovImportOptions& options) {
+  const pov::Options o = parser_options(options);
+  pov::ParsedScene parsed = pov::Parser(o).parse_file(path);
+  return finish(std::move(parsed), path.string(), path.parent_path(), o);
+}
+
+PovScene translate_pov_text(const std::string& text, const std::string& name, const fs::path& dir,
+                            const PovImportOptions& options) {
+  const pov::Options o = parser_options(options);
+  pov::ParsedScene parsed = pov::Parser(o).parse_text(text, name, dir);
+  return finish(std::move(parsed), name, dir, o);
+}
+
+}  // namespace glint

@@ -1,0 +1,345 @@
+// Textures: texture, pigment, finish, normal, interior and material blocks, and #default
+// (docs/povray_import.md, "Textures").
+#include "glint/frontend/pov/pov_parser.h"
+
+#include <set>
+
+namespace glint::pov {
+
+namespace {
+
+bool is_color_start(const Token& t) {
+  if (t.kind != TokenKind::Identifier) return t.is("<") || t.kind == TokenKind::Number;
+  const std::string& w = t.text;
+  return w == "color" || w == "colour" || w.rfind("rgb", 0) == 0 || w.rfind("srgb", 0) == 0 || w == "red" ||
+         w == "green" || w == "blue" || w == "filter" || w == "transmit";
+}
+
+// Patterns POV-Ray has and glint does not translate yet.
+const std::set<std::string>& later_patterns() {
+  static const std::set<std::string> s = {
+      "agate", "aoi", "average", "boxed", "bozo", "bumps", "cells", "crackle", "cylindrical", "density_file",
+      "dents", "facets", "function", "gradient", "granite", "hexagon", "image_map", "image_pattern", "leopard",
+      "marble", "mandel", "julia", "magnet", "onion", "object", "pavement", "planar", "quilted", "radial",
+      "ripples", "spherical", "spiral1", "spiral2", "spotted", "square", "tiling", "triangular", "waves", "wood",
+      "wrinkles", "cubic", "slope", "pigment_pattern", "color_map", "colour_map", "pigment_map", "brick"};
+  return s;
+}
+
+}  // namespace
+
+std::shared_ptr<const Texture> Parser::default_texture() const {
+  static const auto fallback = std::make_shared<const Texture>();
+  return default_texture_ ? default_texture_ : fallback;
+}
+
+// At '{' after `texture`.
+std::shared_ptr<const Texture> Parser::texture_block() {
+  expect("{");
+  auto t = std::make_shared<Texture>(*default_texture());
+  t->where = here();
+  const Token first = peek();
+  if (first.kind == TokenKind::Identifier && lookup(first.text)) {
+    const Value& v = identifier_value(first);
+    if (v.type == Value::Type::Texture) {
+      next();
+      *t = *v.texture;
+    }
+  }
+  if (first.kind == TokenKind::Identifier && later_patterns().count(first.text))
+    unsupported("texture patterns (texture { " + first.text + " ... })");
+  for (;;) {
+    const Token k = peek();
+    if (k.is("}")) break;
+    Mat4 m(1.0);
+    if (transform_modifier(m)) {
+      t->transform = m * t->transform;
+      continue;
+    }
+    next();
+    if (k.is_word("pigment")) {
+      // A pigment given after transforms of the texture is not moved by them.
+      auto p = std::make_shared<Pigment>(*pigment_block());
+      p->transform = glm::inverse(t->transform) * p->transform;
+      t->pigment = p;
+    } else if (k.is_word("finish")) {
+      expect("{");
+      finish_block(t->finish);
+    } else if (k.is_word("normal")) {
+      normal_block();
+    } else if (k.is_word("checker") || k.is_word("tiles") || k.is_word("material_map") || k.is_word("texture_map") ||
+               later_patterns().count(k.text)) {
+      unsupported("texture patterns (texture { " + k.text + " ... })");
+    } else {
+      fail_at(k, "expected pigment, finish, normal or a transformation in the texture, found " + k.describe());
+    }
+  }
+  expect("}");
+  return t;
+}
+
+// At `{` after `pigment`.
+std::shared_ptr<const Pigment> Parser::pigment_block() {
+  expect("{");
+  auto p = std::make_shared<Pigment>();
+  p->where = here();
+  pigment_body(*p);
+  expect("}");
+  return p;
+}
+
+void Parser::pigment_body(Pigment& p) {
+  const Token first = peek();
+  if (first.kind == TokenKind::Identifier && !is_color_start(first)) {
+    const std::string& w = first.text;
+    if (w == "checker") {
+      next();
+      p.pattern = "checker";
+      // POV-Ray's checker defaults to blue and green.
+      auto entry = [&](const Color5& c) {
+        auto e = std::make_shared<Pigment>();
+        e->color = c;
+        return e;
+      };
+      p.entries = {entry({0, 0, 1, 0, 0}), entry({0, 1, 0, 0, 0})};
+      for (size_t i = 0; i < 2; ++i) {
+        if (i == 1 && !accept(",")) {
+          if (!is_color_start(peek()) && !peek().is_word("pigment") &&
+              !(peek().kind == TokenKind::Identifier && lookup(peek().text) &&
+                lookup(peek().text)->type == Value::Type::Color))
+            break;
+        }
+        const Token& e = peek();
+        if (e.is_word("pigment")) {
+          next();
+          p.entries[i] = pigment_block();
+        } else if (is_color_start(e) || (e.kind == TokenKind::Identifier && lookup(e.text) &&
+                                         lookup(e.text)->type == Value::Type::Color)) {
+          p.entries[i] = entry(color_expr());
+        } else if (i == 0) {
+          break;
+        } else {
+          fail_at(e, "expected the checker's second colour, found " + e.describe());
+        }
+      }
+    } else if (later_patterns().count(w)) {
+      unsupported("the pigment pattern " + w);
+    } else if (lookup(w)) {
+      const Value& v = identifier_value(first);
+      if (v.type == Value::Type::Pigment) {
+        next();
+        p = *v.pigment;
+      } else if (v.type == Value::Type::Color) {
+        p.color = color_expr();
+      } else {
+        fail_at(first, "\"" + w + "\" is a " + type_name(v.type) + ", not a pigment or colour");
+      }
+    } else if (w != "quick_color" && w != "quick_colour" && w != "turbulence" && w != "translate" &&
+               w != "rotate" && w != "scale" && w != "matrix" && w != "transform") {
+      identifier_value(first);  // unknown identifier
+    }
+  } else if (is_color_start(first)) {
+    p.color = color_expr();
+  }
+  for (;;) {
+    const Token k = peek();
+    if (k.is("}")) return;
+    Mat4 m(1.0);
+    if (transform_modifier(m)) {
+      p.transform = m * p.transform;
+      continue;
+    }
+    next();
+    if (k.is_word("quick_color") || k.is_word("quick_colour")) {
+      color_expr();
+    } else if (k.is_word("turbulence") || k.is_word("warp") || k.is_word("octaves") || k.is_word("omega") ||
+               k.is_word("lambda") || k.is_word("frequency") || k.is_word("phase") || k.is_word("noise_generator")) {
+      unsupported(k.text + " in a pigment");
+    } else if (k.is_word("color_map") || k.is_word("colour_map") || k.is_word("pigment_map")) {
+      unsupported(k.text);
+    } else {
+      fail_at(k, "expected a pigment modifier or '}', found " + k.describe());
+    }
+  }
+}
+
+// At the token after `finish {`; ends after '}'.
+void Parser::finish_block(Finish& f) {
+  f.where = here();
+  const Token first = peek();
+  if (first.kind == TokenKind::Identifier && lookup(first.text)) {
+    const Value& v = identifier_value(first);
+    if (v.type == Value::Type::Finish) {
+      next();
+      f = *v.finish;
+    }
+  }
+  auto color3 = [&]() {
+    const Color5 c = color_expr();
+    return Vec3(c[0], c[1], c[2]);
+  };
+  auto flag = [&]() {
+    const Token& b = peek();
+    if (b.kind == TokenKind::Number || b.is_word("on") || b.is_word("off") || b.is_word("true") ||
+        b.is_word("false") || b.is_word("yes") || b.is_word("no") || b.is("("))
+      return float_expr() != 0;
+    return true;
+  };
+  for (;;) {
+    const Token k = next();
+    if (k.is("}")) return;
+    const std::string& w = k.text;
+    if (k.kind != TokenKind::Identifier) fail_at(k, "expected a finish item or '}', found " + k.describe());
+    if (w == "ambient") {
+      f.ambient = color3();
+    } else if (w == "emission") {
+      f.emission = color3();
+    } else if (w == "diffuse") {
+      if (accept_word("albedo")) unsupported("diffuse albedo");
+      f.diffuse = float_expr();
+      if (accept(",")) unsupported("a second diffuse value (back-lit diffuse)");
+    } else if (w == "brilliance") {
+      f.brilliance = float_expr();
+    } else if (w == "phong") {
+      if (accept_word("albedo")) unsupported("phong albedo");
+      f.phong = float_expr();
+    } else if (w == "phong_size") {
+      f.phong_size = float_expr();
+    } else if (w == "specular") {
+      if (accept_word("albedo")) unsupported("specular albedo");
+      f.specular = float_expr();
+    } else if (w == "roughness") {
+      f.roughness = float_expr();
+    } else if (w == "metallic") {
+      const Token& b = peek();
+      f.metallic = (b.kind == TokenKind::Number || b.is("(")) ? float_expr() : 1.0;
+    } else if (w == "reflection") {
+      if (accept("{")) {
+        const Vec3 a = color3();
+        if (accept(",")) {
+          f.reflection_min = a;
+          f.reflection_max = color3();
+        } else {
+          f.reflection_min = f.reflection_max = a;
+        }
+        for (;;) {
+          const Token r = next();
+          if (r.is("}")) break;
+          if (r.is_word("fresnel")) {
+            f.fresnel = flag();
+          } else if (r.is_word("falloff")) {
+            f.reflection_falloff = float_expr();
+          } else if (r.is_word("exponent")) {
+            f.reflection_exponent = float_expr();
+          } else if (r.is_word("metallic")) {
+            const Token& b = peek();
+            f.reflection_metallic = (b.kind == TokenKind::Number || b.is("(")) ? float_expr() : 1.0;
+          } else {
+            fail_at(r, "expected fresnel, falloff, exponent, metallic or '}' in reflection, found " + r.describe());
+          }
+        }
+        // `{ A fresnel }` alone means from 0 to A.
+        if (f.fresnel && f.reflection_min == f.reflection_max) f.reflection_min = Vec3(0);
+      } else {
+        f.reflection_min = f.reflection_max = color3();
+      }
+    } else if (w == "reflection_exponent") {
+      f.reflection_exponent = float_expr();
+    } else if (w == "conserve_energy") {
+      f.conserve_energy = flag();
+    } else if (w == "refraction") {
+      f.refraction = float_expr();
+    } else if (w == "ior") {
+      f.ior = float_expr();
+    } else if (w == "crand" || w == "irid" || w == "subsurface" || w == "caustics" || w == "fade_distance" ||
+               w == "fade_power") {
+      unsupported("finish " + w);
+    } else {
+      fail_at(k, "expected a finish item or '}', found " + k.describe());
+    }
+  }
+}
+
+// At '{' after `normal`. glint has no POV-Ray normal pattern yet; an empty block is fine.
+void Parser::normal_block() {
+  const SourceLocation where = here();
+  expect("{");
+  if (accept("}")) return;
+  drop_block_or_refuse(where, "normal patterns (normal { ... })");
+}
+
+Interior Parser::interior_block() {
+  expect("{");
+  Interior in;
+  in.where = here();
+  const Token first = peek();
+  if (first.kind == TokenKind::Identifier && lookup(first.text)) {
+    const Value& v = identifier_value(first);
+    if (v.type == Value::Type::Interior) {
+      next();
+      in = *v.interior;
+    }
+  }
+  for (;;) {
+    const Token k = next();
+    if (k.is("}")) return in;
+    const std::string& w = k.text;
+    if (w == "ior") {
+      in.ior = float_expr();
+    } else if (w == "fade_distance") {
+      in.fade_distance = float_expr();
+    } else if (w == "fade_power") {
+      in.fade_power = float_expr();
+    } else if (w == "fade_color" || w == "fade_colour") {
+      const Color5 c = color_expr();
+      in.fade_color = Vec3(c[0], c[1], c[2]);
+    } else if (w == "caustics" || w == "dispersion" || w == "dispersion_samples" || w == "media") {
+      unsupported("interior " + w);
+    } else {
+      fail_at(k, "expected ior, fade_distance, fade_power, fade_color or '}' in interior, found " + k.describe());
+    }
+  }
+}
+
+void Parser::material_block(Object& o) {
+  expect("{");
+  const Token first = peek();
+  if (first.kind == TokenKind::Identifier && lookup(first.text)) {
+    const Value& v = identifier_value(first);
+    if (v.type == Value::Type::Material) {
+      next();
+      if (v.material->texture) attach_texture(o, v.material->texture);
+      if (v.material->interior) o.interior = v.material->interior;
+    }
+  }
+  for (;;) {
+    const Token k = peek();
+    if (k.is("}")) break;
+    Mat4 m(1.0);
+    if (transform_modifier(m)) {
+      // A material's transforms move its texture, not the object.
+      if (o.texture) {
+        auto t = std::make_shared<Texture>(*o.texture);
+        t->transform = m * t->transform;
+        o.texture = t;
+      }
+      continue;
+    }
+    next();
+    if (k.is_word("texture")) {
+      attach_texture(o, texture_block());
+    } else if (k.is_word("interior")) {
+      o.interior = interior_block();
+    } else {
+      fail_at(k, "expected texture, interior or a transformation in material, found " + k.describe());
+    }
+  }
+  expect("}");
+}
+
+void Parser::attach_texture(Object& o, std::shared_ptr<const Texture> t) {
+  o.texture = std::move(t);
+  o.texture_to_object = glm::inverse(o.transform);
+}
+
+}  // namespace glint::pov

@@ -1,0 +1,146 @@
+// The values of POV-Ray's scene language: numbers, vectors, colours, strings and arrays, and the
+// scene items an identifier can hold (objects, textures, pigments, finishes, ...).
+//
+// Geometry is kept in POV-Ray's own left-handed coordinates; the one mirror into glint's
+// right-handed ones (z -> -z) happens when the scene is written out (pov_scene_writer.cpp).
+#pragma once
+
+#include "glint/contract/document.h"
+#include "glint/math/math.h"
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace glint::pov {
+
+// red green blue filter transmit
+using Color5 = std::array<double, 5>;
+
+struct Pigment {
+  std::string pattern;  // "" for a plain colour; "checker", "brick", ...
+  Color5 color{0, 0, 0, 0, 0};
+  std::vector<std::shared_ptr<const Pigment>> entries;  // the pattern's colours, in order
+  Vec3 brick_size{8, 3, 4.5};
+  double mortar = 0.5;
+  Mat4 transform{1.0};  // pattern space -> the space the pigment is written in
+  SourceLocation where;
+};
+
+struct Finish {
+  Vec3 ambient{0.1};
+  Vec3 emission{0.0};
+  double diffuse = 0.6, brilliance = 1, phong = 0, phong_size = 40, specular = 0, roughness = 0.05;
+  double metallic = 0;
+  Vec3 reflection_min{0.0}, reflection_max{0.0};
+  bool fresnel = false, conserve_energy = false;
+  double reflection_falloff = 1, reflection_exponent = 1, reflection_metallic = 0;
+  double refraction = 0, ior = 0;  // the pre-3.5 refraction in finish; 0: not given
+  SourceLocation where;
+};
+
+struct Interior {
+  double ior = 1;
+  double fade_distance = 0, fade_power = 0;
+  Vec3 fade_color{0.0};
+  bool caustics_or_dispersion = false;  // given and not translatable
+  SourceLocation where;
+};
+
+struct Texture {
+  std::shared_ptr<const Pigment> pigment;  // null: black
+  Finish finish;
+  std::optional<SourceLocation> normal;    // a normal pattern was given (glint maps none yet)
+  Mat4 transform{1.0};                     // applied after the pigment's own
+  SourceLocation where;
+};
+
+// material { texture {...} interior {...} }
+struct Material {
+  std::shared_ptr<const Texture> texture;
+  std::optional<Interior> interior;
+};
+
+struct Light;
+
+struct Object {
+  // A glint shape type ("sphere", "box", "mesh", ...) or a CSG operation ("union", "merge",
+  // "intersection", "difference").
+  std::string type;
+  Json params = Json::object();  // the shape's parameters in POV-Ray object space
+  std::vector<std::shared_ptr<const Object>> children;
+  std::vector<std::shared_ptr<const Light>> lights;  // light sources inside a CSG
+  Mat4 transform{1.0};                                // object space -> world (POV-Ray space)
+  std::shared_ptr<const Texture> texture;             // null: its CSG's, else the #default one
+  Mat4 texture_to_object{1.0};                        // where the texture's space sits in object space
+  std::optional<Interior> interior;
+  bool inverse = false, no_shadow = false, no_image = false, no_reflection = false;
+  SourceLocation where;
+};
+
+struct Light {
+  Vec3 location{0.0};
+  Color5 color{1, 1, 1, 0, 0};
+  std::string kind = "point";  // point, spotlight, parallel
+  Vec3 point_at{0, 0, 1};
+  double radius = 30, falloff = 45, tightness = 0;
+  bool shadowless = false, parallel = false;
+  double fade_distance = 0, fade_power = 0;
+  Mat4 transform{1.0};
+  SourceLocation where;
+};
+
+struct Camera {
+  std::string kind = "perspective";
+  Vec3 location{0, 0, 0}, direction{0, 0, 1}, up{0, 1, 0}, right{1.33, 0, 0}, sky{0, 1, 0};
+  std::optional<Vec3> look_at;
+  std::optional<double> angle;
+  double aperture = 0;
+  std::optional<Vec3> focal_point;
+  Mat4 transform{1.0};
+  SourceLocation where;
+};
+
+struct Array;
+
+// One value of the language.
+struct Value {
+  enum class Type {
+    Float, Vector, Color, String, Array, Object, Texture, Pigment, Finish, Interior, Material, Light, Camera,
+    Transform,
+    Unsupported,  // declared from a feature glint does not translate: an error only where it is used
+  };
+  Type type = Type::Float;
+  double f = 0;
+  std::vector<double> v;  // Vector: 2 to 5 components; Color: 5 (r g b f t)
+  std::string s;  // String: the text; Unsupported: the feature
+  SourceLocation where;  // Unsupported: where it was declared
+  std::shared_ptr<Array> array;  // shared: `#declare A[i] = ...` changes the array in place
+  std::shared_ptr<const Object> object;
+  std::shared_ptr<const Texture> texture;
+  std::shared_ptr<const Pigment> pigment;
+  std::shared_ptr<const Finish> finish;
+  std::shared_ptr<const Interior> interior;
+  std::shared_ptr<const Material> material;
+  std::shared_ptr<const Light> light;
+  std::shared_ptr<const Camera> camera;
+  Mat4 transform{1.0};
+
+  static Value number(double x) { Value r; r.f = x; return r; }
+  static Value vector(std::vector<double> c) { Value r; r.type = Type::Vector; r.v = std::move(c); return r; }
+  static Value color(const Color5& c) { Value r; r.type = Type::Color; r.v.assign(c.begin(), c.end()); return r; }
+  static Value string(std::string x) { Value r; r.type = Type::String; r.s = std::move(x); return r; }
+  bool is_numeric() const { return type == Type::Float || type == Type::Vector || type == Type::Color; }
+};
+
+struct Array {
+  std::vector<int> sizes;                      // one per dimension
+  std::vector<std::optional<Value>> items;     // row-major
+};
+
+// What a value is called in messages: "float", "vector", "object", ...
+const char* type_name(Value::Type t);
+
+}  // namespace glint::pov
