@@ -39,6 +39,18 @@ if(POVRAY)
   add_test(NAME pov.pattern_statistics
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/pov/pattern_statistics.py --glint $<TARGET_FILE:glint_app>)
   set_tests_properties(pov.pattern_statistics PROPERTIES LABELS pov TIMEOUT 300)
+  # POV-Ray's own bundled scenes (povray-examples) read from their .pov files: a fixed subset
+  # against thresholds, and the whole corpus behind "slow" (tools/pov_corpus.py, docs/pov_corpus.md).
+  set(_examples /usr/share/doc/povray/examples)
+  add_test(NAME pov.corpus_subset
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/pov_corpus.py --glint $<TARGET_FILE:glint_app>
+                   --scenes ${_examples} --check ${CMAKE_CURRENT_SOURCE_DIR}/pov/corpus_thresholds.json
+                   -o ${CMAKE_CURRENT_BINARY_DIR}/pov_corpus_subset)
+  set_tests_properties(pov.corpus_subset PROPERTIES LABELS pov TIMEOUT 900)
+  add_test(NAME pov.corpus_all
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/pov_corpus.py --glint $<TARGET_FILE:glint_app>
+                   --scenes ${_examples} -o ${CMAKE_CURRENT_BINARY_DIR}/pov_corpus_all)
+  set_tests_properties(pov.corpus_all PROPERTIES LABELS "pov;slow" TIMEOUT 7200)
 else()
   message(WARNING "povray not found: the POV-Ray comparison tests are left out (tools/setup.sh installs it)")
 endif()
@@ -48,6 +60,9 @@ endif()
 add_test(NAME pov.export_coverage COMMAND ${Python3_EXECUTABLE} -m unittest -v export_coverage_test
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/pov)
 set_tests_properties(pov.export_coverage PROPERTIES TIMEOUT 600 ENVIRONMENT "GLINT=$<TARGET_FILE:glint_app>")
+# The corpus runner's own logic (refusal parsing, the histogram, reports, thresholds).
+add_test(NAME pov.corpus_runner COMMAND ${Python3_EXECUTABLE} -m unittest -v pov_corpus_test
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/pov)
 
 # glint's path integrator against Mitsuba 3 on Lambertian, mirror and glass surfaces with a point
 # and an area light (tools/compare_mitsuba.py); skipped where mitsuba is not installed

@@ -15,6 +15,14 @@ mkdir -p "$artifacts"
 case $(basename "$fuzzer") in
   scene_fuzzer) find "$root/scenes" "$root/tests/bad" -name '*.json' -exec cp -t "$corpus" {} + ;;
   gltf_fuzzer) find "$root/scenes" "$root/tests/bad" \( -name '*.glb' -o -name '*.gltf' \) -exec cp -t "$corpus" {} + ;;
+  pov_fuzzer)
+    find "$root/tests/bad" -name '*.pov' -exec cp -t "$corpus" {} +
+    # POV-Ray's bundled scenes (povray-examples), those under 64 KiB, named by their path.
+    examples=/usr/share/doc/povray/examples
+    if [[ -d $examples ]]; then
+      while IFS= read -r f; do cp "$f" "$corpus/$(echo "${f#$examples/}" | tr / _)"; done \
+        < <(find "$examples" -name '*.pov' -size -64k)
+    fi ;;
 esac
 log="$artifacts/$(basename "$fuzzer").log"
 status=0

@@ -1,6 +1,6 @@
 """Runs glint on every broken input in this folder and checks the exact error each must give.
 
-Each case is NAME.json (a scene, rendered) or images/NAME.png|.exr (an image, read by
+Each case is NAME.json or NAME.pov (a scene, rendered) or images/NAME.png|.exr (an image, read by
 `glint info`), with NAME.err beside it: the lines that must appear after "glint: error: " (or
 "glint info: "), in order. NAME.args adds command-line arguments. Every case must exit with
 status 2 and never crash. Prints "N passed, M failed"."""
@@ -27,7 +27,7 @@ def run_case(case: Path, out_dir: str):
     args_file = case.with_suffix(".args")
     extra = substitute(args_file.read_text()).split() if args_file.is_file() else []
     rel = str(case.relative_to(HERE))
-    if case.suffix == ".json":
+    if case.suffix in (".json", ".pov"):
         cmd, prefix = [GLINT, "render", rel, "-o", out_dir, "--quiet", *extra], "glint: error: "
     else:
         cmd, prefix = [GLINT, "info", rel, *extra], "glint info: "
@@ -47,7 +47,7 @@ def run_case(case: Path, out_dir: str):
 
 
 def main():
-    cases = sorted(HERE.glob("*.json")) + sorted(p for p in (HERE / "images").iterdir() if p.suffix in (".png", ".exr"))
+    cases = sorted(HERE.glob("*.json")) + sorted(HERE.glob("*.pov")) + sorted(p for p in (HERE / "images").iterdir() if p.suffix in (".png", ".exr"))
     failures = []
     with tempfile.TemporaryDirectory(prefix="glint-bad-") as out_dir:
         for case in cases:

@@ -4,7 +4,7 @@
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "GLINT_FUZZ needs clang (CXX=clang++)")
 endif()
-foreach(_target scene_fuzzer gltf_fuzzer)
+foreach(_target scene_fuzzer gltf_fuzzer pov_fuzzer)
   add_executable(${_target} ${_target}.cpp)
   target_link_libraries(${_target} PRIVATE glint)
   target_compile_options(${_target} PRIVATE -fsanitize=fuzzer)
@@ -16,4 +16,6 @@ endforeach()
 # executions in all: the same work on any machine (about a minute under the sanitizers).
 add_test(NAME fuzz.scene COMMAND ${PROJECT_SOURCE_DIR}/tools/fuzz.sh $<TARGET_FILE:scene_fuzzer> 30000)
 add_test(NAME fuzz.gltf COMMAND ${PROJECT_SOURCE_DIR}/tools/fuzz.sh $<TARGET_FILE:gltf_fuzzer> 30000)
-set_tests_properties(fuzz.scene fuzz.gltf PROPERTIES TIMEOUT 300 LABELS fuzz)
+# The POV-Ray front end, seeded with the bad-input cases and POV-Ray's bundled scenes.
+add_test(NAME fuzz.pov COMMAND ${PROJECT_SOURCE_DIR}/tools/fuzz.sh $<TARGET_FILE:pov_fuzzer> 10000)
+set_tests_properties(fuzz.scene fuzz.gltf fuzz.pov PROPERTIES TIMEOUT 600 LABELS fuzz)

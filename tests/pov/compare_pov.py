@@ -17,15 +17,17 @@ from __future__ import annotations
 import argparse
 import os
 import shutil
-import struct
 import subprocess
 import sys
 import tempfile
-import zlib
+
+import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 EXPORTER = os.path.join(ROOT, "tools", "export_pov.py")
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+from exr import read_exr  # noqa: E402
 
 
 def run(cmd, what, env=None, cwd=None):
@@ -36,99 +38,22 @@ def run(cmd, what, env=None, cwd=None):
     return r.stdout
 
 
-def read_exr(path):
-    """A minimal scanline OpenEXR reader (NONE, ZIPS, ZIP; HALF and FLOAT channels), enough for
-    glint's images. Returns (width, height, {channel: [values, row by row]})."""
-    with open(path, "rb") as f:
-        data = f.read()
-    if data[:4] != b"\x76\x2f\x31\x01":
-        raise ValueError(f"{path} is not an OpenEXR file")
-    if struct.unpack_from("<I", data, 4)[0] & 0x200:
-        raise ValueError(f"{path} is tiled (not supported)")
-    pos, attrs = 8, {}
-    while data[pos] != 0:
-        end = data.index(b"\0", pos)
-        name = data[pos:end].decode()
-        tend = data.index(b"\0", end + 1)
-        atype = data[end + 1:tend].decode()
-        size = struct.unpack_from("<i", data, tend + 1)[0]
-        attrs[name] = (atype, data[tend + 5:tend + 5 + size])
-        pos = tend + 5 + size
-    pos += 1
-    channels, raw = [], attrs["channels"][1]
-    p = 0
-    while raw[p] != 0:
-        end = raw.index(b"\0", p)
-        pixel_type = struct.unpack_from("<i", raw, end + 1)[0]
-        channels.append((raw[p:end].decode(), pixel_type))
-        p = end + 1 + 16
-    compression = attrs["compression"][1][0]
-    x0, y0, x1, y1 = struct.unpack("<4i", attrs["dataWindow"][1])
-    w, h = x1 - x0 + 1, y1 - y0 + 1
-    lines = {0: 1, 2: 1, 3: 16}.get(compression)
-    if lines is None:
-        raise ValueError(f"{path}: compression {compression} not supported")
-    nchunks = (h + lines - 1) // lines
-    offsets = struct.unpack_from(f"<{nchunks}Q", data, pos)
-    out = {name: [0.0] * (w * h) for name, _ in channels}
-    for off in offsets:
-        y, size = struct.unpack_from("<ii", data, off)
-        block = data[off + 8:off + 8 + size]
-        n_lines = min(lines, y1 + 1 - y)
-        expected = n_lines * w * sum(2 if t == 1 else 4 for _, t in channels)
-        if compression != 0 and size < expected:
-            t = bytearray(zlib.decompress(block))
-            for i in range(1, len(t)):
-                t[i] = (t[i - 1] + t[i] - 128) & 0xFF
-            half = (len(t) + 1) // 2
-            b = bytearray(len(t))
-            b[0::2] = t[:half]
-            b[1::2] = t[half:]
-            block = bytes(b)
-        q = 0
-        for line in range(n_lines):
-            row = (y - y0 + line) * w
-            for name, ptype in channels:
-                fmt, sz = ("e", 2) if ptype == 1 else ("f", 4)
-                vals = struct.unpack_from(f"<{w}{fmt}", block, q)
-                out[name][row:row + w] = vals
-                q += w * sz
-    return w, h, out
-
-
 def error_breakdown(diff_exr, outlier):
     """Share of the squared error from pixels whose largest channel difference exceeds outlier."""
-    w, h, chans = read_exr(diff_exr)
-    planes = [chans[c] for c in ("R", "G", "B")]
-    ch = 3
-    d = [v for px in zip(*planes) for v in px]
-    n = w * h
-    total = out_sq = 0.0
-    out_px = 0
-    out_max = 0.0
-    for i in range(n):
-        px = d[i * ch:(i + 1) * ch]
-        sq = sum(v * v for v in px)
-        total += sq
-        if max(px) > outlier:
-            out_px += 1
-            out_sq += sq
-            out_max = max(out_max, max(px))
-    rmse_rest = ((total - out_sq) / ((n - out_px) * ch)) ** 0.5 if n > out_px else 0.0
-    return n, out_px, (out_sq / total if total > 0 else 0.0), rmse_rest, out_max
+    d = np.abs(read_exr(diff_exr).astype(np.float64)).reshape(-1, 3)
+    sq = (d * d).sum(axis=1)
+    out = d.max(axis=1) > outlier
+    n, out_px, total, out_sq = len(d), int(out.sum()), sq.sum(), sq[out].sum()
+    rmse_rest = ((total - out_sq) / ((n - out_px) * 3)) ** 0.5 if n > out_px else 0.0
+    return n, out_px, (out_sq / total if total > 0 else 0.0), rmse_rest, float(d.max(axis=1)[out].max()) if out_px else 0.0
 
 
 def half_rmse(a_path, b_path):
     """RMSE after rounding image A to half floats: what is left beyond POV-Ray's EXR precision."""
-    wa, ha, a = read_exr(a_path)
-    wb, hb, b = read_exr(b_path)
-    if (wa, ha) != (wb, hb):
+    a, b = read_exr(a_path), read_exr(b_path)
+    if a.shape != b.shape:
         raise ValueError("the images differ in size")
-    total = 0.0
-    for c in ("R", "G", "B"):
-        av = struct.unpack(f"<{len(a[c])}e", struct.pack(f"<{len(a[c])}e", *a[c]))
-        total += sum((x - y) ** 2 for x, y in zip(av, b[c]))
-    return (total / (3 * wa * ha)) ** 0.5
+    return float(np.sqrt(np.mean((a.astype(np.float16).astype(np.float64) - b.astype(np.float64)) ** 2)))
 
 
 def main(argv=None):
@@ -212,7 +137,7 @@ def main(argv=None):
                   f"{100.0 * share:.1f}% of the squared error, largest {out_max:.4g}; "
                   f"rmse of the others {rest:.6g}")
             print(f"half_rmse {half_rmse(glint_exr, pov_exr):.6g} (glint rounded to half floats, as POV-Ray writes EXR)")
-        except (OSError, ValueError, KeyError, struct.error, zlib.error) as e:
+        except (OSError, ValueError, KeyError) as e:
             print(f"(no error breakdown: {e})")
         if args.keep:
             print(f"kept in {out}")

@@ -18,8 +18,8 @@ import subprocess
 import sys
 import tempfile
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from compare_pov import read_exr  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+from exr import read_exr  # noqa: E402
 
 # glint texture parameters and the POV-Ray pigment text of the same pattern.
 PATTERNS = {
@@ -36,8 +36,9 @@ def stats(path):
     """Mean, standard deviation, mean |difference| of horizontal neighbours (how fast the pattern
     varies: the octaves' frequencies) and the fraction of neighbours more than 1/2 apart (jumps:
     a ramp wave has them, a triangle wave does not)."""
-    w, h, channels = read_exr(path)
-    values = channels["G"]
+    green = read_exr(path)[:, :, 1]
+    h, w = green.shape
+    values = [float(v) for v in green.ravel()]
     mean = sum(values) / len(values)
     steps = [abs(values[y * w + x + 1] - values[y * w + x]) for y in range(h) for x in range(w - 1)]
     return (mean, (sum((v - mean) ** 2 for v in values) / len(values)) ** 0.5, sum(steps) / len(steps),

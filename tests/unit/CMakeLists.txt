@@ -31,6 +31,9 @@ add_dependencies(glint_tests integrator_light_tracer)
 target_sources(glint_tests PRIVATE environment_test.cpp)
 add_dependencies(glint_tests light_environment)
 
+# The POV-Ray 3.7 front end: the language and the mapping of a scene.
+target_sources(glint_tests PRIVATE pov_language_test.cpp pov_scene_test.cpp)
+
 # The light-transport signature and the auto integrator.
 target_sources(glint_tests PRIVATE signature_test.cpp)
 add_dependencies(glint_tests integrator_auto)

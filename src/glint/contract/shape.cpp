@@ -42,6 +42,7 @@ std::vector<ParamSpec> Shape::base_params() {
        "Object-to-world transform at shutter close, for motion blur (transform is at open)"},
       {"material", ParamType::Material, Default::none(), "A material name from \"materials\", or a material object"},
       {"name", ParamType::String, Default::none(), "A name for messages and info"},
+      {"shadows", ParamType::Bool, true, "Whether the shape blocks light (false: POV-Ray's no_shadow)"},
   };
 }
 
@@ -50,6 +51,7 @@ std::vector<ParamSpec> Shape::base_params() {
 void Shape::apply_base_params(const Params& p) {
   if (p.has("material")) set_material(p.get_material("material"));
   if (p.has("name")) set_name(p.get_string("name"));
+  casts_shadows_ = p.get_bool("shadows");
   if (p.has("transform_end")) {
     try {
       set_motion(p.get_transform("transform"), p.get_transform("transform_end"));

@@ -42,7 +42,7 @@ class Shape : public Object {
   // cannot move or a motion they cannot take.
   virtual void set_motion(const Transform& start, const Transform& end);
 
-  // The parameters every shape has (transform, transform_end, material, name): the registry adds
+  // The parameters every shape has (transform, transform_end, material, name, shadows): the registry adds
   // them to each shape's schema, and applies the ones the factory leaves to apply_base_params.
   static std::vector<ParamSpec> base_params();
   void apply_base_params(const Params& p);
@@ -51,10 +51,12 @@ class Shape : public Object {
   const Material* material() const { return material_.get(); }
   void set_name(std::string name) { name_ = std::move(name); }
   const std::string& name() const { return name_; }
+  bool casts_shadows() const { return casts_shadows_; }
 
  private:
   std::shared_ptr<const Material> material_;
   std::string name_;
+  bool casts_shadows_ = true;
 };
 
 // The surface of an analytic shape at a hit, in its own frame.

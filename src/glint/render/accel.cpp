@@ -1,5 +1,7 @@
 #include "glint/render/accel.h"
 
+#include "glint/contract/shape.h"
+
 #include <embree3/rtcore.h>
 #include <pmmintrin.h>
 #include <xmmintrin.h>
@@ -52,7 +54,11 @@ struct Context {
   }
 };
 
-RTCRay to_embree(const Ray& r) {
+// Embree ray masks: every ray a camera or a surface sends sees every shape; shadow rays see the
+// shapes that cast shadows.
+constexpr unsigned kSeenByRays = 1, kBlocksLight = 2;
+
+RTCRay to_embree(const Ray& r, unsigned mask) {
   RTCRay e{};
   e.org_x = float(r.origin.x);
   e.org_y = float(r.origin.y);
@@ -64,7 +70,7 @@ RTCRay to_embree(const Ray& r) {
   e.tfar = r.tmax >= double(std::numeric_limits<float>::max()) ? std::numeric_limits<float>::infinity()
                                                                : float(r.tmax);
   e.time = float(r.time);
-  e.mask = ~0u;
+  e.mask = mask;
   e.flags = 0;
   return e;
 }
@@ -135,6 +141,7 @@ void set_index_buffer(RTCGeometry geom, const std::vector<uint32_t>& indices) {
 
 // The last step of every add_*: commit, attach, and remember which shape owns the geometry.
 unsigned attach(RTCScene scene, RTCGeometry geom, std::vector<const Shape*>& owners, const Shape* owner) {
+  rtcSetGeometryMask(geom, owner && !owner->casts_shadows() ? kSeenByRays : kSeenByRays | kBlocksLight);
   rtcCommitGeometry(geom);
   const unsigned id = rtcAttachGeometry(scene, geom);
   rtcReleaseGeometry(geom);
@@ -223,10 +230,10 @@ bool traceable(const RTCRay& r) {
          (r.dir_x != 0 || r.dir_y != 0 || r.dir_z != 0);
 }
 
-bool Accel::intersect(const Ray& ray, RawHit& out) const {
+bool Accel::intersect(const Ray& ray, RawHit& out, bool shadow) const {
   Context ctx(ray, impl_->transforms);
   RTCRayHit rh;
-  rh.ray = to_embree(ray);
+  rh.ray = to_embree(ray, shadow ? kBlocksLight : kSeenByRays);
   if (!traceable(rh.ray)) return false;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
@@ -254,7 +261,7 @@ bool Accel::intersect(const Ray& ray, RawHit& out) const {
 
 bool Accel::occluded(const Ray& ray) const {
   Context ctx(ray, impl_->transforms);
-  RTCRay r = to_embree(ray);
+  RTCRay r = to_embree(ray, kBlocksLight);
   if (!traceable(r)) return false;
   rtcOccluded1(impl_->scene, &ctx.embree, &r);
   return r.tfar == -std::numeric_limits<float>::infinity();

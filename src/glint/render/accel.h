@@ -34,7 +34,8 @@ class Accel {
   unsigned add_instance(const Accel& prototype, const Transform& to_world, const Shape* owner, unsigned placement);
   void commit();
 
-  bool intersect(const Ray& ray, RawHit& hit) const;
+  // shadow: only the shapes that cast shadows (Shape::casts_shadows), as occluded() sees them.
+  bool intersect(const Ray& ray, RawHit& hit, bool shadow = false) const;
   bool occluded(const Ray& ray) const;
   const Shape* shape(unsigned geometry) const { return owners_[geometry]; }
 

@@ -77,9 +77,11 @@ double Scene::light_probability(const Light* light) const {
   return 0.0;
 }
 
-bool Scene::intersect(const Ray& ray, Hit& hit) const {
+bool Scene::intersect(const Ray& ray, Hit& hit) const { return intersect(ray, hit, false); }
+
+bool Scene::intersect(const Ray& ray, Hit& hit, bool shadow) const {
   RawHit raw;
-  if (!accel_.intersect(ray, raw)) return false;
+  if (!accel_.intersect(ray, raw, shadow)) return false;
   hit.material = nullptr;
   raw.shape->fill_hit(ray, raw, hit);
   hit.shape = raw.shape;
@@ -111,7 +113,7 @@ Color Scene::transmittance(const Hit& from, const LightSample& light) const {
   Color t(1.0);
   for (int crossings = 0; crossings < 256; ++crossings) {
     Hit hit;
-    if (!intersect(ray, hit)) return t;
+    if (!intersect(ray, hit, true)) return t;  // only what casts shadows
     const Material* m = hit.material;
     const Color filter = m ? m->shadow_filter(hit) : Color(0.0);
     if (is_black(filter)) return Color(0.0);

@@ -73,6 +73,8 @@ class Scene {
   std::map<std::string, std::shared_ptr<const Material>> materials;
 
  private:
+  // shadow: only the shapes that cast shadows, as a shadow ray sees the scene.
+  bool intersect(const Ray& ray, Hit& hit, bool shadow) const;
   std::shared_ptr<const Camera> camera_;
   std::shared_ptr<const Integrator> integrator_;
   std::vector<std::shared_ptr<Light>> lights_;

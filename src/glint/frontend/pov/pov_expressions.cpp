@@ -60,6 +60,17 @@ std::vector<double> Parser::as_vector(const Value& v, size_t n) const {
 
 Value Parser::expression() { return conditional(); }
 
+// Whether an optional float argument follows (`metallic`, `metallic 0.5`, `hollow off`).
+bool Parser::starts_float(const Token& t) const {
+  if (t.kind == TokenKind::Number || t.is("(") || t.is("-") || t.is("+") || t.is("!")) return true;
+  if (t.kind != TokenKind::Identifier) return false;
+  static const std::set<std::string> words = {"on", "off", "true", "false", "yes", "no", "pi", "clock",
+                                              "abs", "int", "min", "max", "pow", "sqrt", "select", "mod"};
+  if (words.count(t.text)) return true;
+  const Value* v = lookup(t.text);
+  return v && v->type == Value::Type::Float;
+}
+
 double Parser::float_expr() {
   const double f = as_float(expression());
   if (!std::isfinite(f)) fail("this expression is not a finite number");
@@ -128,6 +139,10 @@ Value Parser::comparison() {
     if (t.kind != TokenKind::Symbol) return v;
     const std::string op = t.text;
     if (op != "<" && op != "<=" && op != "=" && op != "!=" && op != ">=" && !(op == ">" && no_greater_ == 0)) return v;
+    // Only numbers and strings compare; after a vector, or before one, '<' opens the next vector
+    // (POV-Ray lets the comma between parameters out: box { <0, 0, 0> <1, 1, 1> }).
+    if (v.type != Value::Type::Float && v.type != Value::Type::String) return v;
+    if (op == "<" && vector_follows()) return v;
     next();
     const Value r = additive();
     if (v.type == Value::Type::String && r.type == Value::Type::String) {
@@ -238,12 +253,33 @@ Value Parser::postfix(Value v) {
 // ---------------------------------------------------------------------------------------------
 // Primaries
 
+// At '<' (not yet read): whether a vector literal starts here, that is a ',' comes before the
+// matching '>' (outside parentheses). Reads ahead in the current file only.
+bool Parser::vector_follows() const {
+  const Frame& f = frames_.back();
+  const auto& toks = f.file->tokens;
+  int parens = 0;
+  bool comma = false;
+  for (size_t i = f.pos + 1; i < toks.size() && i < f.pos + 4096; ++i) {
+    const Token& t = toks[i];
+    if (t.kind == TokenKind::End || t.kind == TokenKind::Directive || t.is(";") || t.is("{") || t.is("}")) return false;
+    if (t.is("(")) ++parens;
+    if (t.is(")") && --parens < 0) return false;
+    if (parens == 0 && t.is(",")) comma = true;
+    if (parens == 0 && t.is(">")) return comma;
+  }
+  return false;
+}
+
 Value Parser::vector_literal() {
   expect("<");
   ++no_greater_;
   std::vector<double> c;
   c.push_back(as_float(expression()));
-  while (accept(",")) c.push_back(as_float(expression()));
+  while (!peek().is(">")) {  // old scenes write <0 20 0>
+    accept(",");
+    c.push_back(as_float(expression()));
+  }
   --no_greater_;
   expect(">");
   if (c.size() < 2 || c.size() > 5) fail("a vector has 2 to 5 components, not " + std::to_string(c.size()));
@@ -258,12 +294,14 @@ Value Parser::color_literal(bool bare_float_is_rgb) {
     if (t.kind != TokenKind::Identifier) break;
     const std::string w = t.text;
     if (w == "color" || w == "colour") {
+      if (any) break;  // the next colour (checker color A color B)
       next();
       continue;
     }
     const bool srgb = w.rfind("srgb", 0) == 0;
     const std::string form = srgb ? w.substr(1) : w;
     if (form == "rgb" || form == "rgbf" || form == "rgbt" || form == "rgbft") {
+      if (any) break;
       next();
       const size_t n = form == "rgb" ? 3 : form == "rgbft" ? 5 : 4;
       const auto v = as_vector(additive(), n);
@@ -329,6 +367,7 @@ Value Parser::primary() {
   if (t.kind != TokenKind::Identifier) fail_at(t, "expected an expression, found " + t.describe());
 
   const std::string& w = t.text;
+  if (expand_macro()) return starts_item(peek()) ? parse_rvalue() : primary();
   static const std::map<std::string, std::vector<double>> constants = {
       {"x", {1, 0, 0}}, {"y", {0, 1, 0}}, {"z", {0, 0, 1}}, {"t", {0, 0, 0, 1}}, {"u", {1, 0}}, {"v", {0, 1}}};
   if (const auto c = constants.find(w); c != constants.end()) {
@@ -388,7 +427,8 @@ Value Parser::array_value() {
   }
   if (a->sizes.empty()) fail("an array needs its size: array[N]");
   a->items.resize(total);
-  if (accept("{")) {
+  if (raw_peek().is("{")) {  // raw: a directive after `array[N]` is the next statement
+    raw_next();
     // Nested initialiser lists, flattened row by row.
     size_t i = 0;
     std::function<void(size_t)> fill = [&](size_t dim) {

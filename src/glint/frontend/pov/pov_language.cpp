@@ -4,14 +4,14 @@
 
 #include <cmath>
 #include <fstream>
+#include <optional>
+#include <set>
 #include <sstream>
 
 namespace glint::pov {
 
 namespace {
 
-// A scene that runs longer than this is taken to loop for ever.
-constexpr uint64_t kMaxSteps = 50'000'000;
 constexpr int kMaxMacroDepth = 200;
 constexpr size_t kMaxFrames = 300;
 
@@ -22,6 +22,16 @@ std::string read_text(const std::filesystem::path& path, const SourceLocation& w
   ss << in.rdbuf();
   return ss.str();
 }
+
+// While a directive reads its own arguments, a directive that follows them in the same file must
+// wait: it is the next statement, not part of the argument (`#include "a.inc" #include "b.inc"`
+// would otherwise run b.inc first). Directives inside macros the arguments call still run.
+struct DirectiveGuard {
+  size_t& guard;
+  size_t saved;
+  DirectiveGuard(size_t& g, size_t frames) : guard(g), saved(g) { guard = frames; }
+  ~DirectiveGuard() { guard = saved; }
+};
 
 bool opens_block(const std::string& d) {
   return d == "if" || d == "ifdef" || d == "ifndef" || d == "while" || d == "for" || d == "switch" || d == "macro";
@@ -58,6 +68,9 @@ ParsedScene Parser::parse_file(const std::filesystem::path& path) {
 ParsedScene Parser::parse_text(const std::string& text, const std::string& name, const std::filesystem::path& dir) {
   scene_ = ParsedScene{};
   scene_.inputs.push_back(name);
+  steps_ = 0;
+  macros_.clear();
+  default_texture_.reset();
   scopes_.assign(1, Scope{});
   frames_.clear();
   scene_dir_ = dir;
@@ -69,8 +82,7 @@ ParsedScene Parser::parse_text(const std::string& text, const std::string& name,
 void Parser::run() {
   while (peek().kind != TokenKind::End) top_level_item();
   const Frame& f = frames_.back();
-  if (!f.blocks.empty()) fail("a #" + std::string(f.blocks.back().kind == Block::While ? "while" : "if") +
-                              " (or #for, #switch) has no #end");
+  if (!f.blocks.empty()) throw SceneError({f.file->file, f.blocks.back().line}, "this block has no #end");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -92,8 +104,8 @@ void Parser::unsupported(const std::string& feature) const {
 }
 
 void Parser::count_step() {
-  if (++steps_ > kMaxSteps)
-    fail("the scene runs for more than " + std::to_string(kMaxSteps) +
+  if (++steps_ > options_.max_steps)
+    fail("the scene runs for more than " + std::to_string(options_.max_steps) +
          " steps; a #while that never ends, or a macro that never returns?");
 }
 
@@ -112,25 +124,32 @@ const Token& Parser::peek() {
     if (t.kind == TokenKind::End) {
       if (frames_.size() == 1) return t;
       if (f.is_macro) fail("the macro's body ends without #end");
-      if (!f.blocks.empty()) fail("an #if, #while, #for or #switch in this file has no #end");
+      if (!f.blocks.empty()) throw SceneError({f.file->file, f.blocks.back().line}, "this block has no #end");
       pop_frame();
       continue;
     }
     if (t.kind == TokenKind::Directive) {
+      if (frames_.size() <= directive_guard_) return t;  // ends the directive's argument
       const Token d = raw_next();
       directive(d);
       continue;
     }
-    if (t.kind == TokenKind::Identifier) {
-      const auto m = macros_.find(t.text);
-      if (m != macros_.end() && !lookup(t.text)) {
-        raw_next();
-        call_macro(m->first, m->second);
-        continue;
-      }
-    }
+    // A macro's name stands for its body. While a directive reads its argument the body is
+    // entered by primary() instead, so that a call on the next line stays the next statement.
+    if (t.kind == TokenKind::Identifier && frames_.size() > directive_guard_ && expand_macro()) continue;
     return t;
   }
+}
+
+// At a macro's name: calls it (the body's tokens come next) and says so.
+bool Parser::expand_macro() {
+  const Token& t = raw_peek();
+  if (t.kind != TokenKind::Identifier) return false;
+  const auto m = macros_.find(t.text);
+  if (m == macros_.end() || lookup(t.text)) return false;
+  raw_next();
+  call_macro(m->first, m->second);
+  return true;
 }
 
 Token Parser::next() {
@@ -224,17 +243,30 @@ const Value& Parser::identifier_value(const Token& t) {
 // ---------------------------------------------------------------------------------------------
 // Directives
 
+double Parser::condition() {
+  DirectiveGuard guard(directive_guard_, frames_.size());
+  return float_expr();
+}
+
 void Parser::directive(const Token& t) {
   const std::string& d = t.text;
   if (d == "declare" || d == "local") return declare(d == "local");
-  if (d == "include") return include(string_expr());
+  if (d == "include") {
+    std::string name;
+    {
+      DirectiveGuard guard(directive_guard_, frames_.size());
+      name = string_expr();
+    }
+    return include(name, here_of(t));
+  }
   if (d == "version") {
+    DirectiveGuard guard(directive_guard_, frames_.size());
     scene_.version = float_expr();
     scene_.version_given = true;
     accept(";");
     return;
   }
-  if (d == "if") return if_directive(float_expr() != 0);
+  if (d == "if") return if_directive(condition() != 0, t.line);
   if (d == "ifdef" || d == "ifndef") {
     expect("(");
     const std::string name = expect_identifier();
@@ -248,7 +280,7 @@ void Parser::directive(const Token& t) {
                 a->array->items[size_t(i)].has_value();
     }
     expect(")");
-    return if_directive(defined == (d == "ifdef"));
+    return if_directive(defined == (d == "ifdef"), t.line);
   }
   if (d == "else" || d == "elseif") {
     Frame& f = frames_.back();
@@ -260,9 +292,9 @@ void Parser::directive(const Token& t) {
     return;
   }
   if (d == "end") return end_directive();
-  if (d == "while") return while_directive(frames_.back().pos);
-  if (d == "for") return for_directive();
-  if (d == "switch") return switch_directive();
+  if (d == "while") return while_directive(frames_.back().pos, t.line);
+  if (d == "for") return for_directive(t.line);
+  if (d == "switch") return switch_directive(t.line);
   if (d == "case" || d == "range") {
     Frame& f = frames_.back();
     if (f.blocks.empty() || f.blocks.back().kind != Block::Switch) fail_at(t, "#" + d + " outside #switch");
@@ -332,6 +364,9 @@ void Parser::declare(bool local) {
   const size_t scopes = scopes_.size();
   Value value;
   try {
+    // An item ends with its '}', an expression only where the next token is not part of it.
+    std::optional<DirectiveGuard> guard;
+    if (!starts_item(raw_peek())) guard.emplace(directive_guard_, frames_.size());  // raw: a macro call is an expression
     value = parse_rvalue();
   } catch (const Unsupported& e) {
     while (frames_.size() > depth) pop_frame();
@@ -343,8 +378,21 @@ void Parser::declare(bool local) {
     value.s = e.message();
     value.where = e.where();
   }
+  store(name, index, std::move(value), local);
+  DirectiveGuard guard(directive_guard_, frames_.size());
   accept(";");
+}
 
+bool Parser::starts_item(const Token& t) const {
+  static const std::set<std::string> items = {"texture", "pigment", "finish", "normal", "interior", "material",
+                                              "camera", "light_source", "transform", "array", "function", "spline",
+                                              "color_map", "colour_map", "pigment_map", "normal_map", "texture_map",
+                                              "slope_map", "density", "media", "fog", "rainbow", "sky_sphere",
+                                              "density_map", "material_map"};
+  return t.kind == TokenKind::Identifier && (is_object_keyword(t.text) || items.count(t.text));
+}
+
+void Parser::store(const Token& name, const std::vector<int>& index, Value value, bool local) {
   if (index.empty()) return assign(name.text, std::move(value), local);
   Value* a = local ? nullptr : lookup_mutable(name.text);
   if (local) {
@@ -379,15 +427,15 @@ void Parser::skip_rvalue() {
       if (depth == 0) return;
       const bool brace = t.is("}");
       raw_next();
-      if (--depth == 0 && brace) return;
+      // Layered textures are declared as texture { } texture { } ...
+      if (--depth == 0 && brace && !raw_peek().is_word("texture")) return;
       continue;
     }
     raw_next();
   }
 }
 
-void Parser::include(const std::string& name) {
-  const SourceLocation where = here();
+void Parser::include(const std::string& name, const SourceLocation& where) {
   std::filesystem::path found;
   bool standard = false;
   std::vector<std::filesystem::path> dirs = {scene_dir_, frames_.back().dir};
@@ -401,12 +449,9 @@ void Parser::include(const std::string& name) {
       standard = i >= own;
     }
   }
-  if (found.empty()) {
-    std::string searched;
-    for (const auto& d : dirs) searched += std::string(searched.empty() ? "" : ", ") + d.string();
-    throw SceneError(where, "cannot find include file \"" + name + "\" (searched " + searched +
-                                "; --pov-include adds a folder)");
-  }
+  if (found.empty())
+    throw SceneError(where, "cannot find include file \"" + name + "\" beside the scene or in the include "
+                                "folders (--pov-include adds one)");
   auto& cached = include_cache_[found.string()];
   if (!cached) {
     cached = tokenize(read_text(found, where), found.string());
@@ -415,9 +460,9 @@ void Parser::include(const std::string& name) {
   push_file(cached, found.parent_path(), standard);
 }
 
-void Parser::if_directive(bool taken) {
+void Parser::if_directive(bool taken, int line) {
   if (taken) {
-    frames_.back().blocks.push_back(Block(Block::If));
+    frames_.back().blocks.push_back(Block(Block::If, line));
     return;
   }
   for (;;) {
@@ -425,11 +470,11 @@ void Parser::if_directive(bool taken) {
     const Token d = raw_next();  // the #else, #elseif or #end that stopped the skip
     if (d.text == "end") return;
     if (d.text == "else") {
-      frames_.back().blocks.push_back(Block(Block::Else));
+      frames_.back().blocks.push_back(Block(Block::Else, line));
       return;
     }
-    if (float_expr() != 0) {  // #elseif (cond)
-      frames_.back().blocks.push_back(Block(Block::If));
+    if (condition() != 0) {  // #elseif (cond)
+      frames_.back().blocks.push_back(Block(Block::If, line));
       return;
     }
   }
@@ -471,7 +516,7 @@ void Parser::end_directive() {
   Block& b = f.blocks.back();
   if (b.kind == Block::While) {
     f.pos = b.condition;
-    if (float_expr() != 0) return;
+    if (condition() != 0) return;
     skip_branch(true);
     frames_.back().blocks.pop_back();
     return;
@@ -488,17 +533,17 @@ void Parser::end_directive() {
   f.blocks.pop_back();
 }
 
-void Parser::while_directive(size_t condition) {
-  if (float_expr() != 0) {
-    Block b(Block::While);
-    b.condition = condition;
+void Parser::while_directive(size_t at, int line) {
+  if (condition() != 0) {
+    Block b(Block::While, line);
+    b.condition = at;
     frames_.back().blocks.push_back(b);
     return;
   }
   skip_branch(true);
 }
 
-void Parser::for_directive() {
+void Parser::for_directive(int line) {
   expect("(");
   const std::string counter = expect_identifier();
   expect(",");
@@ -511,7 +556,7 @@ void Parser::for_directive() {
   if (step == 0) fail("the #for step is 0: the loop would never end");
   assign(counter, Value::number(start), false);
   if (step > 0 ? start > end : start < end) return skip_branch(true);
-  Block b(Block::For);
+  Block b(Block::For, line);
   b.start = frames_.back().pos;
   b.counter = counter;
   b.end = end;
@@ -519,8 +564,8 @@ void Parser::for_directive() {
   frames_.back().blocks.push_back(b);
 }
 
-void Parser::switch_directive() {
-  const double value = float_expr();
+void Parser::switch_directive(int line) {
+  const double value = condition();
   for (;;) {
     skip_branch(false);
     const Token d = raw_next();
@@ -540,7 +585,7 @@ void Parser::switch_directive() {
     expect(")");
     if (match) break;
   }
-  frames_.back().blocks.push_back(Block(Block::Switch));
+  frames_.back().blocks.push_back(Block(Block::Switch, line));
 }
 
 void Parser::macro_definition() {
@@ -592,7 +637,11 @@ void Parser::call_macro(const std::string& name, const Macro& m) {
 
 void Parser::message_directive(const std::string& kind) {
   const SourceLocation where = here();
-  const std::string text = string_expr();
+  std::string text;
+  {
+    DirectiveGuard guard(directive_guard_, frames_.size());
+    text = string_expr();
+  }
   if (kind == "error") throw SceneError(where, "#error: " + text);
   std::string line = text;
   while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.pop_back();
@@ -635,6 +684,7 @@ Value Parser::parse_rvalue() {
       next();
       v.type = Value::Type::Texture;
       v.texture = texture_block();
+      if (raw_peek().is_word("texture")) unsupported("layered textures (texture { } texture { })");
       return v;
     }
     if (w == "pigment") {

@@ -68,45 +68,45 @@ std::shared_ptr<Object> Parser::shape(const std::string& k) {
   if (k == "sphere") {
     o->type = "sphere";
     p["center"] = json_vec(vector_expr());
-    expect(",");
+    comma();
     p["radius"] = float_expr();
   } else if (k == "box") {
     o->type = "box";
     p["min"] = json_vec(vector_expr());
-    expect(",");
+    comma();
     p["max"] = json_vec(vector_expr());
   } else if (k == "cylinder") {
     o->type = "cylinder";
     p["base"] = json_vec(vector_expr());
-    expect(",");
+    comma();
     p["cap"] = json_vec(vector_expr());
-    expect(",");
+    comma();
     p["radius"] = float_expr();
   } else if (k == "cone") {
     o->type = "cone";
     p["base"] = json_vec(vector_expr());
-    expect(",");
+    comma();
     p["base_radius"] = float_expr();
-    expect(",");
+    comma();
     p["cap"] = json_vec(vector_expr());
-    expect(",");
+    comma();
     p["cap_radius"] = float_expr();
   } else if (k == "plane") {
     o->type = "plane";
     p["normal"] = json_vec(vector_expr());
-    expect(",");
+    comma();
     p["offset"] = float_expr();
   } else if (k == "torus") {
     o->type = "torus";
     p["major_radius"] = float_expr();
-    expect(",");
+    comma();
     p["minor_radius"] = float_expr();
   } else if (k == "disc") {
     o->type = "disc";
     p["center"] = json_vec(vector_expr());
-    expect(",");
+    comma();
     p["normal"] = json_vec(vector_expr());
-    expect(",");
+    comma();
     p["radius"] = float_expr();
     if (accept(",")) p["inner_radius"] = float_expr();
   } else if (k == "polygon") {
@@ -127,7 +127,7 @@ std::shared_ptr<Object> Parser::shape(const std::string& k) {
     Json c = Json::array();
     for (int i = 0; i < 3; ++i) {
       for (double v : vector_n(3)) c.push_back(v);
-      expect(",");
+      comma();
     }
     c.push_back(float_expr());
     p["coefficients"] = c;
@@ -146,7 +146,7 @@ void Parser::polygon_points(Object& o) {
   if (n < 3 || n > 1e6 || n != std::floor(n)) fail("a polygon needs a whole number of points, at least 3");
   std::vector<Vec3> pts;
   for (int i = 0; i < int(n); ++i) {
-    expect(",");
+    comma();
     const auto v = vector_n(3);
     pts.emplace_back(v[0], v[1], v[2]);
   }
@@ -189,10 +189,10 @@ void Parser::triangles(Object& o, bool smooth) {
   const size_t base = p["positions"].size() / 3;
   Vec3 v[3], n[3];
   for (int i = 0; i < 3; ++i) {
-    if (i > 0) expect(",");
+    if (i > 0) comma();
     v[i] = vector_expr();
     if (smooth) {
-      expect(",");
+      comma();
       n[i] = vector_expr();
     }
   }
@@ -240,7 +240,7 @@ void Parser::mesh2_body(Object& o) {
     if (n < 0 || n > 5e7) fail("a list size must be 0 to 50000000");
     std::vector<std::vector<double>> out;
     for (int i = 0; i < int(n); ++i) {
-      expect(",");
+      comma();
       out.push_back(vector_n(dims));
     }
     accept(",");
@@ -267,7 +267,7 @@ void Parser::mesh2_body(Object& o) {
       const double n = float_expr();
       if (n < 0 || n > 5e7) fail("a list size must be 0 to 50000000");
       for (int i = 0; i < int(n); ++i) {
-        expect(",");
+        comma();
         faces.push_back(vector_n(3));
         if (peek().is(",") && !peek_after_comma_is_vector()) unsupported("mesh2 texture indices in face_indices");
       }
@@ -345,7 +345,7 @@ void Parser::bicubic_patch_body(Object& o) {
   }
   Json pts = Json::array();
   for (int i = 0; i < 16; ++i) {
-    if (i > 0) expect(",");
+    if (i > 0) comma();
     for (double v : vector_n(3)) pts.push_back(v);
   }
   o.params["points"] = pts;
@@ -398,7 +398,7 @@ bool Parser::transform_modifier(Mat4& m) {
     ++no_greater_;
     double v[12];
     for (int i = 0; i < 12; ++i) {
-      if (i > 0) expect(",");
+      if (i > 0) comma();
       v[i] = float_expr();
     }
     --no_greater_;
@@ -494,14 +494,10 @@ void Parser::object_modifiers(Object& o) {
                w == "smooth" || w == "split_union" || w == "cutaway_textures") {
       next();
       bool on = true;
-      const Token& b = peek();
-      if (w == "hollow" || w == "sturm" || w == "split_union" || w == "open") {
-        if (b.is_word("on") || b.is_word("off") || b.is_word("true") || b.is_word("false") ||
-            b.is_word("yes") || b.is_word("no") || b.kind == TokenKind::Number)
-          on = float_expr() != 0;
-      }
-      if (w == "no_shadow" || w == "no_image" || w == "no_reflection")
-        drop(w + " (glint's shapes are seen by every kind of ray)");
+      if (w != "no_shadow" && w != "no_image" && w != "no_reflection" && starts_float(peek()))
+        on = float_expr() != 0;
+      if (w == "no_shadow") o.no_shadow = true;
+      if (w == "no_image" || w == "no_reflection") drop(w + " (glint's shapes are seen by every kind of ray)");
       if (w == "open") o.params["open"] = on;
     } else if (w == "bounded_by") {
       // Only a speed-up in POV-Ray; Embree bounds every object itself.

@@ -25,6 +25,7 @@ struct Options {
   bool lenient = false;                             // unsupported features: warn and drop
   double clock = 0;
   int image_width = 320, image_height = 240;        // image_width/image_height in the scene
+  uint64_t max_steps = 20'000'000;                  // tokens read before a scene counts as runaway
 };
 
 // A feature glint does not translate. In lenient mode it becomes a warning and the item is
@@ -63,7 +64,8 @@ class Parser {
   // ---- pov_language.cpp: tokens, directives, identifiers, macros
   struct Block {
     enum Kind { If, Else, While, For, Switch } kind;
-    explicit Block(Kind k) : kind(k) {}
+    explicit Block(Kind k, int l = 0) : kind(k), line(l) {}
+    int line = 0;      // of the directive that opened it
     size_t start = 0;  // While/For: the token after the condition's ')' to loop back to
     size_t condition = 0;
     std::string counter;
@@ -90,6 +92,8 @@ class Parser {
   void run();
   const Token& peek();  // runs directives and expands macros until a plain token is next
   Token next();
+  bool expand_macro();
+  void comma() { accept(","); }  // POV-Ray lets most commas between parameters out
   const Token& raw_peek() const { return frames_.back().file->tokens[frames_.back().pos]; }
   Token raw_next();
   SourceLocation here() const;
@@ -108,14 +112,17 @@ class Parser {
 
   void directive(const Token& t);
   void declare(bool local);
-  void include(const std::string& name);
+  bool starts_item(const Token& t) const;
+  void store(const Token& name, const std::vector<int>& index, Value value, bool local);
+  double condition();  // a directive's (condition), not running the directives after it
+  void include(const std::string& name, const SourceLocation& where);
   void push_file(std::shared_ptr<const TokenFile> file, const std::filesystem::path& dir, bool standard);
-  void if_directive(bool taken);
+  void if_directive(bool taken, int line);
   void skip_branch(bool to_end_only);
   void end_directive();
-  void while_directive(size_t at);
-  void for_directive();
-  void switch_directive();
+  void while_directive(size_t at, int line);
+  void for_directive(int line);
+  void switch_directive(int line);
   void macro_definition();
   void call_macro(const std::string& name, const Macro& m);
   void message_directive(const std::string& kind);
@@ -133,6 +140,7 @@ class Parser {
   // ---- pov_expressions.cpp
   Value expression();          // any value (numbers, strings, items by identifier)
   double float_expr();
+  bool starts_float(const Token& t) const;
   Vec3 vector_expr();           // a float promotes to <f, f, f>
   std::vector<double> vector_n(size_t n);
   Color5 color_expr();          // `color ...`, `rgb ...`, an identifier, a float or vector
@@ -147,6 +155,7 @@ class Parser {
   Value postfix(Value v);
   Value primary();
   Value vector_literal();
+  bool vector_follows() const;
   Value color_literal(bool bare_float_is_rgb);
   double float_expr_additive();
   Value builtin(const std::string& name, bool& found);
@@ -203,7 +212,8 @@ class Parser {
   std::map<int, uint64_t> random_streams_;
   std::vector<Vec3> mesh_normals_;  // the corner normals of the mesh being read
   int macro_depth_ = 0;
-  int no_greater_ = 0;          // inside <...> a '>' ends the vector, not a comparison
+  int no_greater_ = 0;
+  size_t directive_guard_ = 0;  // directives in frames up to this depth wait (DirectiveGuard)          // inside <...> a '>' ends the vector, not a comparison
   uint64_t steps_ = 0;
 };
 

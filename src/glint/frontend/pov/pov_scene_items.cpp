@@ -12,8 +12,20 @@ void Parser::top_level_item() {
   try {
     if (t.kind != TokenKind::Identifier) fail_at(t, "expected a scene item, found " + t.describe());
     const std::string& w = t.text;
-    if (is_object_keyword(w)) {
-      scene_.objects.push_back(object_item());
+    if (w == "declare" || w == "local" || w == "default" || w == "include" || w == "version") {
+      // POV-Ray 1 and 2 wrote these without '#'; 3.7 still reads them.
+      Token d = next();
+      d.kind = TokenKind::Directive;
+      directive(d);
+    } else if (is_object_keyword(w)) {
+      auto o = object_item();
+      if (!o->texture && default_texture_) {  // the #default texture in force where it was made
+        auto textured = std::make_shared<Object>(*o);
+        textured->texture = default_texture_;
+        textured->texture_to_object = glm::inverse(o->transform);
+        o = textured;
+      }
+      scene_.objects.push_back(o);
     } else if (w == "camera") {
       next();
       scene_.camera = camera_block();
@@ -241,6 +253,11 @@ void Parser::sky_sphere() {
   const SourceLocation where = here();
   expect("{");
   std::shared_ptr<const Pigment> pigment;
+  const Token first = peek();
+  if (first.kind == TokenKind::Identifier && lookup(first.text)) {
+    const Value& v = identifier_value(first);  // a declared sky_sphere is a feature glint lacks
+    fail_at(first, "\"" + first.text + "\" is a " + type_name(v.type) + ", not a sky_sphere");
+  }
   for (;;) {
     Mat4 m(1.0);
     if (transform_modifier(m)) continue;  // a plain colour looks the same turned any way

@@ -208,7 +208,10 @@ class Writer {
     const std::optional<pov::Interior> in = o.interior ? o.interior : interior;
     for (const auto& l : o.lights) light(*l, world);
     if (o.type == "union" && !o.inverse) {
+      const bool outer = no_shadow_;
+      no_shadow_ = no_shadow_ || o.no_shadow;  // the union's no_shadow holds for its parts
       for (const auto& c : o.children) top_level(*c, world, tex, tex_space, in);
+      no_shadow_ = outer;
       return;
     }
     const std::string pointer = "/shapes/" + std::to_string(shapes_.size());
@@ -285,6 +288,8 @@ class Writer {
     }
     const Json steps = matrix_steps(mirror(transform));
     if (!steps.empty()) j["transform"] = steps;
+    if (o.no_shadow && !top) throw Unsupported(o.where, "no_shadow on a part of a CSG is not supported yet");
+    if (o.no_shadow || no_shadow_) j["shadows"] = false;
     j["material"] = material(tex, tex_space, interior, o.where);
     return j;
   }
@@ -380,6 +385,7 @@ class Writer {
   int width_, height_;
   Json lights_, shapes_, materials_;
   std::map<std::string, std::string> material_names_;
+  bool no_shadow_ = false;  // inside a top-level union marked no_shadow
 };
 
 PovScene finish(pov::ParsedScene parsed, const std::string& name, const fs::path& dir,

@@ -178,13 +178,7 @@ void Parser::finish_block(Finish& f) {
     const Color5 c = color_expr();
     return Vec3(c[0], c[1], c[2]);
   };
-  auto flag = [&]() {
-    const Token& b = peek();
-    if (b.kind == TokenKind::Number || b.is_word("on") || b.is_word("off") || b.is_word("true") ||
-        b.is_word("false") || b.is_word("yes") || b.is_word("no") || b.is("("))
-      return float_expr() != 0;
-    return true;
-  };
+  auto flag = [&]() { return starts_float(peek()) ? float_expr() != 0 : true; };
   for (;;) {
     const Token k = next();
     if (k.is("}")) return;
@@ -211,8 +205,7 @@ void Parser::finish_block(Finish& f) {
     } else if (w == "roughness") {
       f.roughness = float_expr();
     } else if (w == "metallic") {
-      const Token& b = peek();
-      f.metallic = (b.kind == TokenKind::Number || b.is("(")) ? float_expr() : 1.0;
+      f.metallic = starts_float(peek()) ? float_expr() : 1.0;
     } else if (w == "reflection") {
       if (accept("{")) {
         const Vec3 a = color3();
@@ -232,8 +225,7 @@ void Parser::finish_block(Finish& f) {
           } else if (r.is_word("exponent")) {
             f.reflection_exponent = float_expr();
           } else if (r.is_word("metallic")) {
-            const Token& b = peek();
-            f.reflection_metallic = (b.kind == TokenKind::Number || b.is("(")) ? float_expr() : 1.0;
+            f.reflection_metallic = starts_float(peek()) ? float_expr() : 1.0;
           } else {
             fail_at(r, "expected fresnel, falloff, exponent, metallic or '}' in reflection, found " + r.describe());
           }

@@ -1,0 +1,2 @@
+#declare A = "text";
+sphere { 0, A + 1 }

@@ -1,0 +1,195 @@
+// What a POV-Ray scene becomes in glint: the camera frame, the z mirror, lights, finishes and
+// refusals (docs/povray_import.md, docs/povray_model.md sections 1 to 4).
+#include "glint/frontend/pov_scene.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+namespace glint {
+namespace {
+
+Json scene(const std::string& text, bool lenient = false, std::vector<std::string>* warnings = nullptr) {
+  PovImportOptions o;
+  o.lenient = lenient;
+  PovScene s = translate_pov_text(text, "test.pov", std::filesystem::temp_directory_path(), o);
+  if (warnings) *warnings = s.warnings;
+  return s.document->root();
+}
+
+std::string refusal(const std::string& text) {
+  try {
+    scene(text);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+void expect_vec(const Json& j, double x, double y, double z) {
+  ASSERT_TRUE(j.is_array()) << j.dump();
+  EXPECT_NEAR(j[0].get<double>(), x, 1e-12) << j.dump();
+  EXPECT_NEAR(j[1].get<double>(), y, 1e-12) << j.dump();
+  EXPECT_NEAR(j[2].get<double>(), z, 1e-12) << j.dump();
+}
+
+double degrees(double r) { return r * 180 / 3.14159265358979323846; }
+
+TEST(PovScene, DefaultCameraIsPovRaysFrame) {
+  // direction <0,0,1>, up <0,1,0>, right <1.33,0,0>: a vertical field of 2 atan(1/2), aspect 1.33.
+  const Json c = scene("sphere { 0, 1 }")["camera"];
+  EXPECT_EQ(c["type"], "pinhole");
+  expect_vec(c["position"], 0, 0, 0);
+  expect_vec(c["look_at"], 0, 0, -1);  // +z into the screen becomes glint's -z
+  EXPECT_NEAR(c["fov"].get<double>(), degrees(2 * std::atan(0.5)), 1e-12);
+  EXPECT_NEAR(c["aspect"].get<double>(), 1.33, 1e-12);
+}
+
+TEST(PovScene, AngleAndLookAt) {
+  // angle is the horizontal field over the whole right vector (section 1).
+  const Json c = scene("camera { location <0, 2, -5> right x*4/3 angle 90 look_at <0, 2, 0> }")["camera"];
+  expect_vec(c["position"], 0, 2, 5);
+  expect_vec(c["look_at"], 0, 2, 5 - 2.0 / 3.0);  // |D| = |R| / (2 tan 45°) = 2/3
+  expect_vec(c["up"], 0, 1, 0);
+  EXPECT_NEAR(c["fov"].get<double>(), degrees(2 * std::atan(0.75)), 1e-9);
+  EXPECT_NEAR(c["aspect"].get<double>(), 4.0 / 3.0, 1e-12);
+  EXPECT_NE(refusal("camera { orthographic }").find("the orthographic camera is not supported yet"), std::string::npos);
+  EXPECT_NE(refusal("camera { right -1.33*x }").find("mirror-image camera"), std::string::npos);
+}
+
+TEST(PovScene, GeometryIsMirroredInZ) {
+  const Json s = scene("sphere { <1, 2, 3>, 0.5 }\nbox { <0, 0, 1>, <1, 1, 2> }\n"
+                       "cylinder { <0, 0, 0>, <0, 0, 1>, 0.25 open }\nplane { z, 2 }")["shapes"];
+  expect_vec(s[0]["center"], 1, 2, -3);
+  expect_vec(s[1]["min"], 0, 0, -2);
+  expect_vec(s[1]["max"], 1, 1, -1);
+  expect_vec(s[2]["cap"], 0, 0, -1);
+  EXPECT_EQ(s[2]["open"], true);
+  expect_vec(s[3]["normal"], 0, 0, -1);
+  EXPECT_EQ(s[3]["offset"], 2.0);
+}
+
+TEST(PovScene, TransformsBecomeMirroredMatrices) {
+  // translate z*2 then rotate y*90: POV-Ray's +x goes to -z (checked against a POV-Ray render);
+  // glint's matrix is S M S.
+  const Json t = scene("sphere { 0, 1 translate <1, 0, 0> rotate y*90 }")["shapes"][0]["transform"];
+  ASSERT_EQ(t.size(), 1u);
+  const Json& m = t[0]["matrix"];  // row by row
+  EXPECT_NEAR(m[3].get<double>(), 0, 1e-12);    // x
+  EXPECT_NEAR(m[11].get<double>(), 1, 1e-12);   // z: POV-Ray's -1, mirrored
+  EXPECT_NEAR(m[15].get<double>(), 1, 1e-12);
+}
+
+TEST(PovScene, UnionsGroupAndCsgStays) {
+  const Json s = scene("union { sphere { 0, 1 } box { -1, 1 } translate x pigment { rgb 1 } }\n"
+                       "difference { box { -1, 1 } sphere { 0, 1.2 } }")["shapes"];
+  ASSERT_EQ(s.size(), 3u);  // the union's two parts, each on its own, and one csg
+  EXPECT_EQ(s[0]["type"], "sphere");
+  EXPECT_EQ(s[1]["type"], "box");
+  EXPECT_EQ(s[0]["material"], s[1]["material"]);
+  EXPECT_EQ(s[2]["type"], "csg");
+  EXPECT_EQ(s[2]["operation"], "difference");
+  EXPECT_EQ(s[2]["shapes"].size(), 2u);
+}
+
+TEST(PovScene, FinishesMapToPhong) {
+  const Json root = scene("#default { finish { ambient 0.2 } }\n"
+                          "sphere { 0, 1 pigment { rgb <1, 0.5, 0> } finish { diffuse 0.7 phong 0.5 phong_size 20 "
+                          "specular 0.3 roughness 0.01 reflection 0.25 brilliance 2 } }\n"
+                          "sphere { 0, 2 }");
+  const Json& m = root["materials"][root["shapes"][0]["material"].get<std::string>()];
+  EXPECT_EQ(m["type"], "phong");
+  expect_vec(m["color"], 1, 0.5, 0);
+  EXPECT_EQ(m["ambient"], 0.2);  // from #default
+  EXPECT_EQ(m["diffuse"], 0.7);
+  EXPECT_EQ(m["phong"], 0.5);
+  EXPECT_EQ(m["phong_size"], 20.0);
+  EXPECT_EQ(m["specular"], 0.3);
+  EXPECT_EQ(m["roughness"], 0.01);
+  EXPECT_EQ(m["reflection"], 0.25);
+  EXPECT_EQ(m["brilliance"], 2.0);
+  // No texture: POV-Ray's default pigment is black.
+  const Json& plain = root["materials"][root["shapes"][1]["material"].get<std::string>()];
+  EXPECT_EQ(plain["color"], 0.0);
+  EXPECT_EQ(plain["ambient"], 0.2);
+}
+
+TEST(PovScene, CheckerKeepsPovRaysParity) {
+  const Json root = scene("plane { y, 0 pigment { checker rgb 1, rgb 0 scale 2 } }");
+  const Json& c = root["materials"]["m0"]["color"];
+  EXPECT_EQ(c["type"], "checker");
+  EXPECT_EQ(c["color1"], 1.0);
+  EXPECT_EQ(c["color2"], 0.0);
+  EXPECT_EQ(c["size"], 2.0);
+  EXPECT_NEAR(c["offset"][2].get<double>(), 1.0, 1e-9);
+  EXPECT_NE(refusal("plane { y, 0 pigment { checker rgb 1, rgb 0 rotate y*45 } }").find("only a uniform scale"),
+            std::string::npos);
+}
+
+TEST(PovScene, GlassAndItsLimits) {
+  const Json root = scene("sphere { 0, 1 pigment { rgbf <0.9, 1, 0.9, 1> } finish { ambient 0 diffuse 0 "
+                          "reflection { 0, 1 fresnel on } conserve_energy } interior { ior 1.5 fade_distance 2 "
+                          "fade_power 1001 fade_color <0.5, 1, 1> } }");
+  const Json& g = root["materials"]["m0"];
+  EXPECT_EQ(g["type"], "glass");
+  EXPECT_EQ(g["ior"], 1.5);
+  expect_vec(g["tint"], 0.9, 1, 0.9);
+  expect_vec(g["absorption"], 0.25, 0, 0);
+  EXPECT_EQ(refusal("sphere { 0, 1\n pigment { rgbf <1, 1, 1, 0.5> } }"),
+            "test.pov:2: a partly clear pigment (filter + transmit below 1) is not supported yet");
+}
+
+TEST(PovScene, Lights) {
+  const Json l = scene("light_source { <1, 2, 3> color rgb <1, 0.5, 0.25> }\n"
+                       "light_source { <0, 5, 0>, 2 spotlight point_at <0, 0, 1> radius 10 falloff 20 tightness 5 }\n"
+                       "light_source { <0, 10, -10> rgb 1 parallel point_at 0 }\n"
+                       "light_source { <0, 1, 0> rgb 1 shadowless }")["lights"];
+  ASSERT_EQ(l.size(), 4u);
+  EXPECT_EQ(l[0]["type"], "point");
+  expect_vec(l[0]["position"], 1, 2, -3);
+  expect_vec(l[0]["color"], 1, 0.5, 0.25);
+  EXPECT_EQ(l[1]["type"], "spot");
+  expect_vec(l[1]["direction"], 0, -5, -1);
+  EXPECT_EQ(l[1]["inner_angle"], 10.0);
+  EXPECT_EQ(l[1]["outer_angle"], 20.0);
+  EXPECT_EQ(l[1]["tightness"], 5.0);
+  EXPECT_EQ(l[2]["type"], "directional");
+  expect_vec(l[2]["direction"], 0, -10, -10);
+  EXPECT_EQ(l[3]["shadows"], false);
+  EXPECT_NE(refusal("light_source { 0, 1 area_light x, z, 2, 2 }").find("area_light in a light_source is not supported yet"),
+            std::string::npos);
+}
+
+TEST(PovScene, NoShadowAndGlobalSettings) {
+  const Json root = scene("global_settings { max_trace_level 9 adc_bailout 0.01 ambient_light 0.5 }\n"
+                          "background { color rgb <0, 0, 0.2> }\nsphere { 0, 1 no_shadow }");
+  EXPECT_EQ(root["shapes"][0]["shadows"], false);
+  EXPECT_EQ(root["integrator"]["max_depth"], 9);
+  EXPECT_EQ(root["integrator"]["cutoff"], 0.01);
+  EXPECT_EQ(root["ambient_light"], 0.5);
+  expect_vec(root["background"], 0, 0, 0.2);
+}
+
+TEST(PovScene, LenientDropsWithAWarning) {
+  const std::string text = "sphere { 0, 1 }\nblob { threshold 0.5 sphere { 0, 1, 1 } }\nbox { -1, 1 }\n";
+  EXPECT_EQ(refusal(text), "test.pov:2: blob is not supported yet");
+  std::vector<std::string> warnings;
+  const Json root = scene(text, true, &warnings);
+  EXPECT_EQ(root["shapes"].size(), 2u);
+  ASSERT_FALSE(warnings.empty());
+  EXPECT_EQ(warnings[0], "test.pov:2: warning: blob is not supported yet (dropped: --pov-lenient)");
+}
+
+TEST(PovScene, MeshesKeepTheirNormals) {
+  const Json s = scene("mesh { triangle { <0,0,0>, <1,0,0>, <0,1,0> } smooth_triangle { <0,0,0>, y, <1,0,0>, y, "
+                       "<0,0,1>, y } }")["shapes"][0];
+  EXPECT_EQ(s["type"], "mesh");
+  EXPECT_EQ(s["positions"].size(), 18u);
+  EXPECT_EQ(s["normals"].size(), 18u);
+  EXPECT_EQ(s["smooth"], true);
+  EXPECT_EQ(s["positions"][17].get<double>(), -1.0);  // the last corner's z, mirrored
+}
+
+}  // namespace
+}  // namespace glint
