@@ -135,7 +135,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 # The parameters each exported plugin translates. A resolved parameter outside its list must hold
 # its schema default, or the export is refused (a new parameter is an error, not a silent drop).
-SHAPE_BASE = {"transform", "material", "name"}
+SHAPE_BASE = {"transform", "material", "name", "shadows"}
 EXPORTED = {
     ("camera", "pinhole"): {"position", "look_at", "up", "fov"},
     ("camera", "thin_lens"): {"position", "look_at", "up", "fov", "aperture_radius", "focus_distance"},
@@ -642,6 +642,8 @@ def shape_text(obj, where, scene_dir, materials, operand=False, triangles=None):
     else:
         fail(f"{where}.material", "must be a material name or a material object")
 
+    if obj.get("shadows") is False and not operand:  # csg parts are one shape in glint
+        mat = (mat + " " if mat else "") + "no_shadow"
     header = f"// {where}" + (f": {name}" if name else "") + f" ({p.type})"
     if p.type in ("mesh", "subdiv"):
         if triangles is None:

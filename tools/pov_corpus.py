@@ -74,8 +74,8 @@ POV_CONF = Path("/etc/povray/3.7/povray.conf")
 # --- reading glint's messages -------------------------------------------------------------------
 
 def parse_refusal(message):
-    """(feature, "FILE:LINE") from glint's "FILE:LINE: FEATURE is not supported yet", else None."""
-    m = re.search(r"([^:\s][^:]*:\d+): (.+?) is not supported yet", message)
+    """(feature, "FILE:LINE") from glint's "FILE:LINE: FEATURE is (are) not supported yet", else None."""
+    m = re.search(r"([^:\s][^:]*:\d+): (.+?) (?:is|are) not supported yet", message)
     return (m.group(2), m.group(1)) if m else None
 
 

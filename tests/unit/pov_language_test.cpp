@@ -111,6 +111,9 @@ TEST(PovDirectives, MacrosScopesAndRecursion) {
   EXPECT_DOUBLE_EQ(probe("#declare Probe = 2; #undef Probe #ifdef (Probe) #declare Probe = 0; #else "
                          "#declare Probe = 7; #end"),
                    7.0);
+  // An identifier passed to a macro is passed by reference.
+  EXPECT_DOUBLE_EQ(probe("#declare T = 1; #macro Inc(V) #declare V = V + 1; #end Inc(T) Inc(T) #declare Probe = T;"),
+                   3.0);
   const std::string e = error_of("#macro R(N)\n R(N + 1)\n#end\n#declare X = R(1);\n");
   EXPECT_NE(e.find("calls itself more than 200 deep"), std::string::npos) << e;
   EXPECT_EQ(error_of("#macro Two(A, B) A #end\n#declare X = Two(1);"), "test.pov:2: macro \"Two\" takes 2 parameters, not 1");
@@ -151,6 +154,17 @@ TEST(PovDirectives, IncludesRunInOrderAndDeclarationsWaitForUse) {
     EXPECT_NE(what.find("second.inc:2"), std::string::npos) << what;
   }
   fs::remove_all(dir);
+}
+
+TEST(PovDirectives, UntranslatableDeclarationsAreSkippedWhole) {
+  // Each form ends where POV-Ray's does: a function's body, a call, layered textures, an expression.
+  EXPECT_DOUBLE_EQ(probe("#declare F = function (x) { sin(radians(x)) }\n#declare G = function { x * y }\n"
+                         "#declare T = texture { pigment { wood } } texture { pigment { rgb 1 } }\n"
+                         "#declare V = vturbulence(2, 0.5, 6, x) + 1;\n#declare Probe = 2;"),
+                   2.0);
+  // trace() fills in its normal argument: skipping it would change what the scene does.
+  EXPECT_NE(error_of("#declare N = <0, 0, 0>;\n#declare P = trace(S, 0, y, N);").find("trace() is not supported yet"),
+            std::string::npos);
 }
 
 TEST(PovDirectives, MessagesAndErrors) {

@@ -276,8 +276,8 @@ Value Parser::vector_literal() {
   ++no_greater_;
   std::vector<double> c;
   c.push_back(as_float(expression()));
-  while (!peek().is(">")) {  // old scenes write <0 20 0>
-    accept(",");
+  while (!peek().is(">")) {  // old scenes write <0 20 0>, or <1, 2, 3,>
+    if (accept(",") && peek().is(">")) break;
     c.push_back(as_float(expression()));
   }
   --no_greater_;
@@ -409,15 +409,18 @@ Value Parser::primary() {
     flat = flat * size_t(a.sizes[k]) + size_t(i);
   }
   if (!a.items[flat]) fail("element " + std::to_string(flat) + " of \"" + w + "\" has no value yet");
-  return *a.items[flat];
+  const Value& e = *a.items[flat];
+  if (e.type == Value::Type::Unsupported)
+    throw Unsupported(here_of(t), e.s + " (through an element of \"" + w + "\", declared at " + e.where.str() + ")");
+  return e;
 }
 
 Value Parser::array_value() {
   next();  // array
   auto a = std::make_shared<Array>();
   size_t total = 1;
-  while (peek().is("[")) {
-    next();
+  while (raw_peek().is("[")) {  // raw: a directive after `array[N]` is the next statement
+    raw_next();
     const double n = float_expr();
     expect("]");
     if (n < 1 || n > 1e7) fail("an array dimension must be 1 to 10000000, not " + std::to_string(n));
@@ -427,13 +430,13 @@ Value Parser::array_value() {
   }
   if (a->sizes.empty()) fail("an array needs its size: array[N]");
   a->items.resize(total);
-  if (raw_peek().is("{")) {  // raw: a directive after `array[N]` is the next statement
+  if (raw_peek().is("{")) {
     raw_next();
     // Nested initialiser lists, flattened row by row.
     size_t i = 0;
     std::function<void(size_t)> fill = [&](size_t dim) {
       for (int k = 0; k < a->sizes[dim]; ++k) {
-        if (k > 0) expect(",");
+        if (k > 0) comma();
         if (dim + 1 < a->sizes.size()) {
           expect("{");
           fill(dim + 1);
@@ -466,7 +469,7 @@ Value Parser::builtin(const std::string& name, bool& found) {
   const Token at = next();
   if (name == "vturbulence" || name == "min_extent" || name == "max_extent" || name == "trace" ||
       name == "datetime" || name == "inside" || name == "eval_pigment")
-    unsupported("the function " + name + "()");
+    throw Unsupported(here_of(at), "the function " + name + "() is not supported yet", name != "trace");
   expect("(");
   if (name == "defined") {
     const std::string id = expect_identifier();

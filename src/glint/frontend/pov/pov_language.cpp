@@ -222,11 +222,26 @@ Value* Parser::lookup_mutable(const std::string& name) {
 void Parser::assign(const std::string& name, Value value, bool local) {
   if (local) {
     scopes_.back().values[name] = std::move(value);
-  } else if (Value* existing = lookup_mutable(name)) {
-    *existing = std::move(value);
-  } else {
-    scopes_.front().values[name] = std::move(value);
+    return;
   }
+  for (size_t i = scopes_.size(); i-- > 0;) {
+    Scope& s = scopes_[i];
+    const auto it = s.values.find(name);
+    if (it == s.values.end()) continue;
+    it->second = value;
+    const auto ref = s.references.find(name);
+    if (ref == s.references.end()) return;
+    // A parameter passed by reference: set the caller's identifier too, from the scopes outside.
+    for (size_t j = i; j-- > 0;) {
+      const auto outer = scopes_[j].values.find(ref->second);
+      if (outer != scopes_[j].values.end()) {
+        outer->second = std::move(value);
+        return;
+      }
+    }
+    return;
+  }
+  scopes_.front().values[name] = std::move(value);
 }
 
 bool Parser::is_defined(const std::string& name) const { return lookup(name) || macros_.count(name); }
@@ -238,6 +253,31 @@ const Value& Parser::identifier_value(const Token& t) {
     throw Unsupported({frames_.back().file->file, t.line},
                       v->s + " (through \"" + t.text + "\", declared at " + v->where.str() + ")");
   return *v;
+}
+
+// At an identifier (or array element) holding a value of `type`: reads it. Otherwise reads
+// nothing; an identifier declared from a feature glint lacks is the error here.
+std::optional<Value> Parser::base_value(Value::Type type) {
+  const Token t = peek();
+  if (t.kind != TokenKind::Identifier) return std::nullopt;
+  const Value* v = lookup(t.text);
+  if (!v) return std::nullopt;
+  if (v->type == Value::Type::Array && raw_peek_after_is("[")) {
+    Value e = primary();
+    if (e.type != type)
+      fail_at(t, "this element of \"" + t.text + "\" is a " + type_name(e.type) + ", not a " + type_name(type));
+    return e;
+  }
+  const Value& checked = identifier_value(t);
+  if (checked.type != type) return std::nullopt;
+  next();
+  return checked;
+}
+
+// Whether the raw token after the next one is `symbol` (in the current file).
+bool Parser::raw_peek_after_is(const char* symbol) const {
+  const Frame& f = frames_.back();
+  return f.pos + 1 < f.file->tokens.size() && f.file->tokens[f.pos + 1].is(symbol);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -337,7 +377,7 @@ void Parser::directive(const Token& t) {
     return message_directive(d);
   if (d == "default") return default_directive();
   if (d == "fopen" || d == "fclose" || d == "read" || d == "write")
-    throw Unsupported({frames_.back().file->file, t.line}, "file input and output (#" + d + ")");
+    throw Unsupported({frames_.back().file->file, t.line}, "file input and output (#" + d + ") is not supported yet");
   fail_at(t, "unknown directive #" + d);
 }
 
@@ -366,9 +406,12 @@ void Parser::declare(bool local) {
   try {
     // An item ends with its '}', an expression only where the next token is not part of it.
     std::optional<DirectiveGuard> guard;
-    if (!starts_item(raw_peek())) guard.emplace(directive_guard_, frames_.size());  // raw: a macro call is an expression
+    // raw: a macro call is an expression; a value chosen by #if/#ifdef runs its directives
+    if (!starts_item(raw_peek()) && raw_peek().kind != TokenKind::Directive)
+      guard.emplace(directive_guard_, frames_.size());
     value = parse_rvalue();
   } catch (const Unsupported& e) {
+    if (!e.deferrable()) throw;
     while (frames_.size() > depth) pop_frame();
     scopes_.resize(scopes);
     frames_.back() = saved;
@@ -425,10 +468,16 @@ void Parser::skip_rvalue() {
       ++depth;
     } else if (t.is("}") || t.is(")") || t.is("]")) {
       if (depth == 0) return;
-      const bool brace = t.is("}");
       raw_next();
-      // Layered textures are declared as texture { } texture { } ...
-      if (--depth == 0 && brace && !raw_peek().is_word("texture")) return;
+      if (--depth > 0) continue;
+      // A block or a call ends the value unless an operator, a block (a function's body) or,
+      // for layered textures, another texture { } goes on.
+      const Token& after = raw_peek();
+      static const std::set<std::string> operators = {"+", "-", "*", "/", "?", ":", "&", "|", "<", ">",
+                                                      "=", ".", "[", "!", "<=", ">=", "!="};
+      const bool goes_on = (after.kind == TokenKind::Symbol && operators.count(after.text)) || after.is("{") ||
+                           after.is_word("texture");  // function (x) { ... }
+      if (!goes_on) return;
       continue;
     }
     raw_next();
@@ -617,6 +666,9 @@ void Parser::call_macro(const std::string& name, const Macro& m) {
     if (i > 0) expect(",");
     if (i >= m.params.size())
       fail("macro \"" + name + "\" takes " + std::to_string(m.params.size()) + " parameters");
+    const Token& a = raw_peek();
+    if (a.kind == TokenKind::Identifier && lookup(a.text) && (raw_peek_after_is(",") || raw_peek_after_is(")")))
+      args.references[m.params[i]] = a.text;
     args.values[m.params[i]] = parse_rvalue();
   }
   next();

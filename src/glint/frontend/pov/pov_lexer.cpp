@@ -48,7 +48,7 @@ class Lexer {
       } else if (c == '#') {
         ++i_;
         while (i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\t')) ++i_;
-        if (i_ >= s_.size() || !is_ident_start(s_[i_])) fail("'#' must be followed by a directive name");
+        if (i_ >= s_.size() || !is_ident_start(s_[i_])) continue;  // a stray '#': POV-Ray reads past it
         t.kind = TokenKind::Directive;
         t.text = word();
       } else {

@@ -43,11 +43,11 @@ std::shared_ptr<const Object> Parser::object_item() {
     const Token t = peek();
     if (t.kind == TokenKind::Identifier && is_object_keyword(t.text)) {
       o = std::make_shared<Object>(*object_item());
+    } else if (const auto v = base_value(Value::Type::Object)) {
+      o = std::make_shared<Object>(*v->object);
     } else if (t.kind == TokenKind::Identifier) {
-      next();
       const Value& v = identifier_value(t);
-      if (v.type != Value::Type::Object) fail_at(t, "\"" + t.text + "\" is a " + type_name(v.type) + ", not an object");
-      o = std::make_shared<Object>(*v.object);
+      fail_at(t, "\"" + t.text + "\" is a " + type_name(v.type) + ", not an object");
     } else {
       fail_at(t, "object { } needs an object identifier or an object, found " + t.describe());
     }
@@ -344,6 +344,7 @@ void Parser::bicubic_patch_body(Object& o) {
     }
   }
   Json pts = Json::array();
+  comma();  // some scenes put one after the last setting
   for (int i = 0; i < 16; ++i) {
     if (i > 0) comma();
     for (double v : vector_n(3)) pts.push_back(v);
@@ -369,7 +370,8 @@ std::shared_ptr<Object> Parser::csg(const std::string& op) {
     }
   }
   object_modifiers(*o);
-  if (o->children.empty() && o->lights.empty()) fail(op + " needs at least one object");
+  if (o->children.empty() && o->lights.empty())  // POV-Ray warns and renders nothing
+    scene_.messages.push_back(o->where.str() + ": warning: an empty " + op + " has nothing to render");
   return o;
 }
 
@@ -549,8 +551,12 @@ void Parser::clipped_by(Object& o) {
 
 void Parser::skip_block() {
   expect("{");
-  int depth = 1;
-  while (depth > 0) {
+  skip_to_close();
+}
+
+// After a '{': reads up to its '}'.
+void Parser::skip_to_close() {
+  for (int depth = 1; depth > 0;) {
     const Token t = next();
     if (t.kind == TokenKind::End) fail("this block is never closed");
     if (t.is("{")) ++depth;

@@ -32,7 +32,14 @@ struct Options {
 // dropped; otherwise it is the scene's error.
 class Unsupported : public SceneError {
  public:
-  using SceneError::SceneError;
+  // deferrable: a #declare of it may wait for a use (false for a function with side effects,
+  // such as trace() filling in its normal: skipping it would change what the scene does).
+  Unsupported(const SourceLocation& where, const std::string& message, bool deferrable = true)
+      : SceneError(where, message), deferrable_(deferrable) {}
+  bool deferrable() const { return deferrable_; }
+
+ private:
+  bool deferrable_;
 };
 
 // What a scene file says, once run.
@@ -73,6 +80,9 @@ class Parser {
   };
   struct Scope {
     std::map<std::string, Value> values;
+    // A macro parameter given a bare identifier stands for it: #declare of the parameter sets
+    // the caller's identifier (POV-Ray passes identifiers by reference).
+    std::map<std::string, std::string> references;
   };
   struct Frame {
     std::shared_ptr<const TokenFile> file;
@@ -134,6 +144,8 @@ class Parser {
   void assign(const std::string& name, Value value, bool local);
   bool is_defined(const std::string& name) const;
   const Value& identifier_value(const Token& t);
+  std::optional<Value> base_value(Value::Type type);
+  bool raw_peek_after_is(const char* symbol) const;
   Value parse_rvalue();
   void skip_rvalue();
 
@@ -180,6 +192,7 @@ class Parser {
   bool transform_modifier(Mat4& m);
   Mat4 transform_block();
   void skip_block();  // a { ... } glint ignores
+  void skip_to_close();
 
   // ---- pov_textures.cpp
   std::shared_ptr<const Texture> texture_block();

@@ -81,27 +81,14 @@ void Parser::drop(const std::string& feature) {
 void Parser::drop_block_or_refuse(const SourceLocation& where, const std::string& feature) {
   if (!options_.lenient) throw Unsupported(where, feature + " is not supported yet");
   scene_.messages.push_back(where.str() + ": warning: " + feature + " is not supported yet (dropped: --pov-lenient)");
-  int depth = 1;
-  while (depth > 0) {
-    const Token t = next();
-    if (t.kind == TokenKind::End) fail("this block is never closed");
-    if (t.is("{")) ++depth;
-    if (t.is("}")) --depth;
-  }
+  skip_to_close();
 }
 
 Camera Parser::camera_block() {
   expect("{");
   Camera c;
   c.where = here();
-  const Token first = peek();
-  if (first.kind == TokenKind::Identifier && lookup(first.text)) {
-    const Value& v = identifier_value(first);
-    if (v.type == Value::Type::Camera) {
-      next();
-      c = *v.camera;
-    }
-  }
+  if (const auto v = base_value(Value::Type::Camera)) c = *v->camera;
   for (;;) {
     const Token k = peek();
     if (k.is("}")) break;
@@ -155,10 +142,8 @@ std::shared_ptr<const Light> Parser::light_block() {
   expect("{");
   auto l = std::make_shared<Light>();
   l->where = here();
-  const Token first = peek();
-  if (first.kind == TokenKind::Identifier && lookup(first.text) && lookup(first.text)->type == Value::Type::Light) {
-    next();
-    *l = *identifier_value(first).light;
+  if (const auto v = base_value(Value::Type::Light)) {
+    *l = *v->light;
   } else {
     l->location = vector_expr();
     accept(",");

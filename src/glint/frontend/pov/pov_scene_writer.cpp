@@ -38,6 +38,8 @@ namespace {
 using pov::Object;
 using pov::Unsupported;
 
+constexpr double kUnboundedQuadric = 1e7;  // half the side of an unclipped quadric's box
+
 Vec3 mirror(const Vec3& v) { return {v.x, v.y, -v.z}; }
 Mat4 mirror(const Mat4& m) {
   const Mat4 s = pov::scaling({1, 1, -1});
@@ -77,7 +79,8 @@ double uniform_scale(const Mat4& m) {
 
 class Writer {
  public:
-  Writer(const pov::ParsedScene& scene, int width, int height) : scene_(scene), width_(width), height_(height) {}
+  Writer(const pov::ParsedScene& scene, int width, int height, bool lenient)
+      : scene_(scene), width_(width), height_(height), lenient_(lenient) {}
 
   Json write() {
     Json root = Json::object();
@@ -92,8 +95,8 @@ class Writer {
     lights_ = Json::array();
     shapes_ = Json::array();
     materials_ = Json::object();
-    for (const auto& l : scene_.lights) light(*l, Mat4(1.0));
-    for (const auto& o : scene_.objects) top_level(*o, Mat4(1.0), nullptr, Mat4(1.0), std::nullopt);
+    for (const auto& l : scene_.lights) or_drop([&] { light(*l, Mat4(1.0)); });
+    for (const auto& o : scene_.objects) or_drop([&] { top_level(*o, Mat4(1.0), nullptr, Mat4(1.0), std::nullopt); });
     root["materials"] = materials_;
     root["shapes"] = shapes_;
     root["lights"] = lights_;
@@ -111,6 +114,21 @@ class Writer {
   std::vector<std::string> warnings;
 
  private:
+  // Writes one top-level item; lenient, an item glint cannot translate is dropped with a warning.
+  template <class F>
+  void or_drop(F write_item) {
+    const size_t shapes = shapes_.size(), lights = lights_.size(), located = locations.size();
+    try {
+      write_item();
+    } catch (const Unsupported& e) {
+      if (!lenient_) throw;
+      shapes_.erase(shapes_.begin() + long(shapes), shapes_.end());
+      lights_.erase(lights_.begin() + long(lights), lights_.end());
+      locations.resize(located);
+      warnings.push_back(e.where().str() + ": warning: " + e.message() + " (dropped: --pov-lenient)");
+    }
+  }
+
   void locate(const std::string& pointer, const SourceLocation& where) {
     if (!where.file.empty()) locations.emplace_back(pointer, where);
   }
@@ -214,6 +232,7 @@ class Writer {
       no_shadow_ = outer;
       return;
     }
+    if (!o.params.size() && o.children.empty()) return;  // an empty CSG
     const std::string pointer = "/shapes/" + std::to_string(shapes_.size());
     Json j = shape(o, world, tex, tex_space, in, pointer, true);
     shapes_.push_back(std::move(j));
@@ -259,13 +278,14 @@ class Writer {
         }
       }
     } else if (o.type == "quadric") {
-      if (!p.contains("bounds_min"))
-        throw Unsupported(o.where, "a quadric without clipped_by { box { ... } } is not supported yet "
-                                   "(glint's quadrics are bounded)");
       Json k = p["coefficients"];
       for (int i : {4, 5, 8}) k[size_t(i)] = -k[size_t(i)].get<double>();  // the terms odd in z
       j["coefficients"] = k;
-      const Vec3 a = mirror(vec_of(p["bounds_min"])), b = mirror(vec_of(p["bounds_max"]));
+      // glint's quadrics are clipped to a box; POV-Ray's unclipped one gets a box far beyond
+      // any scene (the roots are solved in double, so its size costs no precision near the camera).
+      const Vec3 far(kUnboundedQuadric);
+      const Vec3 a = mirror(p.contains("bounds_min") ? vec_of(p["bounds_min"]) : -far);
+      const Vec3 b = mirror(p.contains("bounds_max") ? vec_of(p["bounds_max"]) : far);
       j["bounds_min"] = vec(glm::min(a, b));
       j["bounds_max"] = vec(glm::max(a, b));
     } else {  // merge, intersection, difference, and a union inside one of them or inverted
@@ -297,7 +317,15 @@ class Writer {
   // ---- materials (section 3)
 
   // A glint texture value for a pigment seen from object space through `space`.
+  static void check_colour(const Vec3& c, const SourceLocation& where) {
+    if (c.x < 0 || c.y < 0 || c.z < 0)
+      throw Unsupported(where, "negative colours (light taken away) are not supported yet");
+  }
+
   Json pigment(const pov::Pigment* p, const Mat4& space, const SourceLocation& where) {
+    if (p) check_colour(Vec3(p->color[0], p->color[1], p->color[2]), p->where.file.empty() ? where : p->where);
+    for (const auto& e : p ? p->entries : std::vector<std::shared_ptr<const pov::Pigment>>{})
+      check_colour(Vec3(e->color[0], e->color[1], e->color[2]), p->where);
     if (!p || p->pattern.empty()) return rgb(p ? p->color : pov::Color5{0, 0, 0, 0, 0});
     if (p->pattern != "checker") throw Unsupported(p->where, "the pigment pattern " + p->pattern + " is not supported yet");
     const Mat4 to_object = space * p->transform;
@@ -319,8 +347,9 @@ class Writer {
                        const SourceLocation& where) {
     static const pov::Texture plain;
     const pov::Texture& tex = t ? *t : plain;
-    const pov::Finish& f = tex.finish;
-    const SourceLocation at = t ? tex.where : where;
+    pov::Finish f = tex.finish;
+    const SourceLocation at = t && !tex.where.file.empty() ? tex.where : where;
+    if (f.where.file.empty()) f.where = at;  // the default finish: blame the object
     if (tex.normal) throw Unsupported(*tex.normal, "normal patterns are not supported yet");
     if (f.metallic != 0) throw Unsupported(f.where, "finish metallic is not supported yet");
     if (f.emission != Vec3(0)) throw Unsupported(f.where, "finish emission is not supported yet");
@@ -328,6 +357,9 @@ class Writer {
     if (f.reflection_metallic != 0) throw Unsupported(f.where, "reflection metallic is not supported yet");
     if (!f.fresnel && f.reflection_min != f.reflection_max)
       throw Unsupported(f.where, "variable reflection (reflection { min, max }) is not supported yet");
+    check_colour(f.ambient, f.where);
+    check_colour(f.reflection_min, f.where);
+    check_colour(f.reflection_max, f.where);
     if (f.ior > 0 && !interior) {  // the pre-3.5 place of ior
       interior = pov::Interior{};
       interior->ior = f.ior;
@@ -356,12 +388,13 @@ class Writer {
       }
     } else {
       if (std::abs(1 - c[3] - c[4]) > 1e-9)
-        throw Unsupported(pg->where, "a partly clear pigment (filter + transmit below 1) is not supported yet");
+        throw Unsupported(pg->where.file.empty() ? at : pg->where,
+                          "a partly clear pigment (filter + transmit below 1) is not supported yet");
       if (f.phong != 0 || f.specular != 0)
         throw Unsupported(f.where, "highlights (phong, specular) on a clear surface are not supported yet");
       if (!(f.fresnel && f.reflection_min == Vec3(0) && f.reflection_max == Vec3(1) && f.conserve_energy))
-        throw Unsupported(f.where, "a clear surface is supported only as glass: "
-                                   "reflection { 0, 1 fresnel on } conserve_energy");
+        throw Unsupported(f.where, "a clear surface other than glass (reflection { 0, 1 fresnel on } "
+                                   "conserve_energy) is not supported yet");
       const Vec3 tint = Vec3(c[0], c[1], c[2]) * c[3] + Vec3(c[4]);
       m = {{"type", "glass"}, {"ior", interior ? interior->ior : 1.0}, {"tint", rgb(tint)}};
       if (interior && interior->fade_distance != 0) {
@@ -383,6 +416,7 @@ class Writer {
 
   const pov::ParsedScene& scene_;
   int width_, height_;
+  bool lenient_;
   Json lights_, shapes_, materials_;
   std::map<std::string, std::string> material_names_;
   bool no_shadow_ = false;  // inside a top-level union marked no_shadow
@@ -390,7 +424,7 @@ class Writer {
 
 PovScene finish(pov::ParsedScene parsed, const std::string& name, const fs::path& dir,
                 const pov::Options& options) {
-  Writer w(parsed, options.image_width, options.image_height);
+  Writer w(parsed, options.image_width, options.image_height, options.lenient);
   Json root = w.write();
   PovScene out;
   out.document = Document::from_json(std::move(root), name, dir);

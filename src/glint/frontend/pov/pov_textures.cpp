@@ -38,14 +38,8 @@ std::shared_ptr<const Texture> Parser::texture_block() {
   expect("{");
   auto t = std::make_shared<Texture>(*default_texture());
   t->where = here();
+  if (const auto v = base_value(Value::Type::Texture)) *t = *v->texture;
   const Token first = peek();
-  if (first.kind == TokenKind::Identifier && lookup(first.text)) {
-    const Value& v = identifier_value(first);
-    if (v.type == Value::Type::Texture) {
-      next();
-      *t = *v.texture;
-    }
-  }
   if (first.kind == TokenKind::Identifier && later_patterns().count(first.text))
     unsupported("texture patterns (texture { " + first.text + " ... })");
   for (;;) {
@@ -124,12 +118,11 @@ void Parser::pigment_body(Pigment& p) {
       }
     } else if (later_patterns().count(w)) {
       unsupported("the pigment pattern " + w);
+    } else if (const auto v = base_value(Value::Type::Pigment)) {
+      p = *v->pigment;
     } else if (lookup(w)) {
       const Value& v = identifier_value(first);
-      if (v.type == Value::Type::Pigment) {
-        next();
-        p = *v.pigment;
-      } else if (v.type == Value::Type::Color) {
+      if (v.type == Value::Type::Color) {
         p.color = color_expr();
       } else {
         fail_at(first, "\"" + w + "\" is a " + type_name(v.type) + ", not a pigment or colour");
@@ -166,14 +159,7 @@ void Parser::pigment_body(Pigment& p) {
 // At the token after `finish {`; ends after '}'.
 void Parser::finish_block(Finish& f) {
   f.where = here();
-  const Token first = peek();
-  if (first.kind == TokenKind::Identifier && lookup(first.text)) {
-    const Value& v = identifier_value(first);
-    if (v.type == Value::Type::Finish) {
-      next();
-      f = *v.finish;
-    }
-  }
+  if (const auto v = base_value(Value::Type::Finish)) f = *v->finish;
   auto color3 = [&]() {
     const Color5 c = color_expr();
     return Vec3(c[0], c[1], c[2]);
@@ -264,14 +250,7 @@ Interior Parser::interior_block() {
   expect("{");
   Interior in;
   in.where = here();
-  const Token first = peek();
-  if (first.kind == TokenKind::Identifier && lookup(first.text)) {
-    const Value& v = identifier_value(first);
-    if (v.type == Value::Type::Interior) {
-      next();
-      in = *v.interior;
-    }
-  }
+  if (const auto v = base_value(Value::Type::Interior)) in = *v->interior;
   for (;;) {
     const Token k = next();
     if (k.is("}")) return in;
@@ -295,14 +274,9 @@ Interior Parser::interior_block() {
 
 void Parser::material_block(Object& o) {
   expect("{");
-  const Token first = peek();
-  if (first.kind == TokenKind::Identifier && lookup(first.text)) {
-    const Value& v = identifier_value(first);
-    if (v.type == Value::Type::Material) {
-      next();
-      if (v.material->texture) attach_texture(o, v.material->texture);
-      if (v.material->interior) o.interior = v.material->interior;
-    }
+  if (const auto v = base_value(Value::Type::Material)) {
+    if (v->material->texture) attach_texture(o, v->material->texture);
+    if (v->material->interior) o.interior = v->material->interior;
   }
   for (;;) {
     const Token k = peek();
