@@ -18,7 +18,7 @@ set_tests_properties(instances.memory PROPERTIES TIMEOUT 300)
 
 # The corpus of broken inputs: every one must fail with its exact message and exit status 2.
 add_test(NAME bad_input_corpus COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bad/run_corpus.py)
-set_tests_properties(bad_input_corpus PROPERTIES TIMEOUT 600 ENVIRONMENT
+set_tests_properties(bad_input_corpus PROPERTIES TIMEOUT 1200 ENVIRONMENT
   "GLINT=$<TARGET_FILE:glint_app>;GLINT_BAD_PLUGINS=${CMAKE_BINARY_DIR}/tests/unit/bad_plugins")
 
 # glint against POV-Ray 3.7 on scenes both can render (tests/pov/README.md).

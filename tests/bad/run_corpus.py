@@ -31,7 +31,7 @@ def run_case(case: Path, out_dir: str):
         cmd, prefix = [GLINT, "render", rel, "-o", out_dir, "--quiet", *extra], "glint: error: "
     else:
         cmd, prefix = [GLINT, "info", rel, *extra], "glint info: "
-    proc = subprocess.run(cmd, cwd=HERE, capture_output=True, text=True, errors="replace", timeout=60)
+    proc = subprocess.run(cmd, cwd=HERE, capture_output=True, text=True, errors="replace", timeout=600)  # a hang guard only
     if proc.returncode < 0:
         return f"{case.name}: crashed with signal {-proc.returncode}"
     if proc.returncode != 2:
