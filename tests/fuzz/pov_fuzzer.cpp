@@ -19,8 +19,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // And through the writer, leniently, as `glint convert --pov-lenient` would.
   glint::PovImportOptions lenient;
   lenient.lenient = true;
+  lenient.max_steps = options.max_steps;
   try {
-    glint::translate_pov_text(text.substr(0, 4096), "fuzz.pov", "/nonexistent-fuzz-dir", lenient);
+    glint::translate_pov_text(text, "fuzz.pov", "/nonexistent-fuzz-dir", lenient);
   } catch (const glint::SceneError&) {
   }
   return 0;

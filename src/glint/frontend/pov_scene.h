@@ -6,6 +6,7 @@
 
 #include "glint/contract/document.h"
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -17,6 +18,7 @@ struct PovImportOptions {
   std::vector<std::filesystem::path> include_dirs;  // before POV-Ray's own include folder
   bool lenient = false;  // unsupported features: a warning and a drop instead of an error
   double clock = 0;
+  uint64_t max_steps = 20'000'000;  // tokens read before the scene counts as runaway
 };
 
 // .pov, in any case.

@@ -445,6 +445,7 @@ pov::Options parser_options(const PovImportOptions& options) {
   o.include_dirs.insert(o.include_dirs.end(), standard.begin(), standard.end());
   o.lenient = options.lenient;
   o.clock = options.clock;
+  o.max_steps = options.max_steps;
   return o;
 }
 
