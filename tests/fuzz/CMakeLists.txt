@@ -16,6 +16,7 @@ endforeach()
 # executions in all: the same work on any machine (about a minute under the sanitizers).
 add_test(NAME fuzz.scene COMMAND ${PROJECT_SOURCE_DIR}/tools/fuzz.sh $<TARGET_FILE:scene_fuzzer> 30000)
 add_test(NAME fuzz.gltf COMMAND ${PROJECT_SOURCE_DIR}/tools/fuzz.sh $<TARGET_FILE:gltf_fuzzer> 30000)
-# The POV-Ray front end, seeded with the bad-input cases and POV-Ray's bundled scenes.
-add_test(NAME fuzz.pov COMMAND ${PROJECT_SOURCE_DIR}/tools/fuzz.sh $<TARGET_FILE:pov_fuzzer> 10000)
+# The POV-Ray front end, seeded with the bad-input cases and POV-Ray's bundled scenes (fewer
+# runs: an input that includes the standard include files reads thousands of their tokens).
+add_test(NAME fuzz.pov COMMAND ${PROJECT_SOURCE_DIR}/tools/fuzz.sh $<TARGET_FILE:pov_fuzzer> 3000)
 set_tests_properties(fuzz.scene fuzz.gltf fuzz.pov PROPERTIES TIMEOUT 600 LABELS fuzz)
