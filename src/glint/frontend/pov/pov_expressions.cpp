@@ -159,9 +159,8 @@ Value Parser::comparison() {
 
 namespace {
 
-Value arithmetic(const Value& a, const Value& b, char op, const Parser* where,
-                 const std::function<void(const std::string&)>& fail) {
-  (void)where;
+// a op b with POV-Ray's promotion of floats and short vectors; fail reports a type error.
+Value arithmetic(const Value& a, const Value& b, char op, const std::function<void(const std::string&)>& fail) {
   if (a.type == Value::Type::Float && b.type == Value::Type::Float) {
     switch (op) {
       case '+': return Value::number(a.f + b.f);
@@ -208,7 +207,7 @@ Value Parser::additive() {
     if (!t.is("+") && !t.is("-")) return v;
     const char op = t.text[0];
     next();
-    v = arithmetic(v, multiplicative(), op, this, [this](const std::string& m) { fail(m); });
+    v = arithmetic(v, multiplicative(), op, [this](const std::string& m) { fail(m); });
   }
 }
 
@@ -219,12 +218,12 @@ Value Parser::multiplicative() {
     if (!t.is("*") && !t.is("/")) return v;
     const char op = t.text[0];
     next();
-    v = arithmetic(v, unary(), op, this, [this](const std::string& m) { fail(m); });
+    v = arithmetic(v, unary(), op, [this](const std::string& m) { fail(m); });
   }
 }
 
 Value Parser::unary() {
-  if (accept("-")) return arithmetic(Value::number(0), unary(), '-', this, [this](const std::string& m) { fail(m); });
+  if (accept("-")) return arithmetic(Value::number(0), unary(), '-', [this](const std::string& m) { fail(m); });
   if (accept("+")) return unary();
   if (accept("!")) return Value::number(as_float(unary()) == 0);
   return postfix(primary());

@@ -336,7 +336,6 @@ class Writer {
     for (const auto& e : p->entries)
       if (!e->pattern.empty() || e->color[3] != 0 || e->color[4] != 0)
         throw Unsupported(p->where, "a checker of patterns or clear colours is not supported yet");
-    (void)where;
     // POV-Ray counts floor(a), a = z + 1e-10, where glint sees -z. Shifted by one cell less 2e-10,
     // glint counts floor(1 - a) = -floor(a): the same parity, on the cell walls (z whole) too.
     return {{"type", "checker"}, {"color1", rgb(p->entries[0]->color)}, {"color2", rgb(p->entries[1]->color)},
