@@ -5,20 +5,26 @@
 
 The output follows POV-Ray's classic (non-radiosity) model as described in
 docs/povray_model.md; glint's whitted integrator, phong/mirror/glass materials,
-point/directional lights and pinhole camera are defined to render the same image.
+point/spot/directional lights and pinhole camera are defined to render the same image.
+What POV-Ray has only in another form is translated to the nearest one, with a warning
+that says what differs: distributed effects (rect lights as area_light, thin_lens as focal
+blur, rough surfaces as micro-bumps, motion blur dropped), the light tracer as POV-Ray's photon
+map, environments as a sky_sphere, noise patterns (POV-Ray's own noise) and bump maps.
 
 glint is right-handed and POV-Ray left-handed, so every point, direction and normal is mirrored
 in z (S = diag(1, 1, -1)); object matrices become S M S and quadrics S Q S. A mirrored camera
 looking at the mirrored world gives the same (unmirrored) image.
 
-glint itself reads the scene (`glint info --json --resolve`: includes merged, every parameter
-validated by its plugin's schema and written out with its default, transforms as matrices, paths
-absolute), so nothing here repeats a schema, a default, a range or the transform syntax. Each
-plugin the exporter translates lists the parameters it maps (EXPORTED); any other parameter that
-differs from its default (`glint plugins --json`) is refused, never dropped in silence. The film's
-spp, filter and seed have no POV-Ray counterpart (render with -A for pixel centres). Anything that
-cannot be exported, or that glint rejects, is reported on stderr with exit status 2.
-Standard library only.
+glint itself reads the scene (`glint info --json --resolve --geometry`: includes merged, every
+parameter validated by its plugin's schema and written out with its default, transforms as
+matrices, paths absolute, tessellations and instance placements resolved), so nothing here
+repeats a schema, a default, a range or the transform syntax. Each plugin the exporter
+translates lists the parameters it maps (EXPORTED, tools/pov_export_base.py); any other
+parameter that differs from its default (`glint plugins --json`) is refused, never dropped in
+silence. Textures are tools/pov_export_textures.py. The film's spp, filter and seed have no
+POV-Ray counterpart (render with -A for pixel centres, +A for distributed effects). Anything that
+cannot be exported, or that glint rejects, is reported on stderr with exit status 2. A
+synthesized texture is written as a PNG beside OUT.pov. Standard library only.
 """
 
 from __future__ import annotations
@@ -28,346 +34,29 @@ import json
 import math
 import os
 import re
-import subprocess
 import sys
 from pathlib import Path
 
-# --------------------------------------------------------------------------------------------
-# Errors
-
-
-class ExportError(Exception):
-    """Something in the scene has no POV-Ray equivalent, or the scene is invalid."""
-
-    def __init__(self, where: str, what: str):
-        super().__init__(f"{where}: {what}" if where else what)
-
-
-def fail(where: str, what: str):
-    raise ExportError(where, what)
-
-
-def warn(msg: str) -> None:
-    print(f"export_pov: warning: {msg}", file=sys.stderr)
-
-
-# --------------------------------------------------------------------------------------------
-# Small linear algebra (4x4 as row-major nested lists, column-vector convention: p' = M p)
-
-IDENTITY = [[1.0 if r == c else 0.0 for c in range(4)] for r in range(4)]
-MIRROR = [[1.0, 0, 0, 0], [0, 1.0, 0, 0], [0, 0, -1.0, 0], [0, 0, 0, 1.0]]
-
-
-def matmul(a, b):
-    return [[sum(a[r][k] * b[k][c] for k in range(4)) for c in range(4)] for r in range(4)]
-
-
-def xform_point(m, p):
-    return [m[r][0] * p[0] + m[r][1] * p[1] + m[r][2] * p[2] + m[r][3] for r in range(3)]
-
-
-def mirror(v):
-    return [v[0], v[1], -v[2]]
-
-
-def sub(a, b):
-    return [a[i] - b[i] for i in range(3)]
-
-
-def cross(a, b):
-    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
-
-
-def dot(a, b):
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-
-
-def length(a):
-    return math.sqrt(dot(a, a))
-
-
-def normalize(a):
-    n = length(a)
-    return [x / n for x in a]
-
-
-# --------------------------------------------------------------------------------------------
-# Number formatting
-
-
-def num(x) -> str:
-    x = float(x)
-    if not math.isfinite(x):
-        raise ValueError(f"non-finite number {x}")
-    if x == 0:
-        return "0"
-    if x == int(x) and abs(x) < 1e15:
-        return str(int(x))
-    return repr(x)
-
-
-def vec(v) -> str:
-    return "<" + ", ".join(num(x) for x in v) + ">"
-
-
-def rgb(c) -> str:
-    if c[0] == c[1] == c[2]:
-        return f"rgb {num(c[0])}"
-    return f"rgb {vec(c)}"
-
-
-def pov_matrix(m) -> str:
-    """POV-Ray's `matrix` takes row vectors: <m00 m01 m02, m10 ..., m20 ..., t0 t1 t2> with
-    p' = p * M, i.e. the transpose of the column-vector 3x3, then the translation."""
-    vals = [m[0][0], m[1][0], m[2][0], m[0][1], m[1][1], m[2][1], m[0][2], m[1][2], m[2][2],
-            m[0][3], m[1][3], m[2][3]]
-    return "matrix <" + ", ".join(num(v) for v in vals) + ">"
-
-
-def is_identity(m) -> bool:
-    return all(m[r][c] == IDENTITY[r][c] for r in range(4) for c in range(4))
-
-
-# --------------------------------------------------------------------------------------------
-# What glint says: the resolved scene and the plugins' schemas
-
-ROOT = Path(__file__).resolve().parents[1]
-
-# The parameters each exported plugin translates. A resolved parameter outside its list must hold
-# its schema default, or the export is refused (a new parameter is an error, not a silent drop).
-SHAPE_BASE = {"transform", "material", "name", "shadows"}
-EXPORTED = {
-    ("camera", "pinhole"): {"position", "look_at", "up", "fov"},
-    ("camera", "thin_lens"): {"position", "look_at", "up", "fov", "aperture_radius", "focus_distance"},
-    ("integrator", "whitted"): {"max_depth", "cutoff", "max_rays"},
-    ("light", "point"): {"position", "color", "falloff", "shadows"},
-    ("light", "directional"): {"direction", "color"},
-    ("material", "phong"): {"color", "ambient", "diffuse", "brilliance", "phong", "phong_size", "specular",
-                            "roughness", "reflection"},
-    ("material", "mirror"): {"tint", "fresnel", "ior"},
-    ("material", "glass"): {"ior", "tint", "absorption"},
-    ("shape", "sphere"): SHAPE_BASE | {"center", "radius"},
-    ("shape", "quadric"): SHAPE_BASE | {"Q", "coefficients", "bounds_min", "bounds_max"},
-    ("shape", "plane"): SHAPE_BASE | {"normal", "offset", "two_sided"},
-    ("shape", "disc"): SHAPE_BASE | {"center", "normal", "radius", "inner_radius"},
-    ("shape", "box"): SHAPE_BASE | {"min", "max"},
-    ("shape", "torus"): SHAPE_BASE | {"major_radius", "minor_radius"},
-    ("shape", "cylinder"): SHAPE_BASE | {"base", "cap", "radius", "open"},
-    ("shape", "cone"): SHAPE_BASE | {"base", "base_radius", "cap", "cap_radius", "open"},
-    ("shape", "csg"): SHAPE_BASE | {"operation", "shapes", "inverse"},
-    ("shape", "polygon"): SHAPE_BASE | {"points", "holes", "hole_sizes"},
-    ("shape", "bezier_patch"): SHAPE_BASE | {"points", "file", "tolerance_pixels", "subdivisions"},
-    ("shape", "mesh"): SHAPE_BASE | {"file", "positions", "indices", "normals", "uvs", "smooth"},
-    # Exported as the triangles glint refines it to, so every parameter of the refinement counts.
-    ("shape", "subdiv"): SHAPE_BASE | {"scheme", "file", "positions", "face_counts", "face_indices", "indices",
-                                       "creases", "corners", "boundary", "level", "edge_pixels", "limit"},
-    ("texture", "checker"): {"color1", "color2", "size", "aa"},
-    ("texture", "brick"): {"color1", "color2", "brick_size", "mortar", "aa"},
-}
-
-
-def default_glint():
-    """The glint program: $GLINT, else this tree's build, else glint on the PATH."""
-    if os.environ.get("GLINT"):
-        return os.environ["GLINT"]
-    built = ROOT / "build" / "bin" / "glint"
-    return str(built) if built.is_file() else "glint"
-
-
-def run_glint(glint, *args):
-    try:
-        out = subprocess.run([glint, *map(str, args)], capture_output=True, text=True, timeout=600)
-    except OSError as e:
-        fail("", f"cannot run {glint}: {e.strerror}")
-    if out.returncode != 0:
-        fail("", out.stderr.strip() or f"{glint} {args[0]} failed")
-    return json.loads(out.stdout)
-
-
-class Glint:
-    """The schemas of every plugin glint loads, by (kind, name)."""
-
-    def __init__(self, glint):
-        self.program = glint
-        self.schemas = {(p["kind"], p["name"]): p for p in run_glint(glint, "plugins", "--json")["plugins"]}
-
-    def defaults(self, kind, name):
-        return {q["name"]: q.get("default") for q in self.schemas[(kind, name)]["params"]}
-
-
-GLINT = None  # set by export()
-
-
-class Params:
-    """One resolved plugin node: every parameter present (defaults written out by glint)."""
-
-    def __init__(self, kind: str, obj, where: str):
-        t = obj.get("type")
-        if (kind, t) not in EXPORTED:
-            known = sorted(n for k, n in EXPORTED if k == kind)
-            fail(where, f"{kind} type \"{t}\" cannot be exported to POV-Ray (supported: {', '.join(known)})")
-        self.kind, self.type, self.obj, self.where = kind, t, obj, where
-        defaults = GLINT.defaults(kind, t)
-        for key, v in obj.items():
-            if key != "type" and key not in EXPORTED[(kind, t)] and v != defaults.get(key):
-                fail(f"{where}.{key}", f"{kind} \"{t}\": parameter \"{key}\" has no POV-Ray export")
-
-    def at(self, key):
-        return f"{self.where}.{key}"
-
-    def has(self, key):
-        return self.obj.get(key) is not None
-
-    def raw(self, key):
-        return self.obj.get(key)
-
-    def float(self, key, positive=False, non_negative=False):
-        return float(self.raw(key))
-
-    def int(self, key):
-        return int(self.raw(key))
-
-    def bool(self, key):
-        return bool(self.raw(key))
-
-    def string(self, key):
-        return str(self.raw(key))
-
-    def vec3(self, key):
-        return as_vec3(self.raw(key), self.at(key))
-
-    def color(self, key):
-        return as_color(self.raw(key), self.at(key))
-
-    def floats(self, key):
-        return [float(x) for x in self.raw(key)]
-
-    def ints(self, key):
-        return list(self.raw(key))
-
-
-def as_vec3(v, where):
-    if (not isinstance(v, list) or len(v) != 3
-            or any(isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x) for x in v)):
-        fail(where, "must be an array of 3 finite numbers")
-    return [float(x) for x in v]
-
-
-def as_color(v, where):
-    if isinstance(v, (int, float)) and not isinstance(v, bool):
-        c = [float(v)] * 3
-    elif isinstance(v, list):
-        c = as_vec3(v, where)
-    else:
-        fail(where, "must be a colour: a number or [r, g, b]")
-    if any(not math.isfinite(x) or x < 0 for x in c):
-        fail(where, "must be a colour with finite components >= 0")
-    return c
-
-
-# --------------------------------------------------------------------------------------------
-# Transforms: glint resolves every transform to 16 numbers, row by row
-
-
-def parse_transform(v, where):
-    if v is None:
-        return [row[:] for row in IDENTITY]
-    return [[float(v[r * 4 + c]) for c in range(4)] for r in range(4)]
-
-
-def mirrored_matrix(m):
-    return matmul(MIRROR, matmul(m, MIRROR))
-
-
-# --------------------------------------------------------------------------------------------
-# Textures: constants and checkers
-
-
-def texture_const(v):
-    """The constant colour of a texture value, or None when it is a pattern."""
-    if isinstance(v, (int, float, list)) and not isinstance(v, bool):
-        return v
-    return None
-
-
-def parse_texture(v, where):
-    """A texture value -> ('const', rgb) or ('checker', t1, t2, size)."""
-    if isinstance(v, bool):
-        fail(where, "must be a number, [r, g, b] or a texture object")
-    if isinstance(v, (int, float, list)):
-        return ("const", as_color(v, where))
-    if not isinstance(v, dict):
-        fail(where, "must be a number, [r, g, b] or a texture object")
-    p = Params("texture", v, where)
-    if p.type == "brick":
-        # POV-Ray point-samples its brick; glint's box filter (aa) softens the edges only.
-        colours = [parse_texture(p.raw(k), p.at(k)) for k in ("color1", "color2")]
-        for k, c in zip(("color1", "color2"), colours):
-            if c[0] != "const":
-                fail(p.at(k), "a brick's colours must be constants to export to POV-Ray")
-        return ("brick", colours[0][1], colours[1][1], p.vec3("brick_size"), p.float("mortar", positive=True))
-    # POV-Ray point-samples its checker: aa changes edge pixels only.
-    return ("checker", parse_texture(p.raw("color1"), p.at("color1")),
-            parse_texture(p.raw("color2"), p.at("color2")), p.float("size", positive=True))
-
-
-def brick_block(tex, leaf):
-    """POV-Ray's brick with glint's colours; scale <1, 1, -1> undoes the z mirror, so the
-    pattern sees glint's own object-space point."""
-    _, c1, c2, size, mortar = tex
-    return (f"brick {leaf(c1)}, {leaf(c2)} brick_size <{num(size[0])}, {num(size[1])}, {num(size[2])}> "
-            f"mortar {num(mortar)} scale <1, 1, -1>")
-
-
-# Because of the z mirror the pattern sees z' = -z. glint's checker cell of an axis is
-# floor(u + 1e-10); POV-Ray's floor(-u + 1e-10) has the opposite parity. Shifting the pattern by
-# one cell less 2e-10 gives floor(-u + 1 - 1e-10) = 1 - ceil(u + 1e-10), whose parity is that of
-# floor(u + 1e-10) everywhere, integer planes included.
-CHECKER_SHIFT = "translate <0, 0, -0.9999999998>"
-
-
-def checker_block(tex, leaf, wrap):
-    """POV text for a (possibly nested) checker.
-
-    leaf(rgb) gives the body of a constant entry; wrap(text) wraps a nested pattern entry as a
-    list item (pigment {...} or texture {...}). The outer pattern's transforms are applied by
-    POV-Ray to its entries too, so nested entries undo them first."""
-    if tex[0] != "checker":
-        fail("texture", f"a {tex[0]} here cannot be exported to POV-Ray (only as a phong colour)")
-    _, t1, t2, size = tex
-    own = CHECKER_SHIFT + (f" scale {num(size)}" if size != 1 else "")
-    undo = (f"scale {num(1 / size)} " if size != 1 else "") + "translate <0, 0, 0.9999999998>"
-    entries = []
-    nested = t1[0] != "const" or t2[0] != "const"
-    for t in (t1, t2):
-        if t[0] == "const":
-            # A list is all colours or all pigments (textures): wrap constants next to patterns.
-            entries.append(wrap(leaf(t[1])) if nested and wrap(leaf(t[1])) != leaf(t[1]) else leaf(t[1]))
-        else:
-            entries.append(wrap(checker_block(t, leaf, wrap) + " " + undo))
-    return f"checker {entries[0]}, {entries[1]} {own}"
-
-
-def pigment_text(tex, filter_one=False):
-    """A pigment {} for a texture; filter_one writes rgbf <c, 1> (glass)."""
-    def leaf(c):
-        return f"color rgbf <{num(c[0])}, {num(c[1])}, {num(c[2])}, 1>" if filter_one else f"color {rgb(c)}"
-
-    if tex[0] == "const":
-        return "pigment { " + leaf(tex[1]) + " }"
-    if tex[0] == "brick":
-        return "pigment { " + brick_block(tex, leaf) + " }"
-    return "pigment { " + checker_block(tex, leaf, lambda s: "pigment { " + s + " }") + " }"
-
+import pov_export_base as base
+from pov_export_base import (EXPORTED, ExportError, Params, as_vec3, cross, dot, fail, is_identity, length,  # noqa: F401
+                             mirror, mirrored_matrix, normalize, num, parse_transform, pov_matrix,
+                             rgb, run_glint, sub, vec, warn, xform_point)
+from pov_export_textures import (Textures, checker_block, normal_text, parse_texture, pigment_text,
+                                 sky_sphere_text, uses_uv, uv_functions)
 
 # --------------------------------------------------------------------------------------------
 # Materials
 
 
 class MaterialOut:
-    def __init__(self, ident, text):
-        self.ident = ident
-        self.text = text  # "#declare ident = material { ... }"
+    """A named material: #declared once, or a macro when it reads uv (expanded after each
+    shape's GlintU/GlintV)."""
+
+    def __init__(self, ident, body, uv):
+        self.ident, self.uv = ident, uv
+        self.text = (f"#macro {ident}() {body} #end" if uv else
+                     f"#declare {ident} = material {{ {body} }}")
+        self.reference = f"material {{ {ident}() }}" if uv else f"material {{ {ident} }}"
 
 
 def finish_phong(p):
@@ -384,20 +73,37 @@ def finish_phong(p):
     return "finish { " + " ".join(parts) + " }"
 
 
-def material_body(obj, where):
-    """The inside of a POV material { } for a glint material object."""
+def micro_normal(p, ctx):
+    """POV-Ray has no glossy lobe: rough mirrors and glass get the usual stand-in, a normal
+    pattern far finer than a pixel, which anti-aliasing averages into a blur."""
+    r = p.float("roughness")
+    if r == 0:
+        return ""
+    ctx.warn_once("glossy", f"{p.where}: POV-Ray has no rough (glossy) reflection or refraction; roughness "
+                  f"{num(r)} becomes a micro-bump normal, which needs anti-aliasing (+A) and blurs differently")
+    return f" normal {{ bumps {num(r * r)} scale 1e-4 }}"
+
+
+def material_body(obj, where, ctx):
+    """The inside of a POV material { } for a glint material object, and whether it reads uv."""
     p = Params("material", obj, where)
     if p.type == "phong":
-        tex = parse_texture(p.raw("color"), p.at("color"))
-        return f"texture {{ {pigment_text(tex)} {finish_phong(p)} }}"
+        tex = parse_texture(p.raw("color"), p.at("color"), ctx)
+        bump, uv = "", uses_uv(tex)
+        if p.has("bump"):
+            height = parse_texture(p.raw("bump"), p.at("bump"), ctx)
+            bump = " " + normal_text(height, p.float("bump_strength"), p.at("bump"), ctx)
+            uv = uv or uses_uv(height)
+        return f"texture {{ {pigment_text(tex)}{bump.rstrip()} {finish_phong(p)} }}", uv
     if p.type == "mirror":
-        tex = parse_texture(p.raw("tint"), p.at("tint"))
+        tex = parse_texture(p.raw("tint"), p.at("tint"), ctx)
+        rough = micro_normal(p, ctx)
         fresnel = p.bool("fresnel")
         ior = p.float("ior", positive=True)
 
         def mirror_texture(c):
             refl = f"reflection {{ 0, {rgb(c)} fresnel on }}" if fresnel else f"reflection {{ {rgb(c)} }}"
-            return f"texture {{ pigment {{ color rgb 0 }} finish {{ ambient 0 diffuse 0 {refl} }} }}"
+            return f"texture {{ pigment {{ color rgb 0 }}{rough} finish {{ ambient 0 diffuse 0 {refl} }} }}"
 
         if tex[0] == "const":
             body = mirror_texture(tex[1])
@@ -405,12 +111,12 @@ def material_body(obj, where):
             # reflection cannot follow a pigment pattern: use a texture pattern of whole textures.
             body = "texture { " + checker_block(
                 tex, mirror_texture, lambda s: s if s.startswith("texture {") else "texture { " + s + " }") + " }"
-        return body + (f" interior {{ ior {num(ior)} }}" if fresnel else "")
+        return body + (f" interior {{ ior {num(ior)} }}" if fresnel else ""), uses_uv(tex)
     if p.type == "glass":
         ior = p.float("ior", positive=True)
-        tex = parse_texture(p.raw("tint"), p.at("tint"))
+        tex = parse_texture(p.raw("tint"), p.at("tint"), ctx)
         sigma = p.color("absorption")
-        text = (f"texture {{ {pigment_text(tex, filter_one=True)} finish {{ ambient 0 diffuse 0 "
+        text = (f"texture {{ {pigment_text(tex, filter_one=True)}{micro_normal(p, ctx)} finish {{ ambient 0 diffuse 0 "
                 f"reflection {{ 0, 1 fresnel on }} conserve_energy }} }}")
         interior = f"ior {num(ior)}"
         if max(sigma) > 0:
@@ -418,7 +124,7 @@ def material_body(obj, where):
             fd = 1.0 / max(sigma)
             fc = [max(0.0, 1.0 - s * fd) for s in sigma]
             interior += f" fade_distance {num(fd)} fade_power 1001 fade_color {rgb(fc)}"
-        return text + f" interior {{ {interior} }}"
+        return text + f" interior {{ {interior} }}", uses_uv(tex)
     raise AssertionError(p.type)
 
 
@@ -600,7 +306,7 @@ def csg_parts_have_materials(obj):
                for o in obj.get("shapes") or [])
 
 
-def csg_text(p, header, mat, tail, scene_dir, materials):
+def csg_text(p, header, mat, tail, scene_dir, ctx):
     """POV-Ray's CSG has glint's semantics; operands without a material take the csg's."""
     op = p.string("operation")
     if op not in ("union", "merge", "intersection", "difference"):
@@ -613,7 +319,7 @@ def csg_text(p, header, mat, tail, scene_dir, materials):
         w = f"{p.at('shapes')}[{i}]"
         if isinstance(o, dict) and (o.get("type") not in CSG_CLOSED or o.get("open")):
             fail(w, f"csg operand {i} is not a closed solid")
-        text = shape_text(o, w, scene_dir, materials, operand=True)
+        text = shape_text(o, w, scene_dir, ctx, operand=True)
         parts.append("\n".join("  " + line for line in text.split("\n") if line.strip()))
     inverse = "\n  inverse" if p.bool("inverse") else ""
     body = "\n".join(parts)
@@ -621,8 +327,36 @@ def csg_text(p, header, mat, tail, scene_dir, materials):
     return f"{header}\n{op} {{\n{body}{inverse}{mat_line}{tail}\n}}"
 
 
-def shape_text(obj, where, scene_dir, materials, operand=False, triangles=None):
+def is_specular(m):
+    """Whether a material reflects or refracts specularly: a photon target."""
+    if not isinstance(m, dict):
+        return False
+    reflection = m.get("reflection", 0)
+    return m.get("type") in ("mirror", "glass") or (isinstance(reflection, (int, float)) and reflection > 0) or (
+        isinstance(reflection, list) and max(reflection) > 0)
+
+
+def instance_text(p, header, mat, scene_dir, ctx, geometry):
+    """The prototype declared once, then one object per placement (glint's placements, resolved:
+    grid and seeded turns included)."""
+    ctx.instances += 1
+    ident = f"GlintInstance{ctx.instances}"
+    parts = []
+    for i, o in enumerate(p.raw("shapes")):
+        text = shape_text(o, f"{p.at('shapes')}[{i}]", scene_dir, ctx, operand=True, geometry=geometry["parts"][i],
+                          in_instance=True)
+        parts.append("\n".join("  " + line for line in text.split("\n") if line.strip()))
+    lines = [header, f"#declare {ident} = union {{", *parts, "}"]
+    extra = f" {mat}" if mat else ""
+    for m in geometry["placements"]:
+        rows = [m[r * 4:r * 4 + 4] for r in range(4)]
+        lines.append(f"object {{ {ident} {pov_matrix(mirrored_matrix(rows))}{extra} }}")
+    return "\n".join(lines)
+
+
+def shape_text(obj, where, scene_dir, ctx, operand=False, geometry=None, in_instance=False):
     p = Params("shape", obj, where)
+    materials = ctx.materials
     name = obj.get("name")
     if name is not None and not isinstance(name, str):
         fail(f"{where}.name", "must be a string")
@@ -636,19 +370,32 @@ def shape_text(obj, where, scene_dir, materials, operand=False, triangles=None):
         if mat_v not in materials:
             known = ", ".join(materials) or "there are none"
             fail(f"{where}.material", f"no material named \"{mat_v}\" in \"materials\" (known: {known})")
-        mat = f"material {{ {materials[mat_v].ident} }}"
+        mat, uv = materials[mat_v].reference, materials[mat_v].uv
     elif isinstance(mat_v, dict):
-        mat = f"material {{ {material_body(mat_v, where + '.material')} }}"
+        body, uv = material_body(mat_v, where + ".material", ctx)
+        mat = f"material {{ {body} }}"
     else:
         fail(f"{where}.material", "must be a material name or a material object")
+    prefix = ""
+    if mat_v is not None and uv:
+        if in_instance:
+            fail(f"{where}.material", "a uv texture inside an instance has no POV-Ray export")
+        prefix = uv_functions(obj, where) + "\n"
+    if ctx.photons and is_specular(ctx.scene_materials.get(mat_v) if isinstance(mat_v, str) else mat_v):
+        mat = (mat + " " if mat else "") + "photons { target reflection on refraction on }"
+    if p.raw("transform_end") is not None and p.raw("transform_end") != p.raw("transform"):
+        ctx.warn_once("motion", f"{where}: POV-Ray 3.7 has no motion blur; moving shapes are exported where they "
+                      "are when the shutter opens")
 
     if obj.get("shadows") is False and not operand:  # csg parts are one shape in glint
         mat = (mat + " " if mat else "") + "no_shadow"
-    header = f"// {where}" + (f": {name}" if name else "") + f" ({p.type})"
+    header = prefix + f"// {where}" + (f": {name}" if name else "") + f" ({p.type})"
+    if p.type == "instance":
+        return instance_text(p, header, mat, scene_dir, ctx, geometry)
     if p.type in ("mesh", "subdiv"):
-        if triangles is None:
-            fail(where, "a mesh inside a csg or an instance cannot be exported")
-        return header + "\n" + mesh_text(p, triangles, mat)
+        if geometry is None:
+            fail(where, "a mesh inside a csg cannot be exported")
+        return header + "\n" + mesh_text(p, geometry, mat)
     if p.type == "bezier_patch":
         return header + "\n" + bezier_patch_text(p, scene_dir, mat)
     m = parse_transform(p.raw("transform"), p.at("transform"))
@@ -685,7 +432,7 @@ def shape_text(obj, where, scene_dir, materials, operand=False, triangles=None):
         return (f"{header}\ndisc {{ {vec(mirror(p.vec3('center')))}, {vec(mirror(normalize(n)))}, {num(r)}, "
                 f"{num(hole)}\n  {mat}{tail}\n}}")
     if p.type == "csg":
-        return csg_text(p, header, mat, tail, scene_dir, materials)
+        return csg_text(p, header, mat, tail, scene_dir, ctx)
     if p.type in ("cylinder", "cone"):
         base, cap = p.vec3("base"), p.vec3("cap")
         if length(sub(cap, base)) == 0:
@@ -769,27 +516,45 @@ def camera_text(obj, width, height, where="camera"):
     return "\n".join(lines)
 
 
-def light_text(obj, where, far):
+def fade_and_shadows(p, where):
+    """The point and spot lights' falloff and shadows as POV-Ray modifiers."""
+    extra = ""
+    falloff = p.string("falloff")
+    if falloff not in ("none", "inverse_square"):
+        fail(p.at("falloff"), f"must be one of none, inverse_square, not \"{falloff}\"")
+    if falloff == "inverse_square":
+        # glint: colour / d^2. POV-Ray's fade is 2 / (1 + (d/fd)^fp); with fd = 1/sqrt(2),
+        # fp = 2 it is 1 / (d^2 + 0.5): exact far from the light, brighter within ~1 unit.
+        warn(f"{where}: falloff \"inverse_square\" is approximated by POV-Ray's fade "
+             "(1/(d^2 + 0.5) instead of 1/d^2)")
+        extra += INVERSE_SQUARE
+    if not p.bool("shadows"):
+        # POV-Ray's shadowless light adds no phong/specular highlights (docs/povray_model.md 2);
+        # glint's shadows: false keeps them (see export() for the warning).
+        extra += "\n  shadowless"
+    return extra
+
+
+INVERSE_SQUARE = ("\n  // APPROXIMATION of glint inverse_square (1/d^2): POV gives 1/(d^2 + 0.5)"
+                  f"\n  fade_distance {num(1 / math.sqrt(2))} fade_power 2")
+AREA_LIGHT_GRID = 9  # samples per edge: POV-Ray's adaptive sampling refines from the corners
+
+
+def light_text(obj, where, far, ctx):
     p = Params("light", obj, where)
     c = p.color("color")
     if p.type == "point":
         pos = p.vec3("position")
-        falloff = p.string("falloff")
-        if falloff not in ("none", "inverse_square"):
-            fail(p.at("falloff"), f"must be one of none, inverse_square, not \"{falloff}\"")
-        extra = ""
-        if falloff == "inverse_square":
-            # glint: colour / d^2. POV-Ray's fade is 2 / (1 + (d/fd)^fp); with fd = 1/sqrt(2),
-            # fp = 2 it is 1 / (d^2 + 0.5): exact far from the light, brighter within ~1 unit.
-            warn(f"{where}: falloff \"inverse_square\" is approximated by POV-Ray's fade "
-                 "(1/(d^2 + 0.5) instead of 1/d^2)")
-            extra += "\n  // APPROXIMATION of glint inverse_square (1/d^2): POV gives 1/(d^2 + 0.5)"
-            extra += f"\n  fade_distance {num(1 / math.sqrt(2))} fade_power 2"
-        if not p.bool("shadows"):
-            # POV-Ray's shadowless light adds no phong/specular highlights (docs/povray_model.md 2);
-            # glint's shadows: false keeps them (see export() for the warning).
-            extra += "\n  shadowless"
-        return f"// {where} (point)\nlight_source {{ {vec(mirror(pos))}, color {rgb(c)}{extra}\n}}"
+        return f"// {where} (point)\nlight_source {{ {vec(mirror(pos))}, color {rgb(c)}{fade_and_shadows(p, where)}\n}}"
+    if p.type == "spot":  # glint's spot is POV-Ray's spotlight model (plugins/lights/spot.cpp)
+        pos, d = p.vec3("position"), p.vec3("direction")
+        if length(d) == 0:
+            fail(p.at("direction"), "has zero length")
+        target = [pos[i] + d[i] for i in range(3)]
+        return (f"// {where} (spot)\nlight_source {{ {vec(mirror(pos))}, color {rgb(c)}\n  spotlight "
+                f"point_at {vec(mirror(target))} radius {num(p.float('inner_angle'))} "
+                f"falloff {num(p.float('outer_angle'))} tightness {num(p.float('tightness'))}"
+                f"{fade_and_shadows(p, where)}\n}}")
     if p.type == "directional":
         d = p.vec3("direction")
         if length(d) == 0:
@@ -798,6 +563,33 @@ def light_text(obj, where, far):
         loc = [-x * far for x in mirror(d)]
         return (f"// {where} (directional, direction {vec(d)})\n"
                 f"light_source {{ {vec(loc)}, color {rgb(c)}\n  parallel\n  point_at <0, 0, 0>\n}}")
+    if p.type == "rect":
+        m = parse_transform(p.raw("transform"), p.at("transform"))
+        center = xform_point(m, p.vec3("center"))
+        origin = xform_point(m, [0, 0, 0])
+        eu, ev = (sub(xform_point(m, p.vec3(k)), origin) for k in ("edge_u", "edge_v"))
+        area = length(cross(eu, ev))
+        if area == 0:
+            fail(p.at("edge_v"), "is parallel to edge_u: the light has no area")
+        # glint's rect of radiance L gives the irradiance L * area * cos(theta) / d^2 far away, a
+        # point light of colour c gives pi * c / d^2 (plugins/lights/point.cpp): so the colour
+        # is L * area / pi. POV-Ray's area light shades from its centre, with no cos(theta).
+        warn(f"{where}: a rect light becomes POV-Ray's area_light of colour L * area / pi with the "
+             "inverse-square fade; POV-Ray's grid shines alike in every direction (glint's rect by cos theta, "
+             "from one side)")
+        n = AREA_LIGHT_GRID
+        # The panel itself, seen by camera and reflected rays with radiance L as in glint (looks_like
+        # is relative to the light's centre, and POV-Ray lets the light through it).
+        corners = [[sg * eu[i] / 2 + sh * ev[i] / 2 for i in range(3)] for sg, sh in ((-1, -1), (1, -1), (1, 1), (-1, 1))]
+        panel = ", ".join(vec(mirror(q)) for q in corners + corners[:1])
+        return (f"// {where} (rect, area {num(area)})\nlight_source {{ {vec(mirror(center))}, color "
+                f"{rgb([x * area / math.pi for x in c])}\n  area_light {vec(mirror(eu))}, {vec(mirror(ev))}, {n}, {n} "
+                f"adaptive 1{INVERSE_SQUARE}\n  looks_like {{ polygon {{ 5, {panel} pigment {{ color {rgb(c)} }} "
+                "finish { ambient 0 diffuse 0 emission 1 } } }\n}")
+    if p.type == "environment":
+        m = parse_transform(p.raw("transform"), p.at("transform"))
+        tail = "" if is_identity(m) else " " + pov_matrix(mirrored_matrix(m))
+        return f"// {where} (environment)\n{sky_sphere_text(p, ctx, tail)}"
     raise AssertionError(p.type)
 
 
@@ -845,42 +637,59 @@ def resolve(scene_path, width, height, glint):
     return info[0]["resolved"], info[0]["geometry"]
 
 
-def export(scene_path, width=None, height=None, glint=None):
-    global GLINT
-    program = glint or default_glint()
-    if GLINT is None or GLINT.program != program:  # one `glint plugins --json` for many exports
-        GLINT = Glint(program)
+def photons_settings(ip):
+    """glint's light tracer as POV-Ray's photon map: specular shapes are targets, every light
+    shoots (the default), and the map holds about as many photons as glint traces."""
+    gather = ""
+    if ip.string("gather") == "nearest":
+        gather = f" gather {ip.int('nearest')}, {ip.int('nearest')}"
+    else:
+        gather = f" radius {num(ip.float('radius'))}"
+    return f"photons {{ count {ip.int('photons')} max_trace_level {ip.int('photon_bounces')}{gather} }}"
+
+
+def export(scene_path, width=None, height=None, glint=None, asset_dir=None):
+    """The .pov text of a glint scene. Files it needs beside it (synthesized textures) are
+    written into asset_dir."""
+    program = base.use_glint(glint or base.default_glint()).program
     if (width is None) != (height is None):
         # glint's --resolution sets both; keep the film's other side.
-        film = resolve(scene_path, None, None, GLINT.program)[0]["film"]
+        film = resolve(scene_path, None, None, program)[0]["film"]
         width, height = width or film["width"], height or film["height"]
-    scene, geometry = resolve(scene_path, width, height, GLINT.program)
+    scene, geometry = resolve(scene_path, width, height, program)
     film = scene["film"]
     W, H = film["width"], film["height"]
     ip = Params("integrator", scene["integrator"], "integrator")
     max_depth, cutoff = ip.int("max_depth"), ip.float("cutoff")
     background, ambient = scene["background"], scene["ambient_light"]
+    ctx = Textures(asset_dir, program)
+    ctx.materials, ctx.scene_materials, ctx.instances = {}, scene["materials"], 0
+    ctx.photons = ip.type == "light_tracer"
+    photons = " " + photons_settings(ip) if ctx.photons else ""
 
     out = [f"// Exported from {os.path.basename(scene_path)} by glint tools/export_pov.py",
            "// glint is right-handed, POV-Ray left-handed: every z is mirrored (same image).",
            "#version 3.7;",
            f"global_settings {{ assumed_gamma 1.0 max_trace_level {max_depth} adc_bailout {num(cutoff)} "
-           f"ambient_light {rgb(ambient)} }}",
+           f"ambient_light {rgb(ambient)}{photons} }}",
            f"background {{ color {rgb(background)} }}", ""]
     description = read_description(scene_path)
     if description:
         out.insert(1, "// " + description.replace("\n", " "))
+    if film.get("spp", 1) > 1:
+        out.insert(2, f"// glint takes {film['spp']} samples a pixel: render with anti-aliasing (+A0.0 +R3) "
+                   "for focal blur, area lights and rough surfaces")
     out.append(camera_text(scene["camera"], W, H))
     out.append("")
 
-    materials, used = {}, set()
+    body = []
+    used = set()
     for name, m in scene["materials"].items():
-        ident = pov_ident(name, used)
-        body = material_body(m, f"materials.{name}")
-        materials[name] = MaterialOut(ident, f"#declare {ident} = material {{ {body} }}")
-        out.append(f"// material \"{name}\"")
-        out.append(materials[name].text)
-    out.append("")
+        material, uv = material_body(m, f"materials.{name}", ctx)
+        ctx.materials[name] = MaterialOut(pov_ident(name, used), material, uv)
+        body.append(f"// material \"{name}\"")
+        body.append(ctx.materials[name].text)
+    body.append("")
 
     far = max(1e6, 1e3 * scene_extent(scene))
     if not scene["lights"]:
@@ -888,16 +697,20 @@ def export(scene_path, width=None, height=None, glint=None):
     highlights = has_highlights(scene)
     for i, light in enumerate(scene["lights"]):
         where = f"lights[{i}]"
-        out.append(light_text(light, where, far))
+        body.append(light_text(light, where, far, ctx))
         if light.get("shadows") is False and highlights:
             warn(f"{where}: \"shadows\": false becomes POV-Ray's shadowless, which also drops phong and "
                  "specular highlights from this light; glint keeps them, so highlights will differ")
-    out.append("")
+        if light.get("type") == "environment" and ip.type != "whitted":
+            warn(f"{where}: the {ip.type} integrator lights surfaces by the environment; POV-Ray's sky_sphere "
+                 "lights nothing without radiosity")
+    body.append("")
 
     for i, shape in enumerate(scene["shapes"]):
-        out.append(shape_text(shape, f"shapes[{i}]", "", materials, triangles=geometry[i]))
-    out.append("")
-    return "\n".join(out)
+        body.append(shape_text(shape, f"shapes[{i}]", "", ctx, geometry=geometry[i]))
+    body.append("")
+    head = [f"#include \"{name}\"" for name in sorted(ctx.includes)] + ctx.declarations
+    return "\n".join(out + head + ([""] if head else []) + body)
 
 
 def read_description(scene_path):
@@ -920,8 +733,9 @@ def main(argv=None):
     ap.add_argument("--glint", help="the glint program that reads the scene (default: $GLINT, this tree's build, "
                     "or glint on the PATH)")
     args = ap.parse_args(argv)
+    asset_dir = os.path.dirname(os.path.abspath(args.output)) if args.output and args.output != "-" else None
     try:
-        text = export(args.scene, args.width, args.height, args.glint)
+        text = export(args.scene, args.width, args.height, args.glint, asset_dir)
     except ExportError as e:
         print(f"export_pov: error: {args.scene}: {e}", file=sys.stderr)
         return 2

@@ -67,6 +67,17 @@ class Instance final : public Shape {
   }
 
   Bounds3 bounds() const override { return bounds_; }
+  Json geometry_json() const override {
+    Json placements = Json::array(), parts = Json::array();
+    for (const Transform& t : placements_) {
+      Json rows = Json::array();
+      for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) rows.push_back(t.matrix()[c][r]);  // glm is column-major
+      placements.push_back(std::move(rows));
+    }
+    for (const auto& part : parts_) parts.push_back(part->geometry_json());
+    return {{"placements", std::move(placements)}, {"parts", std::move(parts)}};
+  }
   size_t triangle_count() const override { return triangles_; }  // stored once
   bool transparent() const override { return transparent_ || Shape::transparent(); }
   bool has_part_materials() const override { return part_materials_; }

@@ -70,7 +70,7 @@ Json scene_json(const Job& job, Registry& reg, const SceneReadOptions& read,
                               {"file", job.output_stem.string() + part.suffix() + ".exr"}});
     if (geometry) {  // one entry per top-level shape: its triangles, or null
       out["geometry"] = Json::array();
-      for (const auto& shape : scene->shapes()) out["geometry"].push_back(shape->triangles_json());
+      for (const auto& shape : scene->shapes()) out["geometry"].push_back(shape->geometry_json());
     }
     if (resolve) out["resolved"] = resolve_scene(read_scene_file(job.scene, read).description, reg, overrides);
   } catch (const std::exception& e) {

@@ -1,7 +1,7 @@
 """The POV-Ray exporter against glint's own schemas (`glint plugins --json`), so that it cannot
 drift from them: every parameter it says it exports exists; every other parameter, set away from
 its default, is refused by name; a scene writing out every parameter of every exported plugin
-exports; and every bundled scene either exports or is refused with a reason."""
+exports; and every bundled scene exports."""
 import json
 import os
 import subprocess
@@ -24,6 +24,13 @@ TRIANGLE = {"positions": [-1, 0, -1, 1, 0, -1, 0, 0, 1], "indices": [0, 1, 2]}
 NO_DEFAULT = {
     ("light", "point"): {"position": [0, 5, 0]},
     ("light", "directional"): {"direction": [0, -1, 0]},
+    ("light", "spot"): {"position": [0, 5, 0], "direction": [0, -1, 0]},
+    ("light", "rect"): {"center": [0, 5, 0]},
+    ("light", "environment"): {"file": str(ROOT / "scenes" / "textures" / "sky.hdr")},
+    ("shape", "instance"): {"shapes": [{"type": "sphere"}], "grid": [2, 1, 2], "rotate_jitter": 30},
+    ("texture", "image"): {"file": str(ROOT / "scenes" / "textures" / "chart.png")},
+    ("texture", "synthesized"): {"example": str(ROOT / "scenes" / "textures" / "example_pebbles.png"),
+                                 "size": [32, 32], "levels": 1, "iterations": 1},
     ("shape", "csg"): {"operation": "union", "shapes": [{"type": "sphere"}, {"type": "box"}]},
     ("shape", "polygon"): {"points": [0, 0, 0, 1, 0, 0, 0, 1, 0]},
     ("shape", "bezier_patch"): {"points": [float(x) for i in range(16) for x in (i % 4, i // 4, 0)]},
@@ -85,7 +92,7 @@ class ExportCoverage(unittest.TestCase):
     def export(self, scene):
         path = self.dir / "s.json"
         path.write_text(json.dumps(scene))
-        return export_pov.export(str(path), glint=GLINT)
+        return export_pov.export(str(path), glint=GLINT, asset_dir=str(self.dir))
 
     def test_every_exported_parameter_is_in_the_schema(self):
         for (kind, name), handled in export_pov.EXPORTED.items():
@@ -115,19 +122,19 @@ class ExportCoverage(unittest.TestCase):
                     self.assertIn(f'parameter "{p["name"]}" has no POV-Ray export', str(e.exception))
                     refused.append(f"{name}.{p['name']}")
         print("\nrefused when set: " + ", ".join(refused))
-        self.assertIn("mirror.roughness", refused)
-        self.assertIn("phong.bump_strength", refused)
+        self.assertIn("rect.two_sided", refused)
+        self.assertIn("mirror.bump_strength", refused)
 
     def test_a_smooth_mirror_written_with_roughness_0_exports(self):
         out = self.export(scene_with("material", {"type": "mirror", "roughness": 0}))
         self.assertIn("reflection", out)
 
-    def test_every_bundled_scene_exports_or_is_refused_with_a_reason(self):
-        exported = []
-        for scene in sorted((ROOT / "scenes").glob("*.json")) + sorted((ROOT / "scenes").glob("*.gltf")):
+    def test_every_bundled_scene_exports(self):
+        exported, bundled = [], sorted((ROOT / "scenes").glob("*.json")) + sorted((ROOT / "scenes").glob("*.gltf"))
+        for scene in bundled:
             with self.subTest(scene=scene.name):
                 try:
-                    export_pov.export(str(scene), 40, 30, glint=GLINT)
+                    export_pov.export(str(scene), 40, 30, glint=GLINT, asset_dir=str(self.dir))
                     exported.append(scene.name)
                 except export_pov.ExportError as e:
                     if "LeakSanitizer has encountered a fatal error" in str(e):
@@ -135,9 +142,9 @@ class ExportCoverage(unittest.TestCase):
                         # subdivision under ctest (tools/test.sh says more); not the exporter's.
                         print(f"\n{scene.name}: skipped, LeakSanitizer's own crash at exit")
                         continue
-                    self.assertRegex(str(e), r"cannot be exported|has no POV-Ray export", scene.name)
-        print(f"\n{len(exported)} bundled scenes export: {', '.join(exported)}")
-        self.assertIn("whitted.json", exported)
+                    raise
+        print(f"\n{len(exported)} of {len(bundled)} bundled scenes export")
+        self.assertGreaterEqual(len(bundled), 26)
 
 
 if __name__ == "__main__":

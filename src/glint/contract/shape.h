@@ -27,10 +27,11 @@ class Shape : public Object {
   virtual Bounds3 bounds() const = 0;
   virtual std::string summary() const = 0;  // one line for `glint info`
   virtual size_t triangle_count() const { return 0; }
-  // The world-space triangles a tessellated shape renders, for tools that export a scene
-  // (`glint info --json --geometry`): {"positions", "indices", "normals" (when it has them)}.
-  // null for analytic shapes.
-  virtual Json triangles_json() const { return nullptr; }
+  // What a tool that exports the scene needs beyond the shape's parameters (`glint info --json
+  // --geometry`): a tessellated shape's world-space triangles {"positions", "indices", "normals"
+  // (when it has them)}; an instance's placements {"placements": [row-major 4x4 each], "parts":
+  // [each part's geometry]}. null for analytic shapes.
+  virtual Json geometry_json() const { return nullptr; }
   // Whether any surface of the shape transmits light (shadow rays then walk through it).
   virtual bool transparent() const;
   // Composites whose parts carry their own materials need none of their own.

@@ -52,7 +52,7 @@ std::vector<Vec3> TriangleMesh::smooth_normals(const MeshData& data) const {
   return n;
 }
 
-Json TriangleMesh::triangles_json() const {
+Json TriangleMesh::geometry_json() const {
   Json out = {{"positions", std::vector<float>(positions_.begin(), positions_.end() - 1)}, {"indices", indices_}};
   if (!normals_.empty()) {
     Json normals = Json::array();

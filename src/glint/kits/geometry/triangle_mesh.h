@@ -21,7 +21,7 @@ class TriangleMesh : public Shape {
   void fill_hit(const Ray& ray, const RawHit& raw, Hit& hit) const override;
   Bounds3 bounds() const override { return bounds_; }
   size_t triangle_count() const override { return indices_.size() / 3; }
-  Json triangles_json() const override;
+  Json geometry_json() const override;
   std::string summary() const override;
   // Motion blur: the vertices at shutter open are where `start` put them; at close, where `end`
   // puts them, with time steps in between for a mesh that turns.
