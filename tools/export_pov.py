@@ -73,15 +73,22 @@ def finish_phong(p):
     return "finish { " + " ".join(parts) + " }"
 
 
-def micro_normal(p, ctx):
-    """POV-Ray has no glossy lobe: rough mirrors and glass get the usual stand-in, a normal
-    pattern far finer than a pixel, which anti-aliasing averages into a blur."""
-    r = p.float("roughness")
-    if r == 0:
-        return ""
-    ctx.warn_once("glossy", f"{p.where}: POV-Ray has no rough (glossy) reflection or refraction; roughness "
-                  f"{num(r)} becomes a micro-bump normal, which needs anti-aliasing (+A) and blurs differently")
-    return f" normal {{ bumps {num(r * r)} scale 1e-4 }}"
+def surface_normal(p, ctx):
+    """A material's POV-Ray normal {}: its bump map, or for rough mirrors and glass the usual
+    stand-in for a glossy lobe (POV-Ray has none), a normal pattern far finer than a pixel, which
+    anti-aliasing averages into a blur. And whether it reads uv."""
+    bump, uv = "", False
+    if p.has("bump"):
+        height = parse_texture(p.raw("bump"), p.at("bump"), ctx)
+        bump, uv = normal_text(height, p.float("bump_strength"), p.at("bump"), ctx), uses_uv(height)
+    r = p.float("roughness") if p.type in ("mirror", "glass") else 0.0  # phong's is its highlight size
+    if r > 0 and bump:
+        warn(f"{p.where}: POV-Ray takes one normal: the bump map is kept, roughness {num(r)} dropped")
+    elif r > 0:
+        ctx.warn_once("glossy", f"{p.where}: POV-Ray has no rough (glossy) reflection or refraction; roughness "
+                      f"{num(r)} becomes a micro-bump normal, which needs anti-aliasing (+A) and blurs differently")
+        bump = f"normal {{ bumps {num(r * r)} scale 1e-4 }}"
+    return (" " + bump if bump else ""), uv
 
 
 def material_body(obj, where, ctx):
@@ -89,15 +96,11 @@ def material_body(obj, where, ctx):
     p = Params("material", obj, where)
     if p.type == "phong":
         tex = parse_texture(p.raw("color"), p.at("color"), ctx)
-        bump, uv = "", uses_uv(tex)
-        if p.has("bump"):
-            height = parse_texture(p.raw("bump"), p.at("bump"), ctx)
-            bump = " " + normal_text(height, p.float("bump_strength"), p.at("bump"), ctx)
-            uv = uv or uses_uv(height)
-        return f"texture {{ {pigment_text(tex)}{bump.rstrip()} {finish_phong(p)} }}", uv
+        normal, uv = surface_normal(p, ctx)
+        return f"texture {{ {pigment_text(tex)}{normal} {finish_phong(p)} }}", uv or uses_uv(tex)
     if p.type == "mirror":
         tex = parse_texture(p.raw("tint"), p.at("tint"), ctx)
-        rough = micro_normal(p, ctx)
+        rough, uv = surface_normal(p, ctx)
         fresnel = p.bool("fresnel")
         ior = p.float("ior", positive=True)
 
@@ -111,12 +114,13 @@ def material_body(obj, where, ctx):
             # reflection cannot follow a pigment pattern: use a texture pattern of whole textures.
             body = "texture { " + checker_block(
                 tex, mirror_texture, lambda s: s if s.startswith("texture {") else "texture { " + s + " }") + " }"
-        return body + (f" interior {{ ior {num(ior)} }}" if fresnel else ""), uses_uv(tex)
+        return body + (f" interior {{ ior {num(ior)} }}" if fresnel else ""), uv or uses_uv(tex)
     if p.type == "glass":
         ior = p.float("ior", positive=True)
         tex = parse_texture(p.raw("tint"), p.at("tint"), ctx)
         sigma = p.color("absorption")
-        text = (f"texture {{ {pigment_text(tex, filter_one=True)}{micro_normal(p, ctx)} finish {{ ambient 0 diffuse 0 "
+        normal, uv = surface_normal(p, ctx)
+        text = (f"texture {{ {pigment_text(tex, filter_one=True)}{normal} finish {{ ambient 0 diffuse 0 "
                 f"reflection {{ 0, 1 fresnel on }} conserve_energy }} }}")
         interior = f"ior {num(ior)}"
         if max(sigma) > 0:
@@ -124,7 +128,7 @@ def material_body(obj, where, ctx):
             fd = 1.0 / max(sigma)
             fc = [max(0.0, 1.0 - s * fd) for s in sigma]
             interior += f" fade_distance {num(fd)} fade_power 1001 fade_color {rgb(fc)}"
-        return text + f" interior {{ {interior} }}", uses_uv(tex)
+        return text + f" interior {{ {interior} }}", uv or uses_uv(tex)
     raise AssertionError(p.type)
 
 
@@ -495,7 +499,7 @@ def camera_text(obj, width, height, where="camera"):
         fail(p.at("look_at"), "is the camera position")
     if length(cross(normalize(fwd), up)) < 1e-9:
         fail(p.at("up"), "is parallel to the viewing direction")
-    aspect = width / height
+    aspect = p.float("aspect") if p.has("aspect") else width / height
     hfov = math.degrees(2 * math.atan(aspect * math.tan(math.radians(fov) / 2)))
     # POV-Ray applies: right, direction, angle, up, sky, location, look_at (whatever the order).
     # angle sets |direction| = |right| / (2 tan(hfov/2)) = 1 / (2 tan(vfov/2)) with |up| = 1,
@@ -540,6 +544,26 @@ INVERSE_SQUARE = ("\n  // APPROXIMATION of glint inverse_square (1/d^2): POV giv
 AREA_LIGHT_GRID = 9  # samples per edge: POV-Ray's adaptive sampling refines from the corners
 
 
+def area_light_text(p, where, center, axis1, axis2, area, shape, panel, power_area=None):
+    """glint's area lights as POV-Ray's area_light: a grid of point lights that shades from its
+    centre, shadows averaged over the grid. glint's light of radiance L gives the irradiance
+    L * area * cos(theta) / d^2 far away, a point light of colour c gives pi * c / d^2
+    (plugins/lights/point.cpp): so the colour is L * area / pi, with the inverse-square fade.
+    The panel is the light's own surface, seen by camera and reflected rays with radiance L
+    (looks_like is relative to the light's centre, and POV-Ray lets the light through it)."""
+    L = p.color("color")
+    if p.has("power"):  # glint: power = pi * L * area per emitting side
+        sides = 2 if p.raw("two_sided") else 1
+        L = [x * p.float("power") / (math.pi * (power_area or area) * sides) for x in L]
+    warn(f"{where}: a {p.type} light becomes POV-Ray's area_light of colour L * area / pi with the inverse-square "
+         "fade; POV-Ray's grid shines alike in every direction (glint's by cos theta, from its face)")
+    n = AREA_LIGHT_GRID
+    return (f"// {where} ({p.type}, area {num(area)})\nlight_source {{ {vec(mirror(center))}, color "
+            f"{rgb([x * area / math.pi for x in L])}\n  area_light {vec(mirror(axis1))}, {vec(mirror(axis2))}, "
+            f"{n}, {n} adaptive 1{shape}{INVERSE_SQUARE}\n  looks_like {{ {panel} pigment {{ color {rgb(L)} }} "
+            "finish { ambient 0 diffuse 0 emission 1 } } }\n}")
+
+
 def light_text(obj, where, far, ctx):
     p = Params("light", obj, where)
     c = p.color("color")
@@ -571,21 +595,25 @@ def light_text(obj, where, far, ctx):
         area = length(cross(eu, ev))
         if area == 0:
             fail(p.at("edge_v"), "is parallel to edge_u: the light has no area")
-        # glint's rect of radiance L gives the irradiance L * area * cos(theta) / d^2 far away, a
-        # point light of colour c gives pi * c / d^2 (plugins/lights/point.cpp): so the colour
-        # is L * area / pi. POV-Ray's area light shades from its centre, with no cos(theta).
-        warn(f"{where}: a rect light becomes POV-Ray's area_light of colour L * area / pi with the "
-             "inverse-square fade; POV-Ray's grid shines alike in every direction (glint's rect by cos theta, "
-             "from one side)")
-        n = AREA_LIGHT_GRID
-        # The panel itself, seen by camera and reflected rays with radiance L as in glint (looks_like
-        # is relative to the light's centre, and POV-Ray lets the light through it).
         corners = [[sg * eu[i] / 2 + sh * ev[i] / 2 for i in range(3)] for sg, sh in ((-1, -1), (1, -1), (1, 1), (-1, 1))]
-        panel = ", ".join(vec(mirror(q)) for q in corners + corners[:1])
-        return (f"// {where} (rect, area {num(area)})\nlight_source {{ {vec(mirror(center))}, color "
-                f"{rgb([x * area / math.pi for x in c])}\n  area_light {vec(mirror(eu))}, {vec(mirror(ev))}, {n}, {n} "
-                f"adaptive 1{INVERSE_SQUARE}\n  looks_like {{ polygon {{ 5, {panel} pigment {{ color {rgb(c)} }} "
-                "finish { ambient 0 diffuse 0 emission 1 } } }\n}")
+        panel = "polygon { 5, " + ", ".join(vec(mirror(q)) for q in corners + corners[:1])
+        return area_light_text(p, where, center, eu, ev, area, "", panel)
+    if p.type == "disc":
+        n = p.vec3("normal")
+        if length(n) == 0:
+            fail(p.at("normal"), "has zero length")
+        n, r = normalize(n), p.float("radius")
+        t = normalize(cross(n, [1, 0, 0] if abs(n[0]) < 0.9 else [0, 1, 0]))
+        b = cross(n, t)
+        panel = f"disc {{ 0, {vec(mirror(n))}, {num(r)}"
+        return area_light_text(p, where, p.vec3("center"), [2 * r * x for x in t], [2 * r * x for x in b],
+                               math.pi * r * r, " circular", panel)
+    if p.type == "sphere":
+        # Far away a sphere of radiance L gives pi L r^2 / d^2: a disc of area pi r^2 facing
+        # every lit point (POV-Ray's circular, orient). Its power is spread over 4 pi r^2.
+        r = p.float("radius")
+        return area_light_text(p, where, p.vec3("center"), [2 * r, 0, 0], [0, 2 * r, 0], math.pi * r * r,
+                               " circular orient", f"sphere {{ 0, {num(r)}", power_area=4 * math.pi * r * r)
     if p.type == "environment":
         m = parse_transform(p.raw("transform"), p.at("transform"))
         tail = "" if is_identity(m) else " " + pov_matrix(mirrored_matrix(m))
@@ -624,7 +652,8 @@ def read_json(path, where):
 
 
 def resolve(scene_path, width, height, glint):
-    """The scene as glint reads it, and the triangles of each top-level shape (or None)."""
+    """The scene as glint reads it, the geometry of each top-level shape (or None), and the
+    light-transport features of its signature."""
     size = ["--resolution", f"{width}x{height}"] if width is not None and height is not None else []
     info = run_glint(glint, "info", "--json", "--resolve", "--geometry", scene_path, *size)["scenes"]
     if len(info) != 1:
@@ -634,18 +663,32 @@ def resolve(scene_path, width, height, glint):
     for w in info[0].get("warnings", []):
         if ": warning: " in w:
             warn(w)
-    return info[0]["resolved"], info[0]["geometry"]
+    return info[0]["resolved"], info[0]["geometry"], info[0]["signature"]["features"]
 
 
-def photons_settings(ip):
-    """glint's light tracer as POV-Ray's photon map: specular shapes are targets, every light
-    shoots (the default), and the map holds about as many photons as glint traces."""
-    gather = ""
-    if ip.string("gather") == "nearest":
-        gather = f" gather {ip.int('nearest')}, {ip.int('nearest')}"
-    else:
-        gather = f" radius {num(ip.float('radius'))}"
-    return f"photons {{ count {ip.int('photons')} max_trace_level {ip.int('photon_bounces')}{gather} }}"
+def global_light_transport(ip, features, ctx):
+    """What the integrator adds to POV-Ray's classic model: the light tracer's caustics become
+    POV-Ray's photon map (specular shapes are its targets, every light shoots: the default), path
+    tracing's interreflection POV-Ray's radiosity. auto gets what the scene's light-transport
+    signature asks for."""
+    out = ""
+    caustics = ip.type == "light_tracer" or (ip.type == "auto" and "caustics" in features)
+    if caustics:
+        tracer = ip if ip.type == "light_tracer" else None
+        count = tracer.int("photons") if tracer else (
+            ip.int("photons") if ip.has("photons") else base.GLINT.defaults("integrator", "light_tracer")["photons"])
+        gather = (f" gather {tracer.int('nearest')}, {tracer.int('nearest')}"
+                  if tracer and tracer.string("gather") == "nearest" else
+                  f" radius {num(tracer.float('radius') if tracer else base.GLINT.defaults('integrator', 'light_tracer')['radius'])}")
+        bounces = tracer.int("photon_bounces") if tracer else ip.int("max_depth")
+        out += f" photons {{ count {count} max_trace_level {bounces}{gather} }}"
+    if ip.type == "path" or (ip.type == "auto" and ip.bool("indirect")):
+        warn(f"integrator: {ip.type}'s diffuse interreflection becomes POV-Ray's radiosity (irradiance caching); "
+             "its glossy and caustic paths are left out")
+        out += (f" radiosity {{ count 400 error_bound 0.5 nearest_count 10 recursion_limit "
+                f"{min(ip.int('max_depth'), 20)} pretrace_start 0.08 pretrace_end 0.01 }}")
+    ctx.photons = caustics
+    return out
 
 
 def export(scene_path, width=None, height=None, glint=None, asset_dir=None):
@@ -656,22 +699,22 @@ def export(scene_path, width=None, height=None, glint=None, asset_dir=None):
         # glint's --resolution sets both; keep the film's other side.
         film = resolve(scene_path, None, None, program)[0]["film"]
         width, height = width or film["width"], height or film["height"]
-    scene, geometry = resolve(scene_path, width, height, program)
+    scene, geometry, features = resolve(scene_path, width, height, program)
     film = scene["film"]
     W, H = film["width"], film["height"]
     ip = Params("integrator", scene["integrator"], "integrator")
-    max_depth, cutoff = ip.int("max_depth"), ip.float("cutoff")
+    max_depth = ip.int("max_depth")
+    cutoff = ip.float("cutoff") if ip.has("cutoff") else 1 / 255  # POV-Ray's default adc_bailout
     background, ambient = scene["background"], scene["ambient_light"]
     ctx = Textures(asset_dir, program)
     ctx.materials, ctx.scene_materials, ctx.instances = {}, scene["materials"], 0
-    ctx.photons = ip.type == "light_tracer"
-    photons = " " + photons_settings(ip) if ctx.photons else ""
+    transport = global_light_transport(ip, features, ctx)
 
     out = [f"// Exported from {os.path.basename(scene_path)} by glint tools/export_pov.py",
            "// glint is right-handed, POV-Ray left-handed: every z is mirrored (same image).",
            "#version 3.7;",
            f"global_settings {{ assumed_gamma 1.0 max_trace_level {max_depth} adc_bailout {num(cutoff)} "
-           f"ambient_light {rgb(ambient)}{photons} }}",
+           f"ambient_light {rgb(ambient)}{transport} }}",
            f"background {{ color {rgb(background)} }}", ""]
     description = read_description(scene_path)
     if description:

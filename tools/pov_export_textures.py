@@ -217,7 +217,7 @@ def parse_texture(v, where, ctx):
     if p.type == "checker":
         # POV-Ray point-samples its checker: aa changes edge pixels only.
         return ("checker", parse_texture(p.raw("color1"), p.at("color1"), ctx),
-                parse_texture(p.raw("color2"), p.at("color2"), ctx), p.float("size", positive=True))
+                parse_texture(p.raw("color2"), p.at("color2"), ctx), p.float("size", positive=True), p.vec3("offset"))
     if p.type in ("stripes", "grid"):
         return uv_pattern(p, ctx)
     if p.type in ("image", "synthesized"):
@@ -244,10 +244,15 @@ def brick_block(tex, leaf):
 
 
 # Because of the z mirror the pattern sees z' = -z. glint's checker cell of an axis is
-# floor(u + 1e-10); POV-Ray's floor(-u + 1e-10) has the opposite parity. Shifting the pattern by
-# one cell less 2e-10 gives floor(-u + 1 - 1e-10) = 1 - ceil(u + 1e-10), whose parity is that of
-# floor(u + 1e-10) everywhere, integer planes included.
-CHECKER_SHIFT = "translate <0, 0, -0.9999999998>"
+# floor(u + 1e-10) with u = p / size + offset; POV-Ray's floor(-u + 1e-10) has the opposite
+# parity. Shifting the pattern by one cell less 2e-10 gives floor(-u + 1 - 1e-10) =
+# 1 - ceil(u + 1e-10), whose parity is that of floor(u + 1e-10) everywhere, integer planes
+# included. POV-Ray evaluates the pattern at p / size - t for `translate t scale size`.
+CHECKER_SHIFT = 0.9999999998
+
+
+def checker_translation(offset):
+    return [-offset[0], -offset[1], offset[2] - CHECKER_SHIFT]
 
 
 def checker_block(tex, leaf, wrap):
@@ -258,9 +263,10 @@ def checker_block(tex, leaf, wrap):
     POV-Ray to its entries too, so nested entries undo them first."""
     if tex[0] != "checker":
         fail("texture", f"a {tex[0]} here cannot be exported to POV-Ray (only as a phong colour)")
-    _, t1, t2, size = tex
-    own = CHECKER_SHIFT + (f" scale {num(size)}" if size != 1 else "")
-    undo = (f"scale {num(1 / size)} " if size != 1 else "") + "translate <0, 0, 0.9999999998>"
+    _, t1, t2, size, offset = tex
+    t = checker_translation(offset)
+    own = f"translate {vec(t)}" + (f" scale {num(size)}" if size != 1 else "")
+    undo = (f"scale {num(1 / size)} " if size != 1 else "") + f"translate {vec([-x for x in t])}"
     entries = []
     nested = t1[0] != "const" or t2[0] != "const"
     for t in (t1, t2):

@@ -4,6 +4,7 @@ its default, is refused by name; a scene writing out every parameter of every ex
 exports; and every bundled scene exports."""
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -25,7 +26,16 @@ NO_DEFAULT = {
     ("light", "point"): {"position": [0, 5, 0]},
     ("light", "directional"): {"direction": [0, -1, 0]},
     ("light", "spot"): {"position": [0, 5, 0], "direction": [0, -1, 0]},
-    ("light", "rect"): {"center": [0, 5, 0]},
+    ("light", "rect"): {"center": [0, 5, 0], "power": 20},
+    ("light", "disc"): {"center": [0, 5, 0], "radius": 0.5, "power": 20},
+    ("light", "sphere"): {"center": [0, 5, 0], "radius": 0.5, "power": 20},
+    ("camera", "pinhole"): {"aspect": 1.5},
+    ("camera", "thin_lens"): {"aspect": 1.5},
+    ("integrator", "auto"): {"photons": 1000},
+    ("material", "phong"): {"bump": {"type": "noise", "scale": 0.1}},
+    ("material", "mirror"): {"bump": {"type": "granite"}},
+    ("material", "glass"): {"bump": {"type": "stripes"}},
+    ("shape", "sphere"): {"transform_end": [{"translate": [0, 0.1, 0]}]},
     ("light", "environment"): {"file": str(ROOT / "scenes" / "textures" / "sky.hdr")},
     ("shape", "instance"): {"shapes": [{"type": "sphere"}], "grid": [2, 1, 2], "rotate_jitter": 30},
     ("texture", "image"): {"file": str(ROOT / "scenes" / "textures" / "chart.png")},
@@ -74,6 +84,8 @@ def scene_with(kind, node):
 def moved(p):
     """A value away from the parameter's default that its schema accepts, or None."""
     d = p.get("default")
+    if p["type"] == "color|texture" and d is None:
+        return 0.5  # an optional texture (a bump or normal map), given
     if p["type"] == "bool":
         return not d
     if p["type"] in ("float", "int") and isinstance(d, (int, float)):
@@ -104,7 +116,19 @@ class ExportCoverage(unittest.TestCase):
     def test_a_scene_with_every_parameter_of_every_exported_plugin_exports(self):
         for kind, name in export_pov.EXPORTED:
             with self.subTest(plugin=name):
-                self.assertIn("#version 3.7;", self.export(scene_with(kind, defaults(kind, name))))
+                text = self.export(scene_with(kind, defaults(kind, name)))
+                self.assertIn("#version 3.7;", text)
+                self.assert_povray_reads(text)
+
+    def assert_povray_reads(self, text):
+        """POV-Ray, where installed, parses and renders the export (8 x 6, no file)."""
+        if not shutil.which("povray"):
+            return
+        pov = self.dir / "s.pov"
+        pov.write_text(text)
+        run = subprocess.run(["povray", f"+I{pov}", "-F", "-D", "+W8", "+H6", "-GA", "+WT1"], capture_output=True,
+                             text=True, cwd=self.dir, env=dict(os.environ, HOME=str(self.dir)), timeout=300)
+        self.assertEqual(run.returncode, 0, run.stderr[-2000:])
 
     def test_a_parameter_without_an_export_is_refused_by_name(self):
         refused = []
@@ -122,8 +146,7 @@ class ExportCoverage(unittest.TestCase):
                     self.assertIn(f'parameter "{p["name"]}" has no POV-Ray export', str(e.exception))
                     refused.append(f"{name}.{p['name']}")
         print("\nrefused when set: " + ", ".join(refused))
-        self.assertIn("rect.two_sided", refused)
-        self.assertIn("mirror.bump_strength", refused)
+        self.assertIn("phong.normal_map", refused)
 
     def test_a_smooth_mirror_written_with_roughness_0_exports(self):
         out = self.export(scene_with("material", {"type": "mirror", "roughness": 0}))
