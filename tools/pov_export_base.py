@@ -116,7 +116,7 @@ ROOT = Path(__file__).resolve().parents[1]
 # its schema default, or the export is refused (a new parameter is an error, not a silent drop).
 SHAPE_BASE = {"transform", "transform_end", "material", "name", "shadows"}
 UV_TRANSFORM = {"uv_scale", "uv_offset", "uv_rotate"}
-SOLID = {"scale", "color_map", "wave", "frequency", "phase"}
+SOLID = {"scale", "transform", "color_map", "wave", "frequency", "phase"}
 OCTAVES = {"octaves", "omega", "lambda"}
 # The light tracer's estimator settings (gather, kernel, passes) change how fast its image
 # converges, not what it converges to; POV-Ray's photon map has its own estimator.

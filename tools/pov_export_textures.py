@@ -14,7 +14,8 @@ from __future__ import annotations
 import math
 import os
 
-from pov_export_base import Params, as_color, fail, normalize, num, rgb, run_glint, vec, warn
+from pov_export_base import (Params, as_color, fail, is_identity, normalize, num, parse_transform, pov_matrix, rgb,
+                             run_glint, vec, warn)
 
 POV_WAVES = {"ramp": "ramp_wave", "triangle": "triangle_wave", "sine": "sine_wave", "scallop": "scallop_wave",
              "cubic": "cubic_wave"}
@@ -123,19 +124,21 @@ def octaves_text(p):
 
 
 def noise_sum(p, absolute):
-    """sum_i omega^i n(lambda^i P / scale) over glint's object point, n POV-Ray's signed noise."""
-    s = p.float("scale")
+    """sum_i omega^i n(lambda^i q) at the pattern's point q, n POV-Ray's signed noise."""
     terms = []
     for i in range(p.int("octaves")):
-        k = p.float("lambda") ** i / s
-        n = f"f_snoise3d({num(k)} * x, {num(k)} * y, {num(-k)} * z)"
+        k = p.float("lambda") ** i
+        n = f"f_snoise3d({num(k)} * x, {num(k)} * y, {num(k)} * z)"
         terms.append(f"{num(p.float('omega') ** i)} * " + (f"abs({n})" if absolute else n))
     return " + ".join(terms) or "0"
 
 
 def solid_pattern(p, ctx):
-    s = p.float("scale")
-    unmirror = f"scale <{num(s)}, {num(s)}, {num(-s)}>"
+    # glint evaluates at q = T^-1 P / scale, P its object point; POV-Ray at M^-1 of its own
+    # (mirrored) point: M = S T scale, written in POV-Ray's order of application.
+    m = parse_transform(p.raw("transform"), p.at("transform"))
+    placed = "" if is_identity(m) else " " + pov_matrix(m)
+    unmirror = f"scale {num(p.float('scale'))}{placed} scale <1, 1, -1>"
     if p.type in ("granite", "noise"):
         body = "granite" if p.type == "granite" else "bozo"
     elif p.type in ("marble", "wood"):
@@ -143,11 +146,9 @@ def solid_pattern(p, ctx):
     elif p.type == "turbulence":
         ctx.includes.add("functions.inc")
         body = f"function {{ {noise_sum(p, True)} }}"
-        unmirror = ""  # the function reads glint's point itself
     else:  # fbm
         ctx.includes.add("functions.inc")
         body = f"function {{ 0.5 + 0.5 * ({noise_sum(p, False)}) }}"
-        unmirror = ""
     ctx.warn_once("noise", "POV-Ray's noise is its own: noise patterns (granite, marble, wood, noise, turbulence, "
                   "fbm) match glint's in distribution, not point by point")
     return ("pattern", body, f"{wave_text(p)} {unmirror}".strip(), colour_map(p), False)

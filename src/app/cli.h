@@ -44,5 +44,6 @@ int farm(int argc, char** argv);
 int synth(int argc, char** argv);
 int maketx(int argc, char** argv);
 int convert(int argc, char** argv);
+int version();
 
 }  // namespace glint::cli

@@ -4,12 +4,16 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <sstream>
+#include <string>
 
 namespace {
 
 const char* kUsage = R"(glint: a ray tracer built on Embree
 
 usage:
+  glint --version
+  glint COMMAND --help
   glint render PATH... [-o OUTDIR] [--spp N] [--threads N] [--seed S] [--resolution WxH]
                        [--set KEY=VALUE]... [--display D] [--view V] [--format LIST]
                        [--tile I/N] [--spp-range A:B] [--resume] [--quiet]
@@ -33,6 +37,30 @@ scenes: glint JSON (.json), glTF with a camera (.gltf, .glb), POV-Ray 3.7 (.pov;
 exit status: 0 success, 1 bad command line, 2 a scene or image failed.
 )";
 
+// The usage lines of one command (its line and the deeper-indented ones after it) and the
+// notes that close the text, or "" for a command the text does not name.
+std::string command_usage(const std::string& command) {
+  std::istringstream lines(kUsage);
+  std::string line, out;
+  bool in = false, notes = false;
+  while (std::getline(lines, line)) {
+    if (line.rfind("  glint ", 0) == 0) {
+      in = line.rfind("  glint " + command + " ", 0) == 0 || line == "  glint " + command;
+    } else if (line.rfind("    ", 0) != 0) {
+      in = false;
+    }
+    if (line.rfind("every command", 0) == 0) notes = true;
+    if (in || (notes && !out.empty())) out += line + "\n";
+  }
+  return out.empty() ? out : "usage:\n" + out;
+}
+
+bool asks_for_help(int argc, char** argv) {
+  for (int i = 2; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) return true;
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -41,7 +69,15 @@ int main(int argc, char** argv) {
     std::fputs(kUsage, argc < 2 ? stderr : stdout);
     return argc < 2 ? glint::cli::kExitUsage : 0;
   }
+  if (!std::strcmp(argv[1], "--version")) return glint::cli::version();
   const std::string command = argv[1];
+  if (asks_for_help(argc, argv)) {
+    const std::string usage = command_usage(command);
+    if (!usage.empty()) {
+      std::fputs(usage.c_str(), stdout);
+      return 0;
+    }
+  }
   try {
     if (command == "render") return glint::cli::render(argc, argv);
     if (command == "info") return glint::cli::info(argc, argv);

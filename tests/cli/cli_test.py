@@ -117,6 +117,19 @@ class Errors(TempDirTest):
         self.assertEqual(out.returncode, 1)
         self.assertIn('--spp needs an integer in [1, 1048576], not "zero"', out.stderr)
 
+    def test_every_command_answers_help_and_version(self):
+        for command in ("render", "convert", "merge", "farm", "info", "compare", "plugins", "synth", "maketx"):
+            with self.subTest(command=command):
+                out = glint(command, "--help")
+                self.assertEqual(out.returncode, 0, out.stderr)
+                self.assertTrue(out.stdout.startswith(f"usage:\n  glint {command} "), out.stdout)
+                self.assertNotIn("glint render" if command != "render" else "glint merge", out.stdout)
+                self.assertIn("exit status", out.stdout)
+        out = glint("--version")
+        self.assertEqual(out.returncode, 0, out.stderr)
+        self.assertRegex(out.stdout, r"^glint \d+\.\d+\.\d+ \(git ([0-9a-f]{12}|unknown)\)\n"
+                                     r"built with Embree 3\.\d+\.\d+, OpenImageIO \d[\d.]*, OpenColorIO \d[\d.]*\n$")
+
 
 class Output(TempDirTest):
     def test_unwritable_output_folder_is_a_clear_error(self):

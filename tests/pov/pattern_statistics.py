@@ -21,12 +21,17 @@ import tempfile
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
 from exr import read_exr  # noqa: E402
 
-# glint texture parameters and the POV-Ray pigment text of the same pattern.
+# glint texture parameters (the type is the name unless they say) and the POV-Ray pigment text of
+# the same pattern.
 PATTERNS = {
     "granite": ({}, "granite"),
     "marble": ({"turbulence": 1}, "marble turbulence 1"),
     "wood": ({"turbulence": 0.1, "scale": 0.2}, "wood turbulence 0.1 scale 0.2"),
     "noise": ({}, "bozo"),
+    # The pattern's own transform: rings stretched along z, then turned to lie along x.
+    "wood_turned": ({"type": "wood", "turbulence": 0.1, "scale": 0.2,
+                     "transform": [{"scale": [1, 1, 4]}, {"rotate": {"axis": [0, 1, 0], "angle": 90}}]},
+                    "wood turbulence 0.1 scale 0.2 scale <1, 1, 4> rotate y*90"),
 }
 SIZE = 400
 WIDTH = 20  # units across: 0.05 a pixel, finer than the patterns' features

@@ -127,6 +127,41 @@ TEST(PovScene, CheckerKeepsPovRaysParity) {
             std::string::npos);
 }
 
+TEST(PovScene, NoisePatternsKeepTheirMapWaveAndPlace) {
+  const Json root = scene(
+      "#declare M = color_map { [0 rgb 1] [0.6 color rgb <1, 0.5, 0>] [1 rgb 0] }\n"
+      "sphere { 0, 1 pigment { wood color_map { M } turbulence 0.1 octaves 3 lambda 2.5 sine_wave "
+      "scale <0.1, 0.1, 1> rotate x*90 } }");
+  const Json& w = root["materials"]["m0"]["color"];
+  EXPECT_EQ(w["type"], "wood");
+  ASSERT_EQ(w["color_map"].size(), 3u);
+  EXPECT_EQ(w["color_map"][1][0], 0.6);
+  expect_vec(w["color_map"][1][1], 1, 0.5, 0);
+  EXPECT_EQ(w["turbulence"], 0.1);
+  EXPECT_EQ(w["octaves"], 3);
+  EXPECT_EQ(w["lambda"], 2.5);
+  EXPECT_EQ(w["wave"], "sine");
+  // The pattern's matrix is S R Sc: glint's object point (mirrored) back to POV-Ray's pattern space.
+  const Json& m = w["transform"][0]["matrix"];
+  ASSERT_EQ(m.size(), 16u);
+  const double want[16] = {0.1, 0, 0, 0, 0, 0, -1, 0, 0, -0.1, 0, 0, 0, 0, 0, 1};
+  for (int i = 0; i < 16; ++i) EXPECT_NEAR(m[i].get<double>(), want[i], 1e-12) << i;
+  EXPECT_EQ(scene("plane { y, 0 pigment { spotted color_map { [0 rgb 0] [1 rgb 1] } } }")["materials"]["m0"]["color"]["type"],
+            "noise");
+  EXPECT_EQ(refusal("plane { y, 0\n pigment { granite turbulence 0.2 color_map { [0 rgb 0] [1 rgb 1] } } }"),
+            "test.pov:2: turbulence on granite is not supported yet");
+  EXPECT_EQ(refusal("plane { y, 0\n pigment { marble } }"),
+            "test.pov:2: a marble pigment without a color_map is not supported yet");
+  EXPECT_NE(refusal("plane { y, 0 pigment { bozo color_map { [0.5 rgb 0] [0.2 rgb 1] } } }").find("must not decrease"),
+            std::string::npos);
+  EXPECT_NE(refusal("plane { y, 0 pigment { bozo color_map { [0, 0.5 color rgb 0 color rgb 1] } } }")
+                .find("the old colour map entry"),
+            std::string::npos);
+  EXPECT_NE(refusal("plane { y, 0 pigment { bozo turbulence <0.1, 0.2, 0.1> color_map { [0 rgb 0] } } }")
+                .find("differs by axis"),
+            std::string::npos);
+}
+
 TEST(PovScene, GlassAndItsLimits) {
   const Json root = scene("sphere { 0, 1 pigment { rgbf <0.9, 1, 0.9, 1> } finish { ambient 0 diffuse 0 "
                           "reflection { 0, 1 fresnel on } conserve_energy } interior { ior 1.5 fade_distance 2 "

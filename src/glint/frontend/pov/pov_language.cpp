@@ -55,6 +55,7 @@ const char* type_name(Value::Type t) {
     case Value::Type::Light: return "light_source";
     case Value::Type::Camera: return "camera";
     case Value::Type::Transform: return "transform";
+    case Value::Type::ColorMap: return "color_map";
     case Value::Type::Unsupported: return "unsupported item";
   }
   return "value";
@@ -791,7 +792,13 @@ Value Parser::parse_rvalue() {
       return v;
     }
     if (w == "array") return array_value();
-    static const char* later[] = {"function", "spline", "color_map", "colour_map", "pigment_map", "normal_map",
+    if (w == "color_map" || w == "colour_map") {
+      next();
+      v.type = Value::Type::ColorMap;
+      v.color_map = color_map_block();
+      return v;
+    }
+    static const char* later[] = {"function", "spline", "pigment_map", "normal_map",
                                   "texture_map", "slope_map", "density", "media", "fog", "rainbow", "sky_sphere",
                                   "density_map", "material_map", "isosurface"};
     for (const char* k : later)

@@ -198,6 +198,7 @@ class Parser {
   std::shared_ptr<const Texture> texture_block();
   std::shared_ptr<const Pigment> pigment_block();
   void pigment_body(Pigment& p);
+  std::shared_ptr<const ColorMap> color_map_block();
   void finish_block(Finish& f);
   void normal_block();
   Interior interior_block();

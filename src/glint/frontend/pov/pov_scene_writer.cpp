@@ -327,8 +327,8 @@ class Writer {
     for (const auto& e : p ? p->entries : std::vector<std::shared_ptr<const pov::Pigment>>{})
       check_colour(Vec3(e->color[0], e->color[1], e->color[2]), p->where);
     if (!p || p->pattern.empty()) return rgb(p ? p->color : pov::Color5{0, 0, 0, 0, 0});
-    if (p->pattern != "checker") throw Unsupported(p->where, "the pigment pattern " + p->pattern + " is not supported yet");
     const Mat4 to_object = space * p->transform;
+    if (p->pattern != "checker") return noise_pattern(*p, to_object);
     const double size = uniform_scale(to_object);
     if (size == 0)
       throw Unsupported(p->where, "a checker moved, turned or stretched relative to its object is not supported yet "
@@ -340,6 +340,33 @@ class Writer {
     // glint counts floor(1 - a) = -floor(a): the same parity, on the cell walls (z whole) too.
     return {{"type", "checker"}, {"color1", rgb(p->entries[0]->color)}, {"color2", rgb(p->entries[1]->color)},
             {"size", size}, {"offset", Json::array({0.0, 0.0, 1 - 2e-10})}};
+  }
+
+  // wood, marble, granite and bozo are glint's wood, marble, granite and noise, defined as POV-Ray
+  // defines them (its noise is glint's own: they match in distribution, not point by point). glint
+  // evaluates them at T^-1 of its object point, which is POV-Ray's mirrored: T = S to_object.
+  static Json noise_pattern(const pov::Pigment& p, const Mat4& to_object) {
+    if (!p.color_map) throw Unsupported(p.where, "a " + p.pattern + " pigment without a color_map is not supported yet");
+    const bool turbulent = p.pattern == "wood" || p.pattern == "marble";
+    if (!turbulent && p.wave.turbulence != 0)
+      throw Unsupported(p.where, "turbulence on " + p.pattern + " is not supported yet");
+    Json map = Json::array();
+    for (const auto& [at, c] : *p.color_map) {
+      if (c[3] != 0 || c[4] != 0) throw Unsupported(p.where, "clear colours in a color_map are not supported yet");
+      check_colour(Vec3(c[0], c[1], c[2]), p.where);
+      map.push_back(Json::array({at, rgb(c)}));
+    }
+    Json t = {{"type", p.pattern == "bozo" ? "noise" : p.pattern}, {"color_map", map},
+              {"frequency", p.wave.frequency}, {"phase", p.wave.phase},
+              {"transform", matrix_steps(pov::scaling({1, 1, -1}) * to_object)}};
+    if (!p.wave.wave.empty()) t["wave"] = p.wave.wave;
+    if (turbulent) {
+      t["turbulence"] = p.wave.turbulence;
+      t["octaves"] = p.wave.octaves;
+      t["omega"] = p.wave.omega;
+      t["lambda"] = p.wave.lambda;
+    }
+    return t;
   }
 
   std::string material(const pov::Texture* t, const Mat4& space, std::optional<pov::Interior> interior,

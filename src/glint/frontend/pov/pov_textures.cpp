@@ -15,6 +15,11 @@ bool is_color_start(const Token& t) {
          w == "green" || w == "blue" || w == "filter" || w == "transmit";
 }
 
+// The noise patterns glint has (spotted is bozo under another name, in POV-Ray 3.7).
+bool is_noise_pattern(const std::string& w) {
+  return w == "wood" || w == "marble" || w == "granite" || w == "bozo" || w == "spotted";
+}
+
 // Patterns POV-Ray has and glint does not translate yet.
 const std::set<std::string>& later_patterns() {
   static const std::set<std::string> s = {
@@ -116,6 +121,9 @@ void Parser::pigment_body(Pigment& p) {
           fail_at(e, "expected the checker's second colour, found " + e.describe());
         }
       }
+    } else if (is_noise_pattern(w)) {
+      next();
+      p.pattern = w == "spotted" ? "bozo" : w;
     } else if (later_patterns().count(w)) {
       unsupported("the pigment pattern " + w);
     } else if (const auto v = base_value(Value::Type::Pigment)) {
@@ -143,17 +151,61 @@ void Parser::pigment_body(Pigment& p) {
       continue;
     }
     next();
+    const bool noise = is_noise_pattern(p.pattern);
     if (k.is_word("quick_color") || k.is_word("quick_colour")) {
       color_expr();
+    } else if (noise && k.is_word("turbulence")) {
+      const Vec3 t = vector_expr();
+      if (t.x != t.y || t.y != t.z) unsupported("turbulence that differs by axis (turbulence <x, y, z>)");
+      p.wave.turbulence = t.x;
+    } else if (noise && k.is_word("octaves")) {
+      const double n = float_expr();
+      if (!(n >= 1 && n <= 10)) fail_at(k, "octaves must be 1 to 10");
+      p.wave.octaves = int(n);
+    } else if (noise && (k.is_word("omega") || k.is_word("lambda") || k.is_word("frequency") || k.is_word("phase"))) {
+      const double x = float_expr();
+      (k.is_word("omega") ? p.wave.omega : k.is_word("lambda") ? p.wave.lambda
+                                          : k.is_word("frequency") ? p.wave.frequency : p.wave.phase) = x;
+    } else if (noise && (k.is_word("ramp_wave") || k.is_word("triangle_wave") || k.is_word("sine_wave") ||
+                         k.is_word("scallop_wave") || k.is_word("cubic_wave"))) {
+      p.wave.wave = k.text.substr(0, k.text.size() - 5);
+    } else if (noise && (k.is_word("color_map") || k.is_word("colour_map"))) {
+      p.color_map = color_map_block();
     } else if (k.is_word("turbulence") || k.is_word("warp") || k.is_word("octaves") || k.is_word("omega") ||
-               k.is_word("lambda") || k.is_word("frequency") || k.is_word("phase") || k.is_word("noise_generator")) {
-      unsupported(k.text + " in a pigment");
+               k.is_word("lambda") || k.is_word("frequency") || k.is_word("phase") || k.is_word("noise_generator") ||
+               k.is_word("poly_wave")) {
+      unsupported(k.text + " in a pigment" + (noise ? "" : " other than wood, marble, granite, bozo"));
     } else if (k.is_word("color_map") || k.is_word("colour_map") || k.is_word("pigment_map")) {
-      unsupported(k.text);
+      unsupported(k.text + (noise ? "" : " outside wood, marble, granite, bozo"));
     } else {
       fail_at(k, "expected a pigment modifier or '}', found " + k.describe());
     }
   }
+}
+
+// At `{` after `color_map`: `[value colour]` entries, or a declared color_map.
+std::shared_ptr<const ColorMap> Parser::color_map_block() {
+  expect("{");
+  if (const auto v = base_value(Value::Type::ColorMap)) {
+    expect("}");
+    return v->color_map;
+  }
+  auto m = std::make_shared<ColorMap>();
+  while (!accept("}")) {
+    const Token open = peek();
+    expect("[");
+    const double at = float_expr();
+    if (accept(",")) unsupported("the old colour map entry [a, b color c1 color c2]");
+    const Token c = peek();
+    const bool declared = c.kind == TokenKind::Identifier && lookup(c.text) && lookup(c.text)->type == Value::Type::Color;
+    if (!is_color_start(c) && !declared) fail_at(c, "expected a colour in the color_map entry, found " + c.describe());
+    const Color5 colour = color_expr();
+    if (!m->empty() && at < m->back().first) fail_at(open, "color_map values must not decrease");
+    m->push_back({at, colour});
+    expect("]");
+  }
+  if (m->empty()) fail_at(peek(), "a color_map needs at least one entry");
+  return m;
 }
 
 // At the token after `finish {`; ends after '}'.

@@ -19,10 +19,23 @@ namespace glint::pov {
 // red green blue filter transmit
 using Color5 = std::array<double, 5>;
 
+// A color_map: (value, colour) entries in increasing value.
+using ColorMap = std::vector<std::pair<double, Color5>>;
+
+// The value pipeline of a noise pattern (wood, marble, granite, bozo) after POV-Ray's defaults.
+struct PatternWave {
+  double turbulence = 0;
+  int octaves = 6;
+  double omega = 0.5, lambda = 2, frequency = 1, phase = 0;
+  std::string wave;  // "" for the pattern's default
+};
+
 struct Pigment {
-  std::string pattern;  // "" for a plain colour; "checker", "brick", ...
+  std::string pattern;  // "" for a plain colour; "checker", "wood", ...
   Color5 color{0, 0, 0, 0, 0};
   std::vector<std::shared_ptr<const Pigment>> entries;  // the pattern's colours, in order
+  std::shared_ptr<const ColorMap> color_map;  // noise patterns
+  PatternWave wave;
   Vec3 brick_size{8, 3, 4.5};
   double mortar = 0.5;
   Mat4 transform{1.0};  // pattern space -> the space the pigment is written in
@@ -109,7 +122,7 @@ struct Array;
 struct Value {
   enum class Type {
     Float, Vector, Color, String, Array, Object, Texture, Pigment, Finish, Interior, Material, Light, Camera,
-    Transform,
+    Transform, ColorMap,
     Unsupported,  // declared from a feature glint does not translate: an error only where it is used
   };
   Type type = Type::Float;
@@ -126,6 +139,7 @@ struct Value {
   std::shared_ptr<const Material> material;
   std::shared_ptr<const Light> light;
   std::shared_ptr<const Camera> camera;
+  std::shared_ptr<const ColorMap> color_map;
   Mat4 transform{1.0};
 
   static Value number(double x) { Value r; r.f = x; return r; }
