@@ -152,11 +152,18 @@ TEST(PovScene, NoisePatternsKeepTheirMapWaveAndPlace) {
             "test.pov:2: turbulence on granite is not supported yet");
   EXPECT_EQ(refusal("plane { y, 0\n pigment { marble } }"),
             "test.pov:2: a marble pigment without a color_map is not supported yet");
-  EXPECT_NE(refusal("plane { y, 0 pigment { bozo color_map { [0.5 rgb 0] [0.2 rgb 1] } } }").find("must not decrease"),
-            std::string::npos);
-  EXPECT_NE(refusal("plane { y, 0 pigment { bozo color_map { [0, 0.5 color rgb 0 color rgb 1] } } }")
-                .find("the old colour map entry"),
-            std::string::npos);
+  const Json steps = scene("plane { y, 0 pigment { bozo color_map { [0.5, rgb 0] [0.2 rgb 1] } } }")["materials"]["m0"]
+                                ["color"]["color_map"];
+  EXPECT_EQ(steps[1][0], 0.5);  // a value that goes back is a step where it is
+  EXPECT_NE(refusal("sphere { 0, 1 scale <1, 1e-13, 1> }").find("singular transform"), std::string::npos);
+  // The older form: [a b colour1 colour2] blends from a to b.
+  const Json old = scene("plane { y, 0 pigment { bozo color_map { [0, 0.5 color rgb 0 color rgb 1] "
+                          "[0.5 1 rgb 1 rgb <1, 0, 0>] } } }")["materials"]["m0"]["color"]["color_map"];
+  ASSERT_EQ(old.size(), 4u) << old.dump();
+  EXPECT_EQ(old[1][0], 0.5);
+  EXPECT_EQ(old[1][1], 1.0);
+  EXPECT_EQ(old[3][0], 1.0);
+  expect_vec(old[3][1], 1, 0, 0);
   EXPECT_NE(refusal("plane { y, 0 pigment { bozo turbulence <0.1, 0.2, 0.1> color_map { [0 rgb 0] } } }")
                 .find("differs by axis"),
             std::string::npos);

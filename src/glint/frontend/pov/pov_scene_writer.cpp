@@ -5,6 +5,7 @@
 
 #include "glint/frontend/pov/pov_parser.h"
 #include "glint/frontend/pov/pov_transforms.h"
+#include "glint/math/transform.h"
 
 #include <algorithm>
 #include <cmath>
@@ -241,6 +242,11 @@ class Writer {
   Json shape(const Object& o, const Mat4& transform, const pov::Texture* tex, const Mat4& tex_space,
              const std::optional<pov::Interior>& interior, const std::string& pointer, bool top) {
     locate(pointer, o.where);
+    try {
+      Transform{transform};  // glint's own test of a usable matrix
+    } catch (const std::invalid_argument&) {
+      throw Unsupported(o.where, "an object scaled to nothing (a singular transform) is not supported yet");
+    }
     Json j = {{"type", o.type}};
     const Json& p = o.params;
     if (o.type == "sphere") {

@@ -183,7 +183,8 @@ void Parser::pigment_body(Pigment& p) {
   }
 }
 
-// At `{` after `color_map`: `[value colour]` entries, or a declared color_map.
+// At `{` after `color_map`: `[value colour]` entries, the older `[a, b colour1 colour2]` (a blend
+// from a to b: two entries), or a declared color_map.
 std::shared_ptr<const ColorMap> Parser::color_map_block() {
   expect("{");
   if (const auto v = base_value(Value::Type::ColorMap)) {
@@ -191,17 +192,20 @@ std::shared_ptr<const ColorMap> Parser::color_map_block() {
     return v->color_map;
   }
   auto m = std::make_shared<ColorMap>();
-  while (!accept("}")) {
-    const Token open = peek();
-    expect("[");
-    const double at = float_expr();
-    if (accept(",")) unsupported("the old colour map entry [a, b color c1 color c2]");
+  auto colour = [&] {
     const Token c = peek();
     const bool declared = c.kind == TokenKind::Identifier && lookup(c.text) && lookup(c.text)->type == Value::Type::Color;
     if (!is_color_start(c) && !declared) fail_at(c, "expected a colour in the color_map entry, found " + c.describe());
-    const Color5 colour = color_expr();
-    if (!m->empty() && at < m->back().first) fail_at(open, "color_map values must not decrease");
-    m->push_back({at, colour});
+    return color_expr();
+  };
+  while (!accept("}")) {
+    expect("[");
+    std::vector<double> at = {float_expr()};
+    const bool comma = accept(",");
+    if (peek().kind == TokenKind::Number || (comma && !is_color_start(peek()) && !peek().is_word("color")))
+      at.push_back(float_expr());
+    // A value below the one before it (POV-Ray's own woods.inc has one) makes a sharp step there.
+    for (const double a : at) m->push_back({m->empty() ? a : std::max(a, m->back().first), colour()});
     expect("]");
   }
   if (m->empty()) fail_at(peek(), "a color_map needs at least one entry");
