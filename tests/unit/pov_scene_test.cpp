@@ -155,6 +155,13 @@ TEST(PovScene, NoisePatternsKeepTheirMapWaveAndPlace) {
   const Json steps = scene("plane { y, 0 pigment { bozo color_map { [0.5, rgb 0] [0.2 rgb 1] } } }")["materials"]["m0"]
                                 ["color"]["color_map"];
   EXPECT_EQ(steps[1][0], 0.5);  // a value that goes back is a step where it is
+  const Json cut = scene("plane { y, 0 pigment { bozo color_map { [-1 rgb 0] [0.5 rgb 1] [2 rgb 0] } } }")["materials"]
+                        ["m0"]["color"]["color_map"];
+  ASSERT_EQ(cut.size(), 3u) << cut.dump();
+  EXPECT_EQ(cut[0][0], 0.0);
+  EXPECT_NEAR(cut[0][1].get<double>(), 2.0 / 3, 1e-12);  // the colour at 0 between -1 and 0.5
+  EXPECT_EQ(cut[2][0], 1.0);
+  EXPECT_NEAR(cut[2][1].get<double>(), 2.0 / 3, 1e-12);
   EXPECT_NE(refusal("sphere { 0, 1 scale <1, 1e-13, 1> }").find("singular transform"), std::string::npos);
   // The older form: [a b colour1 colour2] blends from a to b.
   const Json old = scene("plane { y, 0 pigment { bozo color_map { [0, 0.5 color rgb 0 color rgb 1] "

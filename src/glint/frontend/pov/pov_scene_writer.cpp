@@ -348,6 +348,29 @@ class Writer {
             {"size", size}, {"offset", Json::array({0.0, 0.0, 1 - 2e-10})}};
   }
 
+  // A colour map cut to [0, 1], where pattern values lie (POV-Ray scenes have stops beyond):
+  // the colour at each end is interpolated from the stops around it.
+  static pov::ColorMap clipped(const pov::ColorMap& m) {
+    auto at = [&](double v) {
+      if (v <= m.front().first) return m.front().second;
+      for (size_t i = 1; i < m.size(); ++i)
+        if (v <= m[i].first) {
+          const double w = (v - m[i - 1].first) / (m[i].first - m[i - 1].first);
+          pov::Color5 c;
+          for (int k = 0; k < 5; ++k) c[k] = m[i - 1].second[k] + w * (m[i].second[k] - m[i - 1].second[k]);
+          return c;
+        }
+      return m.back().second;
+    };
+    pov::ColorMap out;
+    if (m.front().first < 0) out.push_back({0.0, at(0)});
+    for (const auto& e : m)
+      if (e.first >= 0 && e.first <= 1) out.push_back(e);
+    if (m.back().first > 1) out.push_back({1.0, at(1)});
+    if (out.empty()) out = {{0.0, at(0)}, {1.0, at(1)}};
+    return out;
+  }
+
   // wood, marble, granite and bozo are glint's wood, marble, granite and noise, defined as POV-Ray
   // defines them (its noise is glint's own: they match in distribution, not point by point). glint
   // evaluates them at T^-1 of its object point, which is POV-Ray's mirrored: T = S to_object.
@@ -357,7 +380,7 @@ class Writer {
     if (!turbulent && p.wave.turbulence != 0)
       throw Unsupported(p.where, "turbulence on " + p.pattern + " is not supported yet");
     Json map = Json::array();
-    for (const auto& [at, c] : *p.color_map) {
+    for (const auto& [at, c] : clipped(*p.color_map)) {
       if (c[3] != 0 || c[4] != 0) throw Unsupported(p.where, "clear colours in a color_map are not supported yet");
       check_colour(Vec3(c[0], c[1], c[2]), p.where);
       map.push_back(Json::array({at, rgb(c)}));
