@@ -13,4 +13,10 @@ function(glint_add_plugin name)
   if(GLINT_PLUGIN_OUTPUT_DIR)
     set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${GLINT_PLUGIN_OUTPUT_DIR})
   endif()
+  if(GLINT_PLUGIN_INSTALL_DIR)
+    # In-tree plugins install where the installed libglint looks for them (lib/glint/plugins),
+    # and find libglint two folders up.
+    set_target_properties(${name} PROPERTIES INSTALL_RPATH "$ORIGIN/../..")
+    install(TARGETS ${name} LIBRARY DESTINATION ${GLINT_PLUGIN_INSTALL_DIR})
+  endif()
 endfunction()

@@ -1,4 +1,5 @@
 #include "glint/contract/plugin.h"
+#include "glint/contract/suggestion.h"
 
 #include <dlfcn.h>
 
@@ -64,9 +65,14 @@ std::unique_ptr<Object> Registry::create_object(PluginKind kind, const Node& nod
       if (key.second == name)
         type.fail("\"" + name + "\" is a " + std::string(to_string(key.first)) + ", not a " + kind_name);
     std::string known;
+    std::vector<std::string> names;
     for (const auto& [key, e] : entries_)
-      if (key.first == kind) known += (known.empty() ? "" : ", ") + key.second;
-    std::string message = "unknown " + kind_name + " type \"" + name + "\" (known: " + known + ")";
+      if (key.first == kind) {
+        known += (known.empty() ? "" : ", ") + key.second;
+        names.push_back(key.second);
+      }
+    std::string message =
+        "unknown " + kind_name + " type \"" + name + "\"" + did_you_mean(name, names) + " (known: " + known + ")";
     for (const auto& err : load_errors_) message += "\n  note: " + err;
     type.fail(message);
   }
@@ -110,6 +116,7 @@ std::string Registry::load_library(const std::filesystem::path& path) {
 }
 
 void Registry::load_directories(const std::vector<std::filesystem::path>& dirs) {
+  std::size_t found = 0;
   for (const auto& dir : dirs) {
     searched_.push_back(dir);
     std::error_code ec;
@@ -118,8 +125,16 @@ void Registry::load_directories(const std::vector<std::filesystem::path>& dirs) 
     for (const auto& entry : std::filesystem::directory_iterator(dir, ec))
       if (entry.path().extension() == ".so") files.push_back(entry.path());
     std::sort(files.begin(), files.end());
+    found += files.size();
     for (const auto& f : files)
       if (std::string err = load_library(f); !err.empty()) load_errors_.push_back(err);
+  }
+  if (found == 0 && !dirs.empty()) {
+    // An install without its plugins folder would otherwise fail later with "(known: )".
+    std::string where;
+    for (const auto& dir : dirs) where += (where.empty() ? "" : ", ") + dir.string();
+    load_errors_.push_back("folders hold no plugin files (*.so): " + where +
+                           "; name one with --plugin-path or GLINT_PLUGIN_PATH");
   }
 }
 
