@@ -6,7 +6,7 @@ add_library(glint SHARED
   math/sampling.cpp math/transform.cpp math/transform_motion.cpp
   # The contract: the interfaces plugins implement, Params and schemas, the registry.
   contract/differentials.cpp contract/document.cpp contract/material.cpp contract/params.cpp
-  contract/plugin.cpp contract/ray.cpp contract/shape.cpp
+  contract/plugin.cpp contract/ray.cpp contract/shape.cpp contract/suggestion.cpp
   # Rendering: scene, Embree acceleration, film and parts, the tile loop, image output, colour.
   render/accel.cpp render/color.cpp render/film.cpp render/film_parts.cpp render/image_io.cpp
   render/render.cpp render/scene.cpp render/signature.cpp

@@ -1,7 +1,7 @@
 # Command-line tests: the glint program as a user runs it (batches, errors, plugins, output).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(_cli_env "GLINT=$<TARGET_FILE:glint_app>;GLINT_SOURCE_DIR=${PROJECT_SOURCE_DIR};GLINT_BUILD_DIR=${CMAKE_BINARY_DIR}")
-foreach(_case Batch Errors Output Commands OutOfTreePlugin Gltf Synth)
+foreach(_case Batch Errors Output Commands OutOfTreePlugin Install Gltf Synth)
   add_test(NAME cli.${_case}
            COMMAND ${Python3_EXECUTABLE} -m unittest -v cli_test.${_case}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
@@ -25,3 +25,8 @@ set_tests_properties(render.ray_tree_budget PROPERTIES TIMEOUT 120)
 add_test(NAME cli.Signature COMMAND ${Python3_EXECUTABLE} -m unittest -v signature_cli_test
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(cli.Signature PROPERTIES ENVIRONMENT "${_cli_env}" TIMEOUT 300)
+
+# Colour under a studio OpenColorIO config (scene_linear ACEScg), made with PyOpenColorIO.
+add_test(NAME cli.StudioColour COMMAND ${Python3_EXECUTABLE} -m unittest -v studio_colour_test
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(cli.StudioColour PROPERTIES ENVIRONMENT "${_cli_env}" TIMEOUT 300)

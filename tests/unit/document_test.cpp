@@ -34,6 +34,17 @@ TEST(Document, NumberAtEndOfLineKeepsItsLine) {
   EXPECT_EQ(doc->location(doc->root()["y"]).line, 3);
 }
 
+TEST(Document, CommentsAreSkippedAndLinesStillCount) {
+  const auto doc = Document::parse_string(
+      "// a scene\n{\n  /* the\n  film */ \"a\": 1, // one\n  \"b\": /* two */ 2\n}\n", "s.json");
+  EXPECT_EQ(doc->root()["a"], 1);
+  EXPECT_EQ(doc->location(doc->root()["a"]).line, 4);
+  EXPECT_EQ(doc->location(doc->root()["b"]).line, 5);
+  EXPECT_EQ(parse_error("{\"a\": 1 /* never closed }"),
+            "bad.json:1: JSON syntax error: syntax error while parsing object - invalid comment; missing closing "
+            "'*/'; last read: '1 /* never closed }'; expected '}'");
+}
+
 TEST(Document, SyntaxErrorNamesFileAndLine) {
   EXPECT_EQ(parse_error("{\n  \"a\": 1,\n  \"b\": \n}"),
             "bad.json:4: JSON syntax error: syntax error while parsing value - unexpected '}'; expected '[', '{', or a literal");

@@ -45,7 +45,7 @@ TEST(Params, NaNAndInfinityAreRejected) {
 
 TEST(Params, UnknownPluginAndWrongKind) {
   const std::string unknown = shape_error(R"({"type": "spehre"})");
-  EXPECT_EQ(unknown.rfind("test.json:4: unknown shape type \"spehre\" (known: ", 0), 0u) << unknown;
+  EXPECT_EQ(unknown.rfind("test.json:4: unknown shape type \"spehre\" (did you mean \"sphere\"?) (known: ", 0), 0u) << unknown;
   EXPECT_NE(unknown.find(" sphere,"), std::string::npos) << unknown;
   EXPECT_EQ(shape_error(R"({"type": "point"})"), "test.json:4: \"point\" is a light, not a shape");
 }
@@ -57,7 +57,8 @@ TEST(Params, UnknownMaterialName) {
 
 TEST(Params, TopLevelAndFilmChecks) {
   EXPECT_EQ(scene_error("{\"camera\": {\"type\": \"pinhole\"},\n\"lihgts\": []}"),
-            "test.json:2: unknown top-level key \"lihgts\" (known: film, camera, integrator, materials, shapes, "
+            "test.json:2: unknown top-level key \"lihgts\" (did you mean \"lights\"?) (known: film, camera, integrator, "
+            "materials, shapes, "
             "lights, background, ambient_light, include, description)");
   EXPECT_EQ(scene_error("{}"), "test.json:1: the scene has no \"camera\"");
   EXPECT_EQ(scene_error("{\"camera\": {\"type\": \"pinhole\"},\n\"film\": {\"width\": 0}}"),

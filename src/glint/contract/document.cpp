@@ -43,7 +43,8 @@ class LocatingParser : public nlohmann::json_sax<Json> {
 
   void parse() {
     Iterator begin{text_.data(), &consumed_}, end{text_.data() + text_.size(), &consumed_};
-    Json::sax_parse(begin, end, this, nlohmann::json::input_format_t::json, true, false);
+    // JSON with comments (// and /* */), as VS Code and many tools read it.
+    Json::sax_parse(begin, end, this, nlohmann::json::input_format_t::json, true, /*ignore_comments=*/true);
     if (error_) throw *error_;
   }
 
@@ -92,7 +93,11 @@ class LocatingParser : public nlohmann::json_sax<Json> {
     if (const auto bracket = message.find("] "); bracket != std::string::npos) message = message.substr(bracket + 2);
     if (const auto column = message.find(", column "); column != std::string::npos)
       if (const auto colon = message.find(": ", column); colon != std::string::npos) message = message.substr(colon + 2);
-    error_ = SceneError(where(line_at(position > 0 ? position - 1 : 0)), "JSON syntax error: " + message);
+    size_t at = position > 0 ? position - 1 : 0;
+    // A comment left open is reported at the end of the file; the line it opens on says more.
+    if (message.find("missing closing '*/'") != std::string::npos)
+      if (const auto open = text_.rfind("/*", at); open != std::string::npos) at = open;
+    error_ = SceneError(where(line_at(at)), "JSON syntax error: " + message);
     return false;
   }
 

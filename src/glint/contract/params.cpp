@@ -1,6 +1,7 @@
 #include "glint/contract/params.h"
 
 #include "glint/contract/build_context.h"
+#include "glint/contract/suggestion.h"
 
 #include <charconv>
 #include <sstream>
@@ -21,21 +22,6 @@ std::string describe_value(const Json& j) {
   if (j.is_array()) return "an array of " + std::to_string(j.size());
   if (j.is_object()) return "an object";
   return j.type_name();
-}
-
-size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diagonal = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
 }
 
 bool is_number(const Json& j) { return j.is_number(); }
@@ -165,15 +151,10 @@ Params::Params(const Schema& schema, Node node, BuildContext* context)
   for (const auto& [key, v] : node.json->items()) {
     if (key == "type") continue;
     if (!schema.find(key)) {
-      std::string hint;
-      size_t best = 3;
-      for (const auto& p : schema.params)
-        if (const size_t d = edit_distance(key, p.name); d < best) {
-          best = d;
-          hint = " (did you mean \"" + p.name + "\"?)";
-        }
+      std::vector<std::string> names;
+      for (const auto& p : schema.params) names.push_back(p.name);
       Node{&v, node.document}.fail("unknown parameter \"" + key + "\" for " + schema.kind + " \"" +
-                                   schema.name + "\"" + hint);
+                                   schema.name + "\"" + did_you_mean(key, names));
     }
   }
   for (const auto& p : schema.params) {

@@ -1,6 +1,7 @@
 #include "glint/frontend/builder.h"
 
 #include "glint/contract/plugin.h"
+#include "glint/contract/suggestion.h"
 #include "glint/frontend/gltf_scene.h"
 #include "glint/render/signature.h"
 
@@ -43,6 +44,8 @@ Color read_color(const Node& n, const std::string& key, const Color& fallback) {
 
 }  // namespace
 
+const Schema& film_schema() { return kFilmSchema; }
+
 Color read_background(const SceneDescription& d) { return read_color(d.background, "background", Color(0.0)); }
 Color read_ambient_light(const SceneDescription& d) {
   return read_color(d.ambient_light, "ambient_light", Color(1.0));
@@ -81,7 +84,8 @@ void describe_into(SceneDescription& d, const std::shared_ptr<const Document>& d
     if (std::find(kTopLevelKeys.begin(), kTopLevelKeys.end(), key) == kTopLevelKeys.end()) {
       std::string known;
       for (const auto& k : kTopLevelKeys) known += (known.empty() ? "" : ", ") + k;
-      Node{&v, document.get()}.fail("unknown top-level key \"" + key + "\" (known: " + known + ")");
+      Node{&v, document.get()}.fail("unknown top-level key \"" + key + "\"" + did_you_mean(key, kTopLevelKeys) +
+                                    " (known: " + known + ")");
     }
   const Node includes = root.member("include");
   if (!includes.json->is_null()) {

@@ -6,6 +6,7 @@
 
 #include "glint/contract/build_context.h"
 #include "glint/contract/document.h"
+#include "glint/contract/params.h"
 #include "glint/contract/texture.h"
 #include "glint/frontend/pov_scene.h"
 #include "glint/render/film.h"
@@ -80,7 +81,8 @@ std::unique_ptr<Scene> build_scene(const SceneDescription& d, const Registry& re
 // How scene files are read: --set assignments (KEY=VALUE into the scene document; for a .pov
 // file, clock=VALUE sets POV-Ray's clock), and the POV-Ray front end's own options.
 struct SceneReadOptions {
-  std::vector<std::string> assignments;
+  std::vector<std::string> assignments;  // --set KEY=VALUE, in order
+  std::string integrator;                // --integrator NAME (also the first assignment), or ""
   PovImportOptions pov;
   SceneReadOptions() = default;
   SceneReadOptions(std::vector<std::string> a) : assignments(std::move(a)) {}  // NOLINT: implicit on purpose
@@ -95,6 +97,9 @@ struct SceneFile {
   std::vector<std::filesystem::path> inputs;  // files the front end read besides the scene (.pov includes)
 };
 SceneFile read_scene_file(const std::filesystem::path& file, const SceneReadOptions& options);
+// The scene file's "film" block, described like a plugin's parameters (for the reference and
+// `glint plugins --describe film`).
+const Schema& film_schema();
 // The scene's background and ambient light colours, validated (black and white when unwritten).
 Color read_background(const SceneDescription& d);
 Color read_ambient_light(const SceneDescription& d);
