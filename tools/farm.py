@@ -12,7 +12,9 @@ which gives bit for bit the image one machine renders.
   glint farm scenes/ --passes 4 --emit-commands     # plain command lines for any other farm
 
 The parts are written under OUTDIR/.parts/, so workers must share OUTDIR (a network file system
-on a real farm).
+on a real farm). Every path in a task is absolute, so a worker started in any folder runs it.
+Every render runs with --resume: a job submitted again (after its client died, say) renders only
+the parts that are missing or stale, and merges; the result is bit for bit the same.
 """
 import argparse
 import ctypes
@@ -50,9 +52,9 @@ def describe_scenes(args, render_args):
         if not target.exists():
             sys.exit(f"glint farm: {target}: no such scene file or folder")
     split = ["--tiles", str(args.tiles)] if args.tiles else ["--passes", str(args.passes)] if args.passes else []
+    read_flags = ("--set", "--spp", "--resolution", "--seed", "--integrator", "--plugin-path", "--pov-include")
     film_args = [a for i, a in enumerate(render_args)
-                 if a in ("--set", "--spp", "--resolution", "--seed")
-                 or (i > 0 and render_args[i - 1] in ("--set", "--spp", "--resolution", "--seed"))]
+                 if a in read_flags or (i > 0 and render_args[i - 1] in read_flags)]
     out = subprocess.run([args.glint, "info", "--json", *args.targets, "-o", "", *split, *film_args],
                          capture_output=True, text=True)
     if out.returncode != 0:
@@ -63,11 +65,11 @@ def describe_scenes(args, render_args):
 def plan(args, render_args):
     """The task list: [(key, command, [keys it waits for])], parts before their merge."""
     tasks = []
-    out = Path(args.output)
+    out = Path(args.output).absolute()
     for described in describe_scenes(args, render_args):
-        scene, stem = described["scene"], Path(described["output_stem"])
+        scene, stem = str(Path(described["scene"]).absolute()), Path(described["output_stem"])
         name = stem.as_posix()
-        base = [args.glint, "render", scene, "--quiet", *render_args]
+        base = [args.glint, "render", scene, "--quiet", "--resume", *render_args]
         # A scene that does not build renders alone, so that its error is reported as a render's.
         if (not args.tiles and not args.passes) or "error" in described:
             tasks.append((f"render:{name}", base + ["-o", str(out / stem.parent), "--format", args.format], []))
@@ -138,13 +140,20 @@ def main(argv=None):
     p.add_argument("--seed", type=int, help="passed to glint render")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="passed to glint render")
     p.add_argument("--threads", type=int, help="threads per task (passed to glint render)")
+    p.add_argument("--integrator", help="passed to glint render")
+    p.add_argument("--plugin-path", action="append", default=[], metavar="DIR", help="passed to glint render")
+    p.add_argument("--pov-include", action="append", default=[], metavar="DIR", help="passed to glint render")
     args = p.parse_args(argv)
+    args.glint = str(Path(args.glint).absolute()) if os.sep in args.glint else args.glint
     render_args = []
-    for flag in ("spp", "resolution", "seed", "threads"):
+    for flag in ("spp", "resolution", "seed", "threads", "integrator"):
         if getattr(args, flag) is not None:
             render_args += [f"--{flag}", str(getattr(args, flag))]
     for assignment in args.set:
         render_args += ["--set", assignment]
+    for flag in ("plugin_path", "pov_include"):  # folders, absolute for workers started anywhere
+        for folder in getattr(args, flag):
+            render_args += ["--" + flag.replace("_", "-"), str(Path(folder).absolute())]
     for flag in ("tiles", "passes"):
         if getattr(args, flag) is not None and getattr(args, flag) < 1:
             p.error(f"--{flag} needs a positive count")

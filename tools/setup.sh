@@ -29,6 +29,6 @@ else
 fi
 
 # Python tools from PyPI (the mesh generator uses numpy), pinned in tools/requirements.txt.
-if ! python3 -c "import numpy, dask, distributed, matplotlib, flip_evaluator" 2>/dev/null; then
+if ! python3 -c "import numpy, dask, distributed, matplotlib, flip_evaluator, PyOpenColorIO" 2>/dev/null; then
   python3 -m pip install -q --root-user-action=ignore -r "$here/requirements.txt"
 fi

@@ -4,9 +4,9 @@
 
 namespace {
 
-class Gradient final : public glint::Texture {
+class Blend final : public glint::Texture {
  public:
-  explicit Gradient(const glint::Params& p)
+  explicit Blend(const glint::Params& p)
       : from_(p.get_color("from")), to_(p.get_color("to")), start_(p.get_vec3("start")), end_(p.get_vec3("end")) {
     if (glm::length(end_ - start_) == 0) p.fail("end", "must differ from start");
   }
@@ -26,12 +26,12 @@ class Gradient final : public glint::Texture {
 
 GLINT_PLUGIN(registry) {
   using namespace glint;
-  registry.add<Texture>(Schema{"texture", "gradient", "A linear blend of two colours between two points.",
+  registry.add<Texture>(Schema{"texture", "blend", "A linear blend of two colours between two points.",
                                {
                                    {"from", ParamType::Color, 0.0, "Colour at start", Range::non_negative()},
                                    {"to", ParamType::Color, 1.0, "Colour at end", Range::non_negative()},
                                    {"start", ParamType::Vec3, Default::vec(-1, 0, 0), "Where the blend begins"},
                                    {"end", ParamType::Vec3, Default::vec(1, 0, 0), "Where the blend ends"},
                                }},
-                        [](const Params& p) { return std::make_unique<Gradient>(p); });
+                        [](const Params& p) { return std::make_unique<Blend>(p); });
 }

@@ -45,5 +45,6 @@ int synth(int argc, char** argv);
 int maketx(int argc, char** argv);
 int convert(int argc, char** argv);
 int version();
+std::string version_string();  // "0.1.0 (git abcdef012345)", for the metadata outputs carry
 
 }  // namespace glint::cli

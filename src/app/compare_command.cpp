@@ -1,25 +1,55 @@
 // glint compare: RMSE and PSNR in linear light between two images, and a difference image.
+// Display images (png, jpg, ...) hold sRGB-encoded values: they are decoded before comparing, so
+// that a difference means the same at every brightness. A linear image and a display image are not
+// the same picture (the display one went through a view transform and was clipped), so comparing
+// them takes --mixed.
 #include "cli.h"
 
+#include "glint/math/srgb.h"
 #include "glint/render/image_io.h"
 
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <tuple>
+#include <utility>
 
 namespace glint::cli {
 
 int compare(int argc, char** argv) {
   Args args(argc, argv, 2);
   const auto diff_path = args.value("--diff");
-  const auto threshold = args.value("--threshold");
+  const auto threshold_text = args.value("--threshold");
+  const bool mixed = args.flag("--mixed");
   const auto paths = args.positional();
   if (paths.size() != 2) throw UsageError("compare needs two images");
-  const Image a = read_image(paths[0]), b = read_image(paths[1]);
+  double threshold = INFINITY;
+  if (threshold_text) {
+    char* end = nullptr;
+    threshold = std::strtod(threshold_text->c_str(), &end);
+    if (threshold_text->empty() || *end || !(threshold >= 0))
+      throw UsageError("--threshold needs an RMSE of 0 or more, not \"" + *threshold_text + "\"");
+  }
+  const bool linear_a = is_linear_format(paths[0]), linear_b = is_linear_format(paths[1]);
+  if (linear_a != linear_b && !mixed) {
+    const auto& [lin, disp] = linear_a ? std::pair(paths[0], paths[1]) : std::pair(paths[1], paths[0]);
+    throw std::runtime_error(lin + " is linear and " + disp +
+                             " is sRGB-encoded for display, so they are not the same picture (a display "
+                             "image went through a view transform and was clipped); compare like with "
+                             "like, or pass --mixed to decode " + disp + " to linear and compare anyway");
+  }
+  Image a = read_image(paths[0]), b = read_image(paths[1]);
   if (a.width != b.width || a.height != b.height)
     throw std::runtime_error("the images differ in size: " + std::to_string(a.width) + "x" + std::to_string(a.height) +
                              " and " + std::to_string(b.width) + "x" + std::to_string(b.height));
   if (a.channels < 3 || b.channels < 3) throw std::runtime_error("both images need RGB channels");
+  std::string decoded;
+  for (auto [image, path, linear] : {std::tuple(&a, &paths[0], linear_a), std::tuple(&b, &paths[1], linear_b)}) {
+    if (linear) continue;
+    for (size_t i = 0; i < image->pixels.size(); ++i)
+      if (int(i % image->channels) < 3) image->pixels[i] = float(srgb_to_linear(image->pixels[i]));
+    decoded += " " + *path;
+  }
 
   double sum = 0, worst = 0;
   Image diff{a.width, a.height, 3, {"R", "G", "B"}, std::vector<float>(size_t(a.width) * a.height * 3)};
@@ -33,6 +63,7 @@ int compare(int argc, char** argv) {
       }
   const double rmse = std::sqrt(sum / (double(a.width) * a.height * 3));
   const double psnr = rmse > 0 ? 20 * std::log10(1.0 / rmse) : INFINITY;
+  if (!decoded.empty()) std::printf("decoded from sRGB:%s\n", decoded.c_str());
   std::printf("rmse %.6g\npsnr %.2f dB\nmax_abs %.6g\n", rmse, psnr, worst);
   // With the same channels, also count the values that differ in any bit (AOVs included).
   if (a.channel_names == b.channel_names) {
@@ -42,12 +73,9 @@ int compare(int argc, char** argv) {
     std::printf("channels %d\nvalues_differing %zu\n", a.channels, differing);
   }
   if (diff_path) write_image(diff, *diff_path);
-  if (threshold) {
-    const double t = std::stod(*threshold);
-    if (rmse > t) {
-      std::printf("FAIL: rmse %.6g > threshold %.6g\n", rmse, t);
-      return kExitFailed;
-    }
+  if (threshold_text && !(rmse <= threshold)) {  // a NaN fails too
+    std::printf("FAIL: rmse %.6g > threshold %.6g\n", rmse, threshold);
+    return kExitFailed;
   }
   return kExitOk;
 }

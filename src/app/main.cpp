@@ -15,18 +15,22 @@ usage:
   glint --version
   glint COMMAND --help
   glint render PATH... [-o OUTDIR] [--spp N] [--threads N] [--seed S] [--resolution WxH]
-                       [--set KEY=VALUE]... [--display D] [--view V] [--format LIST]
-                       [--tile I/N] [--spp-range A:B] [--resume] [--quiet]
-                       [--texture-cache-mb MB] [--texture-stats]
+                       [--set KEY=VALUE]... [--integrator NAME] [--display D] [--view V]
+                       [--format LIST] [--tile I/N] [--spp-range A:B] [--resume] [--quiet]
+                       [--texture-cache-mb MB] [--texture-stats] [--stats]
                        [--pov-include DIR]... [--pov-lenient]
-  glint convert SCENE -o OUT.json [--set KEY=VALUE]... [--pov-include DIR]... [--pov-lenient]
+  glint convert SCENE -o OUT.json [--set KEY=VALUE]... [--integrator NAME] [--pov-include DIR]...
+                                  [--pov-lenient]
   glint merge PARTS... -o OUT [--format LIST]
-  glint farm DIR|SCENE [--tiles N | --passes N] [--local WORKERS | --scheduler ADDRESS]
-                       [-o OUTDIR] [--emit-commands]
+  glint farm DIR|SCENE... [--tiles N | --passes N] [--local WORKERS | --scheduler ADDRESS]
+                          [-o OUTDIR] [--format LIST] [--retries N] [--emit-commands]
+                          [--spp N] [--resolution WxH] [--seed S] [--set KEY=VALUE]... [--threads N]
+                          [--integrator NAME] [--pov-include DIR]...
   glint info SCENE|IMAGE
   glint info --json PATH... [--resolve] [--geometry] [-o OUTDIR] [--tiles N | --passes N]
                             [--spp N] [--resolution WxH] [--seed S] [--set KEY=VALUE]...
-  glint compare A B [--diff OUT] [--threshold RMSE]
+                            [--integrator NAME]
+  glint compare A B [--diff OUT] [--threshold RMSE] [--mixed]
   glint plugins [--describe NAME] [--markdown] [--json]
   glint synth EXAMPLE -o OUT --size WxH [--seed S] [--tileable] [--levels N] [--iterations N]
   glint maketx IN OUT [--colorspace auto|sRGB|linear|raw|NAME] [--environment]

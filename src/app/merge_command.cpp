@@ -21,7 +21,14 @@ int merge(int argc, char** argv) {
   if (!output) throw UsageError("merge needs -o OUT (a file, or a stem for --format)");
   if (parts.empty()) throw UsageError("merge needs the parts to merge");
   std::vector<std::filesystem::path> paths(parts.begin(), parts.end());
-  const Film film = merge_film_parts(paths);
+  const Film film = merge_film_parts(paths);  // first: it names a part it cannot read
+  // Two builds may sample differently: their parts would add up to an image neither renders.
+  const std::string version = read_image_attribute(paths.front(), "glint:version");
+  for (const auto& p : paths)
+    if (const std::string v = read_image_attribute(p, "glint:version"); v != version)
+      throw std::runtime_error("the parts come from different glint builds: " + paths.front().string() + " from " +
+                               (version.empty() ? "an unnamed build" : version) + ", " + p.string() + " from " +
+                               (v.empty() ? "an unnamed build" : v) + "; render them again with one build");
   const ColorManager colors;
   std::vector<std::filesystem::path> outputs;
   if (std::filesystem::path(*output).has_extension()) outputs.emplace_back(*output);
@@ -33,7 +40,7 @@ int merge(int argc, char** argv) {
     }
   for (const auto& out : outputs) {
     if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
-    write_film(film, out, colors, display, view);
+    write_film(film, out, colors, display, view, {{"glint:version", version_string()}});
     std::fprintf(stderr, "glint: merged %zu parts -> %s\n", parts.size(), out.c_str());
   }
   return kExitOk;

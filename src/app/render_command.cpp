@@ -12,6 +12,7 @@
 #include "glint/render/render.h"
 #include "glint/render/scene.h"
 
+#include <sys/resource.h>
 #include <tbb/global_control.h>
 #include <unistd.h>
 
@@ -32,6 +33,45 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
+// What --stats reports of one scene: time per phase, sample rate, peak memory, texture cache.
+struct RenderStats {
+  double load_s, render_s, samples;
+
+  static double peak_mib() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return double(usage.ru_maxrss) / 1024.0;  // Linux gives KiB
+  }
+  Json json() const {
+    const TextureStats t = TextureSystem::shared().stats();
+    return {{"load_seconds", load_s}, {"render_seconds", render_s}, {"samples", samples},
+            {"samples_per_second", render_s > 0 ? samples / render_s : 0.0}, {"peak_memory_mib", peak_mib()},
+            {"texture_files", t.files}, {"texture_tiles", t.tiles}, {"texture_mib_read", double(t.bytes_read) / (1 << 20)}};
+  }
+  std::string text() const {
+    char line[256];
+    std::snprintf(line, sizeof line, "load (parse, build, BVH) %.3fs, render %.3fs, %.0f samples (%.0f samples/s), "
+                  "peak memory %.1f MiB", load_s, render_s, samples, render_s > 0 ? samples / render_s : 0.0, peak_mib());
+    return line;
+  }
+};
+
+// Every output option is checked before any scene loads, not found wrong after a long render.
+void check_output_options(const std::vector<std::string>& formats, const std::string& display,
+                          const std::string& view, const ColorManager& colors) {
+  if (formats.empty()) throw UsageError("--format needs a list of image formats, e.g. exr,png");
+  bool display_image = false;
+  try {
+    for (const auto& f : formats) {
+      check_output_format(f);
+      display_image = display_image || !is_linear_format("image." + f);
+    }
+    if (display_image || !display.empty() || !view.empty()) colors.check_display_view(display, view);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());
+  }
+}
+
 }  // namespace
 
 int render(int argc, char** argv) {
@@ -48,6 +88,7 @@ int render(int argc, char** argv) {
   const bool quiet = args.flag("--quiet");
   const bool resume = args.flag("--resume");
   const bool texture_stats = args.flag("--texture-stats");
+  const bool stats = args.flag("--stats");
   if (auto v = args.value("--texture-cache-mb"))
     TextureSystem::shared().set_max_memory_mb(parse_int("--texture-cache-mb", *v, 1, 1 << 20));
   const Part part = parse_part(args.value("--tile"), args.value("--spp-range"));
@@ -61,11 +102,15 @@ int render(int argc, char** argv) {
   for (const auto& e : reg.load_errors()) std::fprintf(stderr, "glint: warning: plugin %s\n", e.c_str());
   const ColorManager colors;
   if (!quiet) std::fprintf(stderr, "glint: colour: %s\n", colors.description().c_str());
+  check_output_options(formats, display, view, colors);
+  check_integrator_choice(read, reg);
 
   const auto jobs = collect_jobs(paths, outdir);
   if (jobs.empty()) throw UsageError("no scene files (*.json, *.pov, *.gltf/*.glb with a camera) found");
   std::vector<std::pair<fs::path, std::string>> failures;
-  const bool tty = isatty(STDERR_FILENO) && !quiet;
+  const auto progress_mode = quiet                      ? Progress::Mode::Off
+                             : isatty(STDERR_FILENO) ? Progress::Mode::Terminal
+                                                     : Progress::Mode::Lines;
 
   // What decides the image besides the files: the command line's overrides.
   std::string settings = describe_read_options(read);
@@ -85,14 +130,17 @@ int render(int argc, char** argv) {
       continue;
     }
     try {
+      const auto secs = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
       std::vector<std::string> warnings;
       auto scene = load_scene(job.scene, reg, read, overrides, &warnings);
       for (const auto& w : warnings) std::fprintf(stderr, "%s\n", w.c_str());
       const auto loaded = Clock::now();
-      Progress progress(job.scene.string(), tty);
+      const FilmRegion region = part.region(scene->film);
+      Progress progress(job.scene.string(), progress_mode,
+                        double(region.width()) * region.height() * (region.sample_end - region.sample_begin));
       RenderOptions options;
       options.progress = [&](double f) { progress.update(f); };
-      Film film = render_image(*scene, scene->film, part.region(scene->film), options);
+      Film film = render_image(*scene, scene->film, region, options);
       progress.finish();
       if (const auto nan = film.nonfinite_summary(); !nan.empty())
         std::fprintf(stderr, "%s: warning: %s\n", job.scene.c_str(), nan.c_str());
@@ -100,14 +148,19 @@ int render(int argc, char** argv) {
       fs::create_directories(job.output_stem.parent_path());
       std::string inputs;
       for (const auto& input : scene->inputs) inputs += fs::absolute(input).string() + "\n";
-      const Metadata metadata{{"glint:scene_hash", scene->hash}, {"glint:inputs", inputs}, {"glint:settings", settings}};
+      Metadata metadata{{"glint:scene_hash", scene->hash}, {"glint:inputs", inputs}, {"glint:settings", settings},
+                        {"glint:version", version_string()}, {"glint:seed", std::to_string(scene->film.seed)}};
+      const double samples = double(region.width()) * region.height() * (region.sample_end - region.sample_begin);
+      const RenderStats render_stats{secs(start, loaded), secs(loaded, rendered), samples};
+      if (stats) metadata.emplace_back("glint:stats", render_stats.json().dump());
       std::string written;
       for (const auto& out : outputs) {
         if (part.partial()) write_film_part({scene->hash, scene->film.seed, part.label(), std::move(film)}, out, metadata);
         else write_film(film, out, colors, display, view, metadata);
         written += (written.empty() ? "" : ", ") + out.string();
       }
-      const auto secs = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
+      if (stats) std::fprintf(stderr, "glint: stats: %s, write %.3fs\n", render_stats.text().c_str(),
+                              secs(rendered, Clock::now()));
       if (!quiet)
         std::fprintf(stderr, "glint: %s -> %s (%dx%d, %d spp, %s; load %.2fs, render %.2fs)\n",
                      job.scene.c_str(), written.c_str(), scene->film.width, scene->film.height, scene->film.spp,

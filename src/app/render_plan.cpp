@@ -2,6 +2,7 @@
 
 #include "cli.h"
 
+#include "glint/contract/suggestion.h"
 #include "glint/frontend/gltf_scene.h"
 #include "glint/frontend/pov_scene.h"
 #include "glint/render/film_parts.h"
@@ -81,10 +82,32 @@ BuildOverrides parse_overrides(Args& args) {
 }
 
 SceneReadOptions parse_read_options(Args& args) {
-  SceneReadOptions options(args.values("--set"));
+  SceneReadOptions options;
+  // --integrator NAME replaces the scene's whole integrator block (its old parameters would not
+  // fit the new one); --set integrator.KEY=V after it still tunes the new one.
+  if (const auto name = args.value("--integrator")) {
+    if (name->empty() || name->find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
+      throw UsageError("--integrator needs a plugin name such as path or whitted, not \"" + *name + "\"");
+    options.integrator = *name;
+    options.assignments.push_back("integrator={\"type\": \"" + *name + "\"}");
+  }
+  for (auto& a : args.values("--set")) options.assignments.push_back(std::move(a));
   for (const auto& dir : args.values("--pov-include")) options.pov.include_dirs.emplace_back(dir);
   options.pov.lenient = args.flag("--pov-lenient");
   return options;
+}
+
+void check_integrator_choice(const SceneReadOptions& options, const Registry& registry) {
+  if (options.integrator.empty() || registry.find(PluginKind::Integrator, options.integrator)) return;
+  std::vector<std::string> names;
+  std::string known;
+  for (const auto* e : registry.entries())
+    if (e->kind == PluginKind::Integrator) {
+      names.push_back(e->schema.name);
+      known += (known.empty() ? "" : ", ") + e->schema.name;
+    }
+  throw UsageError("--integrator: unknown integrator \"" + options.integrator + "\"" +
+                   did_you_mean(options.integrator, names) + " (known: " + known + ")");
 }
 
 std::string describe_read_options(const SceneReadOptions& options) {
@@ -144,6 +167,7 @@ bool up_to_date(const std::vector<fs::path>& outputs, const std::string& setting
     oldest = std::min(oldest, fs::last_write_time(out, ec));
   }
   if (read_image_attribute(outputs[0], "glint:settings") != settings) return false;
+  if (read_image_attribute(outputs[0], "glint:version") != version_string()) return false;  // another build's
   const std::string inputs = read_image_attribute(outputs[0], "glint:inputs");
   if (inputs.empty()) return false;
   std::stringstream list(inputs);

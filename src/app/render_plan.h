@@ -2,6 +2,7 @@
 // each image it renders (--tile, --spp-range), and whether its outputs are up to date (--resume).
 #pragma once
 
+#include "glint/contract/plugin.h"
 #include "glint/frontend/builder.h"
 #include "glint/render/film.h"
 
@@ -39,13 +40,15 @@ std::vector<Part> split_parts(int tiles, int passes, int spp);
 class Args;
 // --spp, --seed and --resolution: what a command line overrides of every scene's film.
 BuildOverrides parse_overrides(Args& args);
-// --set KEY=VALUE (repeatable), --pov-include DIR (repeatable), --pov-lenient.
+// --integrator NAME, --set KEY=VALUE (repeatable), --pov-include DIR (repeatable), --pov-lenient.
 SceneReadOptions parse_read_options(Args& args);
+// A UsageError when --integrator names no loaded integrator plugin.
+void check_integrator_choice(const SceneReadOptions& options, const Registry& registry);
 // The read options as command-line text, for the settings an output records.
 std::string describe_read_options(const SceneReadOptions& options);
 
 // A scene's outputs are up to date when each exists and is newer than every file the render that
-// wrote it read (listed in its glint:inputs), and was written with the same settings.
+// wrote it read (listed in its glint:inputs), and was written with the same settings by this build.
 bool up_to_date(const std::vector<std::filesystem::path>& outputs, const std::string& settings);
 
 }  // namespace glint::cli

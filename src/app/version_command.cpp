@@ -10,6 +10,8 @@
 
 namespace glint::cli {
 
+std::string version_string() { return std::string(GLINT_VERSION) + " (git " + GLINT_GIT_REVISION + ")"; }
+
 int version() {
   std::printf("glint %s (git %s)\nbuilt with Embree %s, OpenImageIO %s, OpenColorIO %s\n", GLINT_VERSION,
               GLINT_GIT_REVISION, RTC_VERSION_STRING, OIIO_VERSION_STRING, OCIO_VERSION_FULL_STR);

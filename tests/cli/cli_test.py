@@ -108,6 +108,10 @@ class Errors(TempDirTest):
                    '1: "look_at": is the camera position')
         self.check('{"camera": {"type": "pinhole"},\n"shapes": [{"type": "mesh", "file": "missing.glb"}]}',
                    f'2: "file": {self.dir}/missing.glb: no such file')
+        self.check('{"camera": {"type": "pinhole"},\n"backgroud": 1}',
+                   '2: unknown top-level key "backgroud" (did you mean "background"?) (known: film, ')
+        self.check('{"camera": {"type": "pinhole"},\n"materials": {"m": {"type": "mirorr"}}}',
+                   '2: unknown material type "mirorr" (did you mean "mirror"?) (known: ')
 
     def test_bad_command_line(self):
         out = glint("render")
@@ -116,6 +120,41 @@ class Errors(TempDirTest):
         out = glint("render", "x.json", "--spp", "zero")
         self.assertEqual(out.returncode, 1)
         self.assertIn('--spp needs an integer in [1, 1048576], not "zero"', out.stderr)
+
+    def test_output_options_are_checked_before_any_scene_loads(self):
+        # The scene would fail to load; each bad option must be found first, with exit 1.
+        path = self.write("s.json", '{"camera": 1}')
+        for args, message in [(["--format", "exr,pnj"], 'cannot write images of format "pnj"'),
+                              (["--format", ","], "--format needs a list of image formats"),
+                              (["--view", "Filmik"], 'display "sRGB" has no view "Filmik" (views: Standard, Filmic, Raw)'),
+                              (["--display", "sRGB - Display"],
+                               'the OpenColorIO config has no display "sRGB - Display" (displays: sRGB)'),
+                              (["--integrator", "pathh"], '--integrator: unknown integrator "pathh" (did you mean "path"?)'),
+                              (["--integrator", "a b"], '--integrator needs a plugin name')]:
+            with self.subTest(args=args):
+                out = glint("render", path, "-o", self.dir / "out", *args)
+                self.assertEqual(out.returncode, 1, out.stderr)
+                self.assertIn(message, out.stderr)
+                self.assertNotIn("camera", out.stderr)
+
+    def test_integrator_option_replaces_the_whole_block(self):
+        scene = small_scene(integrator={"type": "path", "max_depth": 3, "rr_depth": 2})
+        path = self.write("s.json", scene)
+        info = glint("info", path, "--integrator", "whitted")
+        self.assertEqual(info.returncode, 0, info.stderr)
+        self.assertRegex(info.stdout, r"integrator: whitted")
+        out = glint("render", path, "-o", self.dir / "out", "--quiet", "--format", "exr", "--integrator", "whitted",
+                    "--set", "integrator.max_depth=2")
+        self.assertEqual(out.returncode, 0, out.stderr)
+
+    def test_readme_shows_the_usage_text(self):
+        usage = glint("--help").stdout
+        lines = usage[usage.index("usage:\n") + 7:].splitlines()
+        commands = "\n".join(l[2:] for l in lines[:next(i for i, l in enumerate(lines) if not l.startswith("  "))])
+        readme = (SOURCE / "README.md").read_text()
+        marker = "## Command line\n\n```\n"
+        block = readme[readme.index(marker) + len(marker):]
+        self.assertEqual(block[:block.index("```")].rstrip("\n"), commands)
 
     def test_every_command_answers_help_and_version(self):
         for command in ("render", "convert", "merge", "farm", "info", "compare", "plugins", "synth", "maketx"):
@@ -165,8 +204,59 @@ class Output(TempDirTest):
         self.assertIn("rmse 0\n", cmp.stdout)
         self.assertTrue((self.dir / "d.exr").is_file())
 
+    def test_compare_decodes_display_images_and_refuses_mixed_encodings(self):
+        # Dim enough that nothing clips: the PNG is then the EXR through the sRGB curve, to 8 bits.
+        scene = small_scene(lights=[{"type": "point", "position": [2, 4, 3], "color": 0.5}])
+        path = self.write("s.json", scene)
+        self.assertEqual(glint("render", path, "-o", self.dir, "--quiet", "--format", "exr,png").returncode, 0)
+        exr, png = self.dir / "s.exr", self.dir / "s.png"
+        same = glint("compare", png, png)
+        self.assertEqual(same.returncode, 0, same.stderr)
+        self.assertIn(f"decoded from sRGB: {png} {png}\n", same.stdout)
+        self.assertIn("rmse 0\n", same.stdout)
+        refused = glint("compare", exr, png)
+        self.assertEqual(refused.returncode, 2)
+        self.assertIn(f"{exr} is linear and {png} is sRGB-encoded for display", refused.stderr)
+        mixed = glint("compare", exr, png, "--mixed", "--threshold", "0.002")
+        self.assertEqual(mixed.returncode, 0, mixed.stdout + mixed.stderr)
+        self.assertEqual(glint("compare", exr, png, "--threshold", "much").returncode, 1)
+
+    def test_stats_are_printed_and_recorded(self):
+        path = self.write("s.json", small_scene(film={"width": 32, "height": 16, "spp": 3}))
+        out = glint("render", path, "-o", self.dir, "--format", "exr", "--stats", "--quiet")
+        self.assertEqual(out.returncode, 0, out.stderr)
+        self.assertRegex(out.stderr, r"glint: stats: load \(parse, build, BVH\) [\d.]+s, render [\d.]+s, 1536 samples "
+                                     r"\(\d+ samples/s\), peak memory [\d.]+ MiB, write [\d.]+s\n")
+        header = (self.dir / "s.exr").read_bytes()
+        start = header.index(b"glint:stats\0string\0") + len(b"glint:stats\0string\0")
+        size = int.from_bytes(header[start:start + 4], "little")
+        recorded = json.loads(header[start + 4:start + 4 + size])
+        self.assertEqual(recorded["samples"], 1536)
+        self.assertGreater(recorded["peak_memory_mib"], 1)
+
+    def test_progress_off_a_terminal_is_plain_lines(self):
+        path = self.write("s.json", small_scene(film={"width": 96, "height": 64, "spp": 2}))
+        env = dict(os.environ, GLINT_PROGRESS_SECONDS="0")
+        out = glint("render", path, "-o", self.dir / "out", "--format", "exr", env=env)
+        self.assertEqual(out.returncode, 0, out.stderr)
+        lines = re.findall(rf"^glint: {re.escape(str(path))}: (\d+)%, [\d.]+[kM]? samples/s, ETA [\d.]+s$",
+                           out.stderr, re.M)
+        self.assertTrue(lines, out.stderr)
+        percents = [int(p) for p in lines]
+        self.assertEqual(percents, sorted(set(percents)))
+        self.assertLess(percents[-1], 100)
+        self.assertNotIn("\r", out.stderr)
+
 
 class Commands(TempDirTest):
+    def test_describe_film(self):
+        out = glint("plugins", "--describe", "film")
+        self.assertEqual(out.returncode, 0, out.stderr)
+        self.assertIn("(scene file block)", out.stdout)
+        self.assertIn("spp", out.stdout)
+        blocks = json.loads(glint("plugins", "--json").stdout)["blocks"]
+        self.assertEqual([b["name"] for b in blocks], ["film"])
+
     def test_info(self):
         path = self.write("s.json", small_scene())
         out = glint("info", path)
@@ -245,7 +335,7 @@ class OutOfTreePlugin(TempDirTest):
             "film": {"width": 8, "height": 8},
             "camera": {"type": "pinhole", "position": [0, 0, 5], "look_at": [0, 0, 0], "fov": 10},
             "materials": {"m": {"type": "phong", "ambient": 1, "diffuse": 0,
-                                "color": {"type": "gradient", "from": [1, 0, 0], "to": [0, 0, 1]}}},
+                                "color": {"type": "blend", "from": [1, 0, 0], "to": [0, 0, 1]}}},
             "shapes": [{"type": "mesh", "material": "m", "positions": [-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0],
                         "indices": [0, 1, 2, 0, 2, 3]}],
         }
@@ -258,11 +348,11 @@ class OutOfTreePlugin(TempDirTest):
         self.assertLess(stats["R"][0], 0.45)
         self.assertGreater(stats["R"][2], 0.55)
         listing = glint("plugins", "--plugin-path", build)
-        self.assertRegex(listing.stdout, r"texture\s+gradient\s+\S+texture_gradient.so")
+        self.assertRegex(listing.stdout, r"texture\s+blend\s+\S+texture_blend.so")
         # Without the path, the scene names the missing plugin.
         out = glint("render", path, "-o", self.dir / "out")
         self.assertEqual(out.returncode, 2)
-        self.assertRegex(out.stderr, r'unknown texture type "gradient" \(known: [a-z_, ]*\bchecker\b')
+        self.assertRegex(out.stderr, r'unknown texture type "blend" \(known: [a-z_, ]*\bchecker\b')
 
     def test_auto_picks_an_out_of_tree_integrator_where_it_is_cheapest(self):
         build = self.dir / "integrator-build"
@@ -298,6 +388,76 @@ class OutOfTreePlugin(TempDirTest):
         self.assertEqual(out.returncode, 0, out.stderr)
         self.assertIn("integrator: auto", out.stdout)
         self.assertIn("->  distributed", out.stdout)
+
+
+class Install(TempDirTest):
+    """`cmake --install` gives a glint that works on its own: plugins, data and libglint found
+    relative to the installed program, the same pixels as the build tree, a plugin built against it."""
+
+    def test_installed_glint_renders_the_bundled_scenes_as_the_build_tree_does(self):
+        prefix = self.dir / "prefix"
+        inst = subprocess.run(["cmake", "--install", BUILD, "--prefix", prefix], capture_output=True, text=True)
+        self.assertEqual(inst.returncode, 0, inst.stdout + inst.stderr)
+        installed = prefix / "bin" / "glint"
+        self.assertTrue((prefix / "share" / "glint" / "ocio" / "config.ocio").is_file())
+        self.assertTrue(any((prefix / "lib" / "glint" / "plugins").glob("material_*.so")))
+        listing = subprocess.run([installed, "plugins"], capture_output=True, text=True)
+        self.assertEqual(listing.returncode, 0, listing.stderr)
+        self.assertRegex(listing.stdout, r"material\s+mirror\s+" + re.escape(str(prefix)))
+        self.assertNotIn("not loaded", listing.stdout)
+        args = ["render", SOURCE / "scenes", "--resolution", "32x24", "--spp", "1", "--quiet", "--format", "exr"]
+        ours = subprocess.run([installed, *map(str, args), "-o", str(self.dir / "installed")],
+                              capture_output=True, text=True)
+        self.assertEqual(ours.returncode, 0, ours.stderr)
+        theirs = glint(*args, "-o", self.dir / "build")
+        self.assertEqual(theirs.returncode, 0, theirs.stderr)
+        outputs = sorted(p.name for p in (self.dir / "build").glob("*.exr"))
+        self.assertEqual(len(outputs), len([p for p in (SOURCE / "scenes").iterdir()
+                                            if p.suffix in (".json", ".gltf", ".glb")]))
+        self.assertEqual(outputs, sorted(p.name for p in (self.dir / "installed").glob("*.exr")))
+        for name in outputs:  # every value in every channel (the headers differ in their time stamps)
+            same = glint("compare", self.dir / "installed" / name, self.dir / "build" / name)
+            self.assertEqual(same.returncode, 0, same.stderr)
+            self.assertIn("values_differing 0\n", same.stdout, name)
+        # The plugin template builds against the install and the installed glint loads it.
+        build = self.dir / "plugin-build"
+        cfg = subprocess.run(["cmake", "-S", SOURCE / "plugins" / "template", "-B", build, "-G", "Ninja",
+                              f"-Dglint_DIR={prefix / 'lib' / 'cmake' / 'glint'}", "-DCMAKE_BUILD_TYPE=Release"],
+                             capture_output=True, text=True)
+        self.assertEqual(cfg.returncode, 0, cfg.stdout + cfg.stderr)
+        b = subprocess.run(["cmake", "--build", build], capture_output=True, text=True)
+        self.assertEqual(b.returncode, 0, b.stdout + b.stderr)
+        listing = subprocess.run([installed, "plugins", "--plugin-path", build], capture_output=True, text=True)
+        self.assertRegex(listing.stdout, r"texture\s+blend\s+\S+texture_blend.so")
+
+    def test_cpack_builds_a_debian_package_with_the_plugins(self):
+        if not shutil.which("dpkg-deb"):
+            self.skipTest("dpkg-deb is not installed")
+        if "GLINT_SANITIZE:BOOL=ON" in (BUILD / "CMakeCache.txt").read_text():
+            self.skipTest("a package is built from the Release build, not the sanitizer one")
+        out = subprocess.run(["cpack", "-G", "DEB", "-B", self.dir], cwd=BUILD, capture_output=True, text=True)
+        self.assertEqual(out.returncode, 0, out.stdout + out.stderr)
+        debs = list(self.dir.glob("glint_*.deb"))
+        self.assertEqual(len(debs), 1, out.stdout)
+        listing = subprocess.run(["dpkg-deb", "--contents", debs[0]], capture_output=True, text=True).stdout
+        for path in ("./usr/bin/glint", "./usr/lib/glint/plugins/material_mirror.so", "./usr/lib/libglint.so",
+                     "./usr/share/glint/ocio/config.ocio", "./usr/share/doc/glint/LICENSE",
+                     "./usr/include/glint/contract/plugin.h", "./usr/lib/cmake/glint/glintConfig.cmake"):
+            self.assertIn(path, listing)
+        control = subprocess.run(["dpkg-deb", "--field", debs[0], "Depends"], capture_output=True, text=True).stdout
+        for library in ("libembree3", "libopenimageio", "libtbb"):
+            self.assertIn(library, control)
+
+    def test_a_glint_without_plugins_says_where_it_looked(self):
+        prefix = self.dir / "prefix"
+        inst = subprocess.run(["cmake", "--install", BUILD, "--prefix", prefix], capture_output=True, text=True)
+        self.assertEqual(inst.returncode, 0, inst.stdout + inst.stderr)
+        shutil.rmtree(prefix / "lib" / "glint" / "plugins")
+        env = {k: v for k, v in os.environ.items() if k != "GLINT_PLUGIN_PATH"}
+        out = subprocess.run([prefix / "bin" / "glint", "render", SOURCE / "scenes" / "whitted.json",
+                              "-o", self.dir / "out"], capture_output=True, text=True, env=env)
+        self.assertEqual(out.returncode, 2)
+        self.assertIn("folders hold no plugin files (*.so): " + str(prefix / "lib" / "glint" / "plugins"), out.stderr)
 
 
 class Gltf(TempDirTest):

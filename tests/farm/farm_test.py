@@ -124,6 +124,21 @@ class MergeRefusals(TempDir):
         self.refuse([self.dir / "final" / "a.exr"],
                     f"{self.dir / 'final' / 'a.exr'}: not a glint partial render (rendered with --tile or --spp-range)")
 
+    def test_parts_of_two_builds(self):
+        # Another build's part: the same file with its glint:version attribute changed in place
+        # (EXR headers are not checksummed).
+        version = glint("--version").stdout.split("\n")[0][len("glint "):]
+        other = version.replace(version[0], "9", 1)
+        data = self.t[1].read_bytes()
+        self.assertEqual(data.count(version.encode()), 1)
+        foreign = self.dir / "p" / "foreign.exr"
+        foreign.write_bytes(data.replace(version.encode(), other.encode()))
+        self.refuse([self.t[0], foreign, self.t[2]],
+                    f"the parts come from different glint builds: {self.t[0]} from {version}, {foreign} from "
+                    f"{other}; render them again with one build")
+        merged = glint("merge", *self.t, "-o", self.dir / "m.exr")
+        self.assertEqual(merged.returncode, 0, merged.stderr)
+
 
 class Resume(TempDir):
     def test_resume_after_kill_renders_only_what_is_missing(self):
@@ -183,6 +198,34 @@ class Farm(TempDir):
         time.sleep(0.5)
         orphans = subprocess.run(["pgrep", "-f", str(self.dir / "scenes")], capture_output=True, text=True).stdout
         self.assertEqual(orphans.strip(), "", "a glint process outlived its worker")
+
+    def test_a_job_submitted_again_after_its_client_died_finishes_where_it_stopped(self):
+        for i in range(2):
+            self.write(f"scenes/s{i}.json", scene(spp=48, width=96, height=64, x=0.1 * i))
+            glint("render", self.dir / "scenes" / f"s{i}.json", "-o", self.dir / "plain", "--format", "exr")
+        # Started from another folder with relative paths: the tasks must not depend on either.
+        work = self.dir / "elsewhere"
+        work.mkdir()
+        cmd = [GLINT, "farm", "../scenes", "--local", "2", "--tiles", "4", "-o", "../out", "--format", "exr"]
+        farm = subprocess.Popen(cmd, cwd=work, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True,
+                                start_new_session=True)
+        for line in farm.stdout:
+            if "] done part:" in line:  # the client and its cluster die with a part or more done
+                os.killpg(farm.pid, signal.SIGKILL)
+                break
+        farm.wait(timeout=300)
+        farm.stdout.close()
+        parts = self.dir / "out" / ".parts"
+        before = {p.name: p.stat().st_mtime_ns for p in parts.glob("s*.exr")}
+        self.assertTrue(before)
+        again = subprocess.run(cmd, cwd=work, capture_output=True, text=True, timeout=300)
+        self.assertEqual(again.returncode, 0, again.stderr)
+        after = {p.name: p.stat().st_mtime_ns for p in parts.glob("s*.exr")}
+        self.assertEqual(sorted(after), sorted(f"s{i}.tile-{t}-of-4.exr" for i in range(2) for t in range(4)))
+        self.assertEqual({n: after[n] for n in before}, before, "a finished part was rendered again")
+        self.assertEqual([p.name for p in parts.iterdir() if p.name.startswith(".")], [], "a temporary was left")
+        for i in range(2):
+            identical(self, self.dir / "plain" / f"s{i}.exr", self.dir / "out" / f"s{i}.exr")
 
     def test_emit_commands_and_passes(self):
         self.write("scenes/a.json", scene(spp=5))

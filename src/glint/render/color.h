@@ -18,8 +18,12 @@ class ColorManager {
   std::vector<std::string> views(const std::string& display = "") const;
   std::string default_display() const;
 
-  // In place, on interleaved RGB floats in the scene-linear space. Throws std::runtime_error
-  // naming the display and view when they do not exist.
+  // Throws std::runtime_error naming what exists when the display or its view does not ("" means
+  // the config's default), so a command line can be checked before any rendering.
+  void check_display_view(const std::string& display, const std::string& view) const;
+
+  // In place, on interleaved RGB floats in the scene-linear space. Throws as check_display_view
+  // does.
   void to_display(std::vector<float>& rgb, const std::string& display, const std::string& view) const;
 
  private:

@@ -1,5 +1,7 @@
 #include "glint/render/film_parts.h"
 
+#include "glint/render/image_io.h"
+
 #include <OpenImageIO/imageio.h>
 
 #include <unistd.h>
@@ -98,6 +100,7 @@ void write_film_part(const FilmPart& part, const std::filesystem::path& path,
       std::memcpy(d + 27, p.normal, 12);
     }
   // Atomically, like every output: a temporary beside the target, then a rename.
+  remove_stale_temporaries(path.parent_path(), path);
   const auto tmp = path.parent_path() / ("." + path.stem().string() + ".tmp-" + std::to_string(getpid()) + ".exr");
   auto out = OIIO::ImageOutput::create("exr");
   if (!out || !out->open(tmp.string(), spec) || !out->write_image(OIIO::TypeDesc::UNKNOWN, data.data()) ||

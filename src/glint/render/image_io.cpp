@@ -20,8 +20,8 @@ std::string lower_extension(const std::filesystem::path& p) {
   return e;
 }
 
-// Temporaries are ".<stem>.tmp-<pid>-<n><ext>". Removes those of processes that no longer run
-// (killed mid-write), so an interrupted batch leaves nothing behind once it is run again.
+}  // namespace
+
 void remove_stale_temporaries(const std::filesystem::path& dir, const std::filesystem::path& path) {
   const std::string prefix = "." + path.stem().string() + ".tmp-";
   std::error_code ec;
@@ -33,10 +33,12 @@ void remove_stale_temporaries(const std::filesystem::path& dir, const std::files
   }
 }
 
+namespace {
+
 // Writes through a temporary file in the same folder, then renames it into place.
 void write_atomically(const std::filesystem::path& path, int width, int height,
                       const std::vector<std::string>& names, OIIO::TypeDesc format, const void* data,
-                      OIIO::TypeDesc data_type, const Metadata& metadata = {}) {
+                      OIIO::TypeDesc data_type, const Metadata& metadata = {}, bool scene_linear = false) {
   static std::atomic<int> counter{0};
   const auto dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
   if (!std::filesystem::is_directory(dir))
@@ -51,6 +53,11 @@ void write_atomically(const std::filesystem::path& path, int width, int height,
   spec.attribute("Software", "glint");
   for (const auto& [key, value] : metadata) spec.attribute(key, value);
   if (format == OIIO::TypeDesc::FLOAT) spec.attribute("compression", "zip");
+  if (scene_linear) {  // the film's working space: linear, Rec.709 primaries, D65 white
+    const float rec709[8] = {0.64f, 0.33f, 0.30f, 0.60f, 0.15f, 0.06f, 0.3127f, 0.3290f};
+    spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), rec709);
+    spec.attribute("glint:colorspace", "lin_srgb");
+  }
   bool ok = out->open(tmp.string(), spec) && out->write_image(data_type, data) && out->close();
   if (!ok) {
     const std::string err = out->geterror();
@@ -98,7 +105,7 @@ void write_film(const Film& film, const std::filesystem::path& path, const Color
         for (int k = 0; k < 3; ++k) d[c++] = float(p.albedo[k]);
     }
   if (linear) {
-    write_atomically(path, w, h, names, OIIO::TypeDesc::FLOAT, data.data(), OIIO::TypeDesc::FLOAT, metadata);
+    write_atomically(path, w, h, names, OIIO::TypeDesc::FLOAT, data.data(), OIIO::TypeDesc::FLOAT, metadata, true);
     return;
   }
   colors.to_display(data, display, view);
@@ -112,6 +119,15 @@ void write_image(const Image& image, const std::filesystem::path& path) {
   write_atomically(path, image.width, image.height, image.channel_names,
                    is_linear_format(path) ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8,
                    image.pixels.data(), OIIO::TypeDesc::FLOAT);
+}
+
+void check_output_format(const std::string& extension) {
+  if (extension.empty() || extension.find_first_of("/.") != std::string::npos ||
+      !OIIO::ImageOutput::create("image." + extension)) {
+    OIIO::geterror();  // clear it
+    throw std::runtime_error("cannot write images of format \"" + extension +
+                             "\" (an extension such as exr, png, jpg, tif, hdr)");
+  }
 }
 
 Image read_image(const std::filesystem::path& path) {

@@ -2,6 +2,7 @@
 // functions (docs/povray_import.md, "Expressions").
 #include "glint/frontend/pov/pov_parser.h"
 #include "glint/frontend/pov/pov_transforms.h"
+#include "glint/math/srgb.h"
 
 #include <algorithm>
 #include <cmath>
@@ -22,10 +23,6 @@ size_t component_of(const std::string& name) {
   if (name == "t" || name == "filter") return 3;
   if (name == "transmit") return 4;
   return size_t(-1);
-}
-
-double srgb_to_linear(double c) {
-  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
 }
 
 // %g with POV-Ray's str() width and precision rules.
