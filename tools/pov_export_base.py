@@ -168,6 +168,7 @@ EXPORTED = {
     ("texture", "noise"): SOLID,
     ("texture", "granite"): SOLID,
     ("texture", "marble"): SOLID | {"turbulence"} | OCTAVES,
+    ("texture", "gradient"): SOLID | {"direction", "turbulence"} | OCTAVES,
     ("texture", "wood"): SOLID | {"turbulence"} | OCTAVES,
     ("texture", "turbulence"): SOLID | OCTAVES,
     ("texture", "fbm"): SOLID | OCTAVES,

@@ -143,6 +143,12 @@ def solid_pattern(p, ctx):
         body = "granite" if p.type == "granite" else "bozo"
     elif p.type in ("marble", "wood"):
         body = f"{p.type} turbulence {num(p.float('turbulence'))} {octaves_text(p)}" if p.float("turbulence") else p.type
+    elif p.type == "gradient":
+        turbulence = p.float("turbulence")
+        body = f"gradient {vec(p.vec3('direction'))}" + (f" turbulence {num(turbulence)} {octaves_text(p)}"
+                                                        if turbulence else "")
+        if not turbulence:  # exact: no noise to differ
+            return ("pattern", body, f"{wave_text(p)} {unmirror}".strip(), colour_map(p), False)
     elif p.type == "turbulence":
         ctx.includes.add("functions.inc")
         body = f"function {{ {noise_sum(p, True)} }}"
@@ -150,7 +156,7 @@ def solid_pattern(p, ctx):
         ctx.includes.add("functions.inc")
         body = f"function {{ 0.5 + 0.5 * ({noise_sum(p, False)}) }}"
     ctx.warn_once("noise", "POV-Ray's noise is its own: noise patterns (granite, marble, wood, noise, turbulence, "
-                  "fbm) match glint's in distribution, not point by point")
+                  "fbm, a turbulent gradient) match glint's in distribution, not point by point")
     return ("pattern", body, f"{wave_text(p)} {unmirror}".strip(), colour_map(p), False)
 
 

@@ -135,6 +135,11 @@ TEST(SolidTexture, PatternsFollowPovRaysDefinitions) {
   EXPECT_NEAR(marble->evaluate(hit).x, 0.6, 1e-9);  // triangle(0.3)
   const auto wood = make_texture(R"({"type": "wood", "wave": "ramp", "frequency": 0})");
   EXPECT_NEAR(wood->evaluate(hit).x, std::hypot(0.3, 0.4), 1e-12);  // rings about z
+  // gradient: the point along the unit direction (its length ignored), repeating every unit.
+  const auto gradient = make_texture(R"({"type": "gradient", "direction": [0, 5, 0]})");
+  EXPECT_NEAR(gradient->evaluate(hit).x, 0.4, 1e-9);
+  const auto diagonal = make_texture(R"({"type": "gradient", "direction": [3, 4, 0]})");
+  EXPECT_NEAR(diagonal->evaluate(hit).x, 0.6 * 0.3 + 0.8 * 0.4, 1e-9);
   const auto noise = make_texture(R"({"type": "noise", "scale": 2})");
   EXPECT_NEAR(noise->evaluate(hit).x, pov_noise(hit.p_object / 2.0), 1e-12);
   const auto granite = make_texture(R"({"type": "granite", "frequency": 0})");

@@ -148,6 +148,14 @@ TEST(PovScene, NoisePatternsKeepTheirMapWaveAndPlace) {
   for (int i = 0; i < 16; ++i) EXPECT_NEAR(m[i].get<double>(), want[i], 1e-12) << i;
   EXPECT_EQ(scene("plane { y, 0 pigment { spotted color_map { [0 rgb 0] [1 rgb 1] } } }")["materials"]["m0"]["color"]["type"],
             "noise");
+  const Json g = scene("plane { y, 0 pigment { gradient <0, 2, 0> color_map { [0 rgb 0] [1 rgb 1] } triangle_wave "
+                       "turbulence 0.3 } }")["materials"]["m0"]["color"];
+  EXPECT_EQ(g["type"], "gradient");
+  expect_vec(g["direction"], 0, 2, 0);
+  EXPECT_EQ(g["wave"], "triangle");
+  EXPECT_EQ(g["turbulence"], 0.3);
+  EXPECT_EQ(refusal("plane { y, 0\n pigment { gradient 0 color_map { [0 rgb 0] } } }"),
+            "test.pov:2: gradient needs a direction, not <0, 0, 0>");
   EXPECT_EQ(refusal("plane { y, 0\n pigment { granite turbulence 0.2 color_map { [0 rgb 0] [1 rgb 1] } } }"),
             "test.pov:2: turbulence on granite is not supported yet");
   EXPECT_EQ(refusal("plane { y, 0\n pigment { marble } }"),

@@ -371,12 +371,13 @@ class Writer {
     return out;
   }
 
-  // wood, marble, granite and bozo are glint's wood, marble, granite and noise, defined as POV-Ray
-  // defines them (its noise is glint's own: they match in distribution, not point by point). glint
+  // gradient, wood, marble, granite and bozo are glint's gradient, wood, marble, granite and noise,
+  // defined as POV-Ray defines them (its noise is glint's own: the noise patterns match in
+  // distribution, not point by point; gradient without turbulence matches exactly). glint
   // evaluates them at T^-1 of its object point, which is POV-Ray's mirrored: T = S to_object.
   static Json noise_pattern(const pov::Pigment& p, const Mat4& to_object) {
     if (!p.color_map) throw Unsupported(p.where, "a " + p.pattern + " pigment without a color_map is not supported yet");
-    const bool turbulent = p.pattern == "wood" || p.pattern == "marble";
+    const bool turbulent = p.pattern == "wood" || p.pattern == "marble" || p.pattern == "gradient";
     if (!turbulent && p.wave.turbulence != 0)
       throw Unsupported(p.where, "turbulence on " + p.pattern + " is not supported yet");
     Json map = Json::array();
@@ -389,6 +390,7 @@ class Writer {
               {"frequency", p.wave.frequency}, {"phase", p.wave.phase},
               {"transform", matrix_steps(pov::scaling({1, 1, -1}) * to_object)}};
     if (!p.wave.wave.empty()) t["wave"] = p.wave.wave;
+    if (p.pattern == "gradient") t["direction"] = Json::array({p.gradient.x, p.gradient.y, p.gradient.z});
     if (turbulent) {
       t["turbulence"] = p.wave.turbulence;
       t["octaves"] = p.wave.octaves;

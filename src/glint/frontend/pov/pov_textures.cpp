@@ -15,16 +15,18 @@ bool is_color_start(const Token& t) {
          w == "green" || w == "blue" || w == "filter" || w == "transmit";
 }
 
-// The noise patterns glint has (spotted is bozo under another name, in POV-Ray 3.7).
-bool is_noise_pattern(const std::string& w) {
-  return w == "wood" || w == "marble" || w == "granite" || w == "bozo" || w == "spotted";
+// The patterns glint takes with a colour map and the wave modifiers: gradient and the noise
+// patterns (spotted is bozo under another name, in POV-Ray 3.7).
+bool is_mapped_pattern(const std::string& w) {
+  return w == "gradient" || w == "wood" || w == "marble" || w == "granite" || w == "bozo" || w == "spotted";
 }
+const char* const kMappedPatterns = "gradient, wood, marble, granite, bozo";
 
 // Patterns POV-Ray has and glint does not translate yet.
 const std::set<std::string>& later_patterns() {
   static const std::set<std::string> s = {
       "agate", "aoi", "average", "boxed", "bozo", "bumps", "cells", "crackle", "cylindrical", "density_file",
-      "dents", "facets", "function", "gradient", "granite", "hexagon", "image_map", "image_pattern", "leopard",
+      "dents", "facets", "function", "granite", "hexagon", "image_map", "image_pattern", "leopard",
       "marble", "mandel", "julia", "magnet", "onion", "object", "pavement", "planar", "quilted", "radial",
       "ripples", "spherical", "spiral1", "spiral2", "spotted", "square", "tiling", "triangular", "waves", "wood",
       "wrinkles", "cubic", "slope", "pigment_pattern", "color_map", "colour_map", "pigment_map", "brick"};
@@ -121,9 +123,14 @@ void Parser::pigment_body(Pigment& p) {
           fail_at(e, "expected the checker's second colour, found " + e.describe());
         }
       }
-    } else if (is_noise_pattern(w)) {
+    } else if (is_mapped_pattern(w)) {
       next();
       p.pattern = w == "spotted" ? "bozo" : w;
+      if (w == "gradient") {
+        const Token at = peek();
+        p.gradient = vector_expr();
+        if (p.gradient == Vec3(0)) fail_at(at, "gradient needs a direction, not <0, 0, 0>");
+      }
     } else if (later_patterns().count(w)) {
       unsupported("the pigment pattern " + w);
     } else if (const auto v = base_value(Value::Type::Pigment)) {
@@ -151,7 +158,7 @@ void Parser::pigment_body(Pigment& p) {
       continue;
     }
     next();
-    const bool noise = is_noise_pattern(p.pattern);
+    const bool noise = is_mapped_pattern(p.pattern);
     if (k.is_word("quick_color") || k.is_word("quick_colour")) {
       color_expr();
     } else if (noise && k.is_word("turbulence")) {
@@ -174,9 +181,9 @@ void Parser::pigment_body(Pigment& p) {
     } else if (k.is_word("turbulence") || k.is_word("warp") || k.is_word("octaves") || k.is_word("omega") ||
                k.is_word("lambda") || k.is_word("frequency") || k.is_word("phase") || k.is_word("noise_generator") ||
                k.is_word("poly_wave")) {
-      unsupported(k.text + " in a pigment" + (noise ? "" : " other than wood, marble, granite, bozo"));
+      unsupported(k.text + " in a pigment" + (noise ? "" : std::string(" other than ") + kMappedPatterns));
     } else if (k.is_word("color_map") || k.is_word("colour_map") || k.is_word("pigment_map")) {
-      unsupported(k.text + (noise ? "" : " outside wood, marble, granite, bozo"));
+      unsupported(k.text + (noise ? "" : std::string(" outside ") + kMappedPatterns));
     } else {
       fail_at(k, "expected a pigment modifier or '}', found " + k.describe());
     }

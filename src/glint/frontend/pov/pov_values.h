@@ -34,7 +34,8 @@ struct Pigment {
   std::string pattern;  // "" for a plain colour; "checker", "wood", ...
   Color5 color{0, 0, 0, 0, 0};
   std::vector<std::shared_ptr<const Pigment>> entries;  // the pattern's colours, in order
-  std::shared_ptr<const ColorMap> color_map;  // noise patterns
+  std::shared_ptr<const ColorMap> color_map;  // mapped patterns (gradient and the noise patterns)
+  Vec3 gradient{1, 0, 0};                     // gradient's direction
   PatternWave wave;
   Vec3 brick_size{8, 3, 4.5};
   double mortar = 0.5;
