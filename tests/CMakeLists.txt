@@ -30,7 +30,7 @@ if(POVRAY)
                  tests/pov/scenes/teapot_grid scenes/csg_box_minus_sphere scenes/csg_lens
                  scenes/csg_hollow_glass scenes/torus tests/pov/scenes/csg_operations tests/pov/scenes/brick
                  tests/pov/scenes/no_shadow tests/pov/scenes/spot_instances_uv
-                 tests/pov/scenes/gradient)
+                 tests/pov/scenes/gradient tests/pov/scenes/sky_gradient)
     get_filename_component(_name ${_scene} NAME)
     add_test(NAME pov.${_name}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/pov/compare_pov.py --glint $<TARGET_FILE:glint_app>

@@ -715,7 +715,7 @@ def export(scene_path, width=None, height=None, glint=None, asset_dir=None):
            "#version 3.7;",
            f"global_settings {{ assumed_gamma 1.0 max_trace_level {max_depth} adc_bailout {num(cutoff)} "
            f"ambient_light {rgb(ambient)}{transport} }}",
-           f"background {{ color {rgb(background)} }}", ""]
+           background_text(background, scene["lights"], ctx), ""]
     description = read_description(scene_path)
     if description:
         out.insert(1, "// " + description.replace("\n", " "))
@@ -754,6 +754,19 @@ def export(scene_path, width=None, height=None, glint=None, asset_dir=None):
     body.append("")
     head = [f"#include \"{name}\"" for name in sorted(ctx.includes)] + ctx.declarations
     return "\n".join(out + head + ([""] if head else []) + body)
+
+
+def background_text(background, lights, ctx):
+    """A colour as background {}; a texture (glint evaluates it at the unit direction, as POV-Ray
+    evaluates a sky_sphere's pigment) as a sky_sphere, unless an environment light hides it."""
+    if not isinstance(background, dict):
+        return f"background {{ color {rgb(background)} }}"
+    if any(light.get("type") == "environment" for light in lights):
+        return "background { color 0 }  // glint's textured background is hidden by its environment light"
+    tex = parse_texture(background, "background", ctx)
+    if uses_uv(tex):
+        fail("background", "a background texture read by uv has no POV-Ray export (solid patterns do)")
+    return f"sky_sphere {{ {pigment_text(tex)} }}"
 
 
 def read_description(scene_path):

@@ -127,6 +127,21 @@ TEST(PovScene, CheckerKeepsPovRaysParity) {
             std::string::npos);
 }
 
+TEST(PovScene, SkySphereIsTheBackground) {
+  const Json plain = scene("sky_sphere { pigment { rgb <0.1, 0.2, 0.3> } }");
+  expect_vec(plain["background"], 0.1, 0.2, 0.3);
+  // A pattern is evaluated at the unit direction, mirrored like every point, its transforms kept.
+  const Json sky = scene("sky_sphere { pigment { gradient y color_map { [0 rgb <1, 0, 0>] [1 rgb <0, 0, 1>] } } "
+                         "rotate x*90 }");
+  const Json& b = sky["background"];
+  EXPECT_EQ(b["type"], "gradient");
+  expect_vec(b["direction"], 0, 1, 0);
+  const Json& m = b["transform"][0]["matrix"];
+  ASSERT_EQ(m.size(), 16u);
+  const double want[16] = {1, 0, 0, 0, 0, 0, -1, 0, 0, -1, 0, 0, 0, 0, 0, 1};  // S Rx(90)
+  for (int i = 0; i < 16; ++i) EXPECT_NEAR(m[i].get<double>(), want[i], 1e-12) << i;
+}
+
 TEST(PovScene, NoisePatternsKeepTheirMapWaveAndPlace) {
   const Json root = scene(
       "#declare M = color_map { [0 rgb 1] [0.6 color rgb <1, 0.5, 0>] [1 rgb 0] }\n"

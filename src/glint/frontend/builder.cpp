@@ -173,10 +173,11 @@ std::unique_ptr<Scene> build_scene(const SceneDescription& d, const Registry& re
   auto scene = std::make_unique<Scene>();
   scene->source = d.document->name();
   scene->film = read_film(d, overrides);
-  scene->background = read_background(d);
   scene->ambient_light = read_ambient_light(d);
 
   SceneBuildContext context(registry, scene->film);
+  if (d.background.json->is_object()) scene->background_texture = context.texture(d.background);
+  else scene->background = read_background(d);
   for (const auto& [name, node] : d.materials) {
     auto m = registry.create<Material>(node, &context);
     context.add_material(name, m);

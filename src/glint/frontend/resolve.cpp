@@ -65,8 +65,13 @@ Json resolve_scene(const SceneDescription& d, const Registry& registry, const Bu
   for (const Node& n : d.shapes) out["shapes"].push_back(resolve_node(registry, PluginKind::Shape, n));
   out["lights"] = Json::array();
   for (const Node& n : d.lights) out["lights"].push_back(resolve_node(registry, PluginKind::Light, n));
-  const Color background = read_background(d), ambient = read_ambient_light(d);
-  out["background"] = {background.x, background.y, background.z};
+  if (d.background.json->is_object()) {
+    out["background"] = resolve_node(registry, PluginKind::Texture, d.background);
+  } else {
+    const Color background = read_background(d);
+    out["background"] = {background.x, background.y, background.z};
+  }
+  const Color ambient = read_ambient_light(d);
   out["ambient_light"] = {ambient.x, ambient.y, ambient.z};
   return out;
 }

@@ -97,8 +97,18 @@ bool Scene::intersect(const Ray& ray, Hit& hit, bool shadow) const {
 
 bool Scene::occluded(const Ray& ray) const { return accel_.occluded(ray); }
 
+Color Scene::background_seen(const Vec3& direction) const {
+  const Vec3 d = glm::normalize(direction);
+  Hit hit;
+  hit.p = hit.p_object = d;
+  hit.ng = hit.ns = -d;
+  hit.wo = -d;
+  hit.uv = Vec2(0.5 + std::atan2(d.x, -d.z) / (2 * kPi), std::acos(std::clamp(d.y, -1.0, 1.0)) / kPi);
+  return background_texture->evaluate(hit);
+}
+
 Color Scene::escaped(const Ray& ray) const {
-  if (environment_lights_.empty()) return background;
+  if (environment_lights_.empty()) return background_texture ? background_seen(ray.direction) : background;
   Color L(0.0);
   for (const Light* light : environment_lights_) L += light->escaped(ray);
   return L;

@@ -7,6 +7,7 @@
 #include "glint/contract/light.h"
 #include "glint/contract/material.h"
 #include "glint/contract/shape.h"
+#include "glint/contract/texture.h"
 #include "glint/render/accel.h"
 #include "glint/render/film.h"
 
@@ -36,6 +37,8 @@ class Scene {
   // The radiance a ray leaving the scene sees: the sum of the environment lights' (Light::escaped),
   // or the background colour in a scene without environment lights. Every integrator calls it.
   Color escaped(const Ray& ray) const;
+  // The background texture's radiance in a direction (background_texture must be set).
+  Color background_seen(const Vec3& direction) const;
 
   // The nearest area light a ray meets in (ray.tmin, tmax), the radiance it sends back along the
   // ray, and which light it is. Lights are not in the acceleration structure and block nothing.
@@ -61,6 +64,10 @@ class Scene {
 
   FilmSettings film;
   Color background{0.0};
+  // A background that varies with direction (POV-Ray's sky_sphere): evaluated with p and
+  // p_object the unit direction and uv its lat-long coordinates. Replaces the colour; lights
+  // nothing directly.
+  std::shared_ptr<const Texture> background_texture;
   Color ambient_light{1.0};
   std::string source;  // the scene file
   std::string hash;    // of the scene's text after --set, and of every file it includes

@@ -48,7 +48,9 @@ struct ParsedScene {
   std::vector<std::shared_ptr<const Light>> lights;
   std::vector<std::shared_ptr<const Object>> objects;
   Color5 background{0, 0, 0, 0, 0};
-  std::optional<SourceLocation> sky_sphere;  // given (glint translates only a plain background)
+  std::optional<SourceLocation> sky_sphere;  // given
+  std::shared_ptr<const Pigment> sky_pigment;  // a sky_sphere's patterned pigment, or null
+  Mat4 sky_transform{1.0};                     // the sky_sphere's own transforms
   std::optional<double> assumed_gamma;
   double version = 3.7;
   bool version_given = false;

@@ -233,7 +233,8 @@ void Parser::background() {
   expect("}");
 }
 
-// A sky_sphere of one plain colour is a background; a gradient is not translated yet.
+// A sky_sphere is glint's background: a plain colour, or a pattern evaluated at the unit
+// direction (POV-Ray's sky sphere is centred on the camera, radius 1), its transforms kept.
 void Parser::sky_sphere() {
   const SourceLocation where = here();
   expect("{");
@@ -243,9 +244,13 @@ void Parser::sky_sphere() {
     const Value& v = identifier_value(first);  // a declared sky_sphere is a feature glint lacks
     fail_at(first, "\"" + first.text + "\" is a " + type_name(v.type) + ", not a sky_sphere");
   }
+  Mat4 transform(1.0);
   for (;;) {
     Mat4 m(1.0);
-    if (transform_modifier(m)) continue;  // a plain colour looks the same turned any way
+    if (transform_modifier(m)) {
+      transform = m * transform;
+      continue;
+    }
     const Token k = next();
     if (k.is("}")) break;
     if (k.is_word("pigment")) {
@@ -258,8 +263,17 @@ void Parser::sky_sphere() {
     }
   }
   if (!pigment) return;
-  if (!pigment->pattern.empty()) throw Unsupported(where, "a sky_sphere with a pigment pattern is not supported yet");
-  scene_.background = pigment->color;
+  if (pigment->pattern.empty()) {
+    scene_.background = pigment->color;
+    return;
+  }
+  if (pigment->where.file.empty()) {
+    auto located = std::make_shared<Pigment>(*pigment);
+    located->where = where;
+    pigment = located;
+  }
+  scene_.sky_pigment = pigment;
+  scene_.sky_transform = transform;
 }
 
 }  // namespace glint::pov

@@ -90,6 +90,8 @@ class Writer {
                           {"max_depth", std::clamp(scene_.max_trace_level, 1, 256)},
                           {"cutoff", std::max(0.0, scene_.adc_bailout)}};
     root["background"] = rgb(scene_.background);
+    if (scene_.sky_pigment)
+      or_drop([&] { root["background"] = pigment(scene_.sky_pigment.get(), scene_.sky_transform, scene_.sky_pigment->where); });
     root["ambient_light"] = rgb(scene_.ambient_light);
     root["camera"] = camera();
     locate("/camera", scene_.camera ? scene_.camera->where : SourceLocation{});
