@@ -136,8 +136,8 @@ int render(int argc, char** argv) {
       for (const auto& w : warnings) std::fprintf(stderr, "%s\n", w.c_str());
       const auto loaded = Clock::now();
       const FilmRegion region = part.region(scene->film);
-      Progress progress(job.scene.string(), progress_mode,
-                        double(region.width()) * region.height() * (region.sample_end - region.sample_begin));
+      const double samples = double(region.width()) * region.height() * (region.sample_end - region.sample_begin);
+      Progress progress(job.scene.string(), progress_mode, samples);
       RenderOptions options;
       options.progress = [&](double f) { progress.update(f); };
       Film film = render_image(*scene, scene->film, region, options);
@@ -150,7 +150,6 @@ int render(int argc, char** argv) {
       for (const auto& input : scene->inputs) inputs += fs::absolute(input).string() + "\n";
       Metadata metadata{{"glint:scene_hash", scene->hash}, {"glint:inputs", inputs}, {"glint:settings", settings},
                         {"glint:version", version_string()}, {"glint:seed", std::to_string(scene->film.seed)}};
-      const double samples = double(region.width()) * region.height() * (region.sample_end - region.sample_begin);
       const RenderStats render_stats{secs(start, loaded), secs(loaded, rendered), samples};
       if (stats) metadata.emplace_back("glint:stats", render_stats.json().dump());
       std::string written;

@@ -169,6 +169,8 @@ TEST(PovScene, NoisePatternsKeepTheirMapWaveAndPlace) {
   expect_vec(g["direction"], 0, 2, 0);
   EXPECT_EQ(g["wave"], "triangle");
   EXPECT_EQ(g["turbulence"], 0.3);
+  EXPECT_EQ(refusal("plane { y, 0\n texture { gradient y texture_map { [0 T1] [1 T2] } } }"),
+            "test.pov:2: texture patterns (texture { gradient ... }) is not supported yet");
   EXPECT_EQ(refusal("plane { y, 0\n pigment { gradient 0 color_map { [0 rgb 0] } } }"),
             "test.pov:2: gradient needs a direction, not <0, 0, 0>");
   EXPECT_EQ(refusal("plane { y, 0\n pigment { granite turbulence 0.2 color_map { [0 rgb 0] [1 rgb 1] } } }"),

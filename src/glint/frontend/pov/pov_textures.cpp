@@ -47,7 +47,7 @@ std::shared_ptr<const Texture> Parser::texture_block() {
   t->where = here();
   if (const auto v = base_value(Value::Type::Texture)) *t = *v->texture;
   const Token first = peek();
-  if (first.kind == TokenKind::Identifier && later_patterns().count(first.text))
+  if (first.kind == TokenKind::Identifier && (later_patterns().count(first.text) || is_mapped_pattern(first.text)))
     unsupported("texture patterns (texture { " + first.text + " ... })");
   for (;;) {
     const Token k = peek();
