@@ -140,6 +140,15 @@ TEST(PovScene, SkySphereIsTheBackground) {
   ASSERT_EQ(m.size(), 16u);
   const double want[16] = {1, 0, 0, 0, 0, 0, -1, 0, 0, -1, 0, 0, 0, 0, 0, 1};  // S Rx(90)
   for (int i = 0; i < 16; ++i) EXPECT_NEAR(m[i].get<double>(), want[i], 1e-12) << i;
+  // Declared, then used with a transform of its own: the same sky.
+  const Json declared = scene("#declare S = sky_sphere { pigment { gradient y color_map { [0 rgb <1, 0, 0>] "
+                              "[1 rgb <0, 0, 1>] } } }\nsky_sphere { S rotate x*90 }");
+  EXPECT_EQ(declared["background"], b);
+  // A transform before the pigment does not move it (as in any other block).
+  const Json before = scene("sky_sphere { rotate x*90 pigment { gradient y color_map { [0 rgb 0] [1 rgb 1] } } }");
+  const Json& unmoved = before["background"]["transform"][0]["matrix"];
+  const double mirror[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, -1, 0, 0, 0, 0, 1};
+  for (int i = 0; i < 16; ++i) EXPECT_NEAR(unmoved[i].get<double>(), mirror[i], 1e-12) << i;
 }
 
 TEST(PovScene, NoisePatternsKeepTheirMapWaveAndPlace) {

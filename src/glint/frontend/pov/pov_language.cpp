@@ -56,6 +56,7 @@ const char* type_name(Value::Type t) {
     case Value::Type::Camera: return "camera";
     case Value::Type::Transform: return "transform";
     case Value::Type::ColorMap: return "color_map";
+    case Value::Type::SkySphere: return "sky_sphere";
     case Value::Type::Unsupported: return "unsupported item";
   }
   return "value";
@@ -798,8 +799,14 @@ Value Parser::parse_rvalue() {
       v.color_map = color_map_block();
       return v;
     }
+    if (w == "sky_sphere") {
+      next();
+      v.type = Value::Type::SkySphere;
+      v.sky_sphere = std::make_shared<SkySphere>(sky_sphere_block());
+      return v;
+    }
     static const char* later[] = {"function", "spline", "pigment_map", "normal_map",
-                                  "texture_map", "slope_map", "density", "media", "fog", "rainbow", "sky_sphere",
+                                  "texture_map", "slope_map", "density", "media", "fog", "rainbow",
                                   "density_map", "material_map", "isosurface"};
     for (const char* k : later)
       if (w == k) unsupported(std::string(k) + " as an identifier's value");

@@ -214,6 +214,7 @@ class Parser {
   void global_settings();
   void background();
   void sky_sphere();
+  SkySphere sky_sphere_block();  // at '{'; ends after '}'
   void top_level_item();
 
   Options options_;

@@ -236,44 +236,45 @@ void Parser::background() {
 // A sky_sphere is glint's background: a plain colour, or a pattern evaluated at the unit
 // direction (POV-Ray's sky sphere is centred on the camera, radius 1), its transforms kept.
 void Parser::sky_sphere() {
+  const SkySphere sky = sky_sphere_block();
+  if (!sky.pigment) return;
+  if (sky.pigment->pattern.empty()) {
+    scene_.background = sky.pigment->color;
+    scene_.sky_pigment = nullptr;
+    return;
+  }
+  scene_.sky_pigment = sky.pigment;
+  scene_.sky_transform = sky.transform;
+}
+
+// At '{' after `sky_sphere`: a declared sky_sphere to start from, pigment, transforms.
+SkySphere Parser::sky_sphere_block() {
   const SourceLocation where = here();
   expect("{");
-  std::shared_ptr<const Pigment> pigment;
-  const Token first = peek();
-  if (first.kind == TokenKind::Identifier && lookup(first.text)) {
-    const Value& v = identifier_value(first);  // a declared sky_sphere is a feature glint lacks
-    fail_at(first, "\"" + first.text + "\" is a " + type_name(v.type) + ", not a sky_sphere");
-  }
-  Mat4 transform(1.0);
+  SkySphere sky;
+  if (const auto v = base_value(Value::Type::SkySphere)) sky = *v->sky_sphere;
   for (;;) {
     Mat4 m(1.0);
     if (transform_modifier(m)) {
-      transform = m * transform;
+      sky.transform = m * sky.transform;
       continue;
     }
     const Token k = next();
     if (k.is("}")) break;
     if (k.is_word("pigment")) {
-      if (pigment) unsupported("a sky_sphere of several pigments");
-      pigment = pigment_block();
+      if (sky.pigment) unsupported("a sky_sphere of several pigments");
+      auto pigment = std::make_shared<Pigment>(*pigment_block());
+      if (pigment->where.file.empty()) pigment->where = where;
+      // Transforms given before the pigment turn it too: it is placed in the sky's frame.
+      pigment->transform = glm::inverse(sky.transform) * pigment->transform;
+      sky.pigment = pigment;
     } else if (k.is_word("emission")) {
       color_expr();
     } else {
       fail_at(k, "expected pigment or a transformation in sky_sphere, found " + k.describe());
     }
   }
-  if (!pigment) return;
-  if (pigment->pattern.empty()) {
-    scene_.background = pigment->color;
-    return;
-  }
-  if (pigment->where.file.empty()) {
-    auto located = std::make_shared<Pigment>(*pigment);
-    located->where = where;
-    pigment = located;
-  }
-  scene_.sky_pigment = pigment;
-  scene_.sky_transform = transform;
+  return sky;
 }
 
 }  // namespace glint::pov

@@ -43,6 +43,12 @@ struct Pigment {
   SourceLocation where;
 };
 
+// A sky_sphere: its pigment (evaluated at the unit direction) and its own transforms.
+struct SkySphere {
+  std::shared_ptr<const Pigment> pigment;
+  Mat4 transform{1.0};
+};
+
 struct Finish {
   Vec3 ambient{0.1};
   Vec3 emission{0.0};
@@ -123,7 +129,7 @@ struct Array;
 struct Value {
   enum class Type {
     Float, Vector, Color, String, Array, Object, Texture, Pigment, Finish, Interior, Material, Light, Camera,
-    Transform, ColorMap,
+    Transform, ColorMap, SkySphere,
     Unsupported,  // declared from a feature glint does not translate: an error only where it is used
   };
   Type type = Type::Float;
@@ -141,6 +147,7 @@ struct Value {
   std::shared_ptr<const Light> light;
   std::shared_ptr<const Camera> camera;
   std::shared_ptr<const ColorMap> color_map;
+  std::shared_ptr<const SkySphere> sky_sphere;
   Mat4 transform{1.0};
 
   static Value number(double x) { Value r; r.f = x; return r; }
