@@ -52,7 +52,8 @@ def describe_scenes(args, render_args):
         if not target.exists():
             sys.exit(f"glint farm: {target}: no such scene file or folder")
     split = ["--tiles", str(args.tiles)] if args.tiles else ["--passes", str(args.passes)] if args.passes else []
-    read_flags = ("--set", "--spp", "--resolution", "--seed", "--integrator", "--plugin-path", "--pov-include")
+    read_flags = ("--set", "--spp", "--resolution", "--seed", "--integrator", "--plugin-path", "--pov-include",
+                  "--allow-path")
     film_args = [a for i, a in enumerate(render_args)
                  if a in read_flags or (i > 0 and render_args[i - 1] in read_flags)]
     out = subprocess.run([args.glint, "info", "--json", *args.targets, "-o", "", *split, *film_args],
@@ -143,6 +144,7 @@ def main(argv=None):
     p.add_argument("--integrator", help="passed to glint render")
     p.add_argument("--plugin-path", action="append", default=[], metavar="DIR", help="passed to glint render")
     p.add_argument("--pov-include", action="append", default=[], metavar="DIR", help="passed to glint render")
+    p.add_argument("--allow-path", action="append", default=[], metavar="DIR", help="passed to glint render")
     args = p.parse_args(argv)
     args.glint = str(Path(args.glint).absolute()) if os.sep in args.glint else args.glint
     render_args = []
@@ -151,7 +153,7 @@ def main(argv=None):
             render_args += [f"--{flag}", str(getattr(args, flag))]
     for assignment in args.set:
         render_args += ["--set", assignment]
-    for flag in ("plugin_path", "pov_include"):  # folders, absolute for workers started anywhere
+    for flag in ("plugin_path", "pov_include", "allow_path"):  # folders, absolute for workers started anywhere
         for folder in getattr(args, flag):
             render_args += ["--" + flag.replace("_", "-"), str(Path(folder).absolute())]
     for flag in ("tiles", "passes"):

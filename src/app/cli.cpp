@@ -1,6 +1,8 @@
 #include "cli.h"
 
 #include <charconv>
+#include <cstdio>
+#include <new>
 
 namespace glint::cli {
 
@@ -51,6 +53,39 @@ std::vector<std::string> Args::positional() {
   for (const auto& a : args_)
     if (a.size() > 1 && a[0] == '-') throw UsageError("unknown option " + a);
   return args_;
+}
+
+std::string printable(const std::string& message) {
+  // A long line keeps its head and its tail (where a message's list of known names goes).
+  constexpr size_t kHead = 700, kTail = 300;
+  std::string out;
+  for (size_t start = 0; start <= message.size();) {
+    size_t end = message.find('\n', start);
+    if (end == std::string::npos) end = message.size();
+    std::string line = message.substr(start, end - start);
+    if (line.size() > kHead + kTail)
+      line = line.substr(0, kHead) + "... (" + std::to_string(line.size() - kHead - kTail) + " characters left out) ..." +
+             line.substr(line.size() - kTail);
+    for (unsigned char c : line) {
+      if (c < 0x20 || c == 0x7f) {
+        char escaped[8];
+        std::snprintf(escaped, sizeof escaped, "\\x%02x", c);
+        out += escaped;
+      } else {
+        out += char(c);
+      }
+    }
+    if (end == message.size()) break;
+    out += '\n';
+    start = end + 1;
+  }
+  return out;
+}
+
+std::string describe(const std::exception& e) {
+  if (dynamic_cast<const std::bad_alloc*>(&e))
+    return "out of memory: the input asks for more memory than this machine has (an absurd size or count?)";
+  return e.what();
 }
 
 int parse_int(const std::string& flag, const std::string& text, long lo, long hi) {

@@ -32,6 +32,12 @@ class Args {
 
 int parse_int(const std::string& flag, const std::string& text, long lo, long hi);
 
+// A message as a terminal may show it: control characters (terminal escapes) written as \xNN,
+// and a line of over 1000 characters cut in the middle, saying how much was left out.
+std::string printable(const std::string& message);
+// What an exception says, in words a user can act on: std::bad_alloc alone says nothing.
+std::string describe(const std::exception& e);
+
 // The registry with every plugin of the search path loaded.
 Registry& registry(const std::vector<std::string>& plugin_paths);
 

@@ -51,20 +51,29 @@ int compare(int argc, char** argv) {
     decoded += " " + *path;
   }
 
+  // A NaN or infinite value is a difference whatever the other image holds (NaN against NaN
+  // included): it is counted apart, fails any threshold, and stays out of the RMSE.
   double sum = 0, worst = 0;
+  size_t nonfinite = 0;
   Image diff{a.width, a.height, 3, {"R", "G", "B"}, std::vector<float>(size_t(a.width) * a.height * 3)};
   for (int y = 0; y < a.height; ++y)
     for (int x = 0; x < a.width; ++x)
       for (int c = 0; c < 3; ++c) {
         const double d = double(a.at(x, y, c)) - double(b.at(x, y, c));
+        if (!std::isfinite(d)) {
+          ++nonfinite;
+          diff.pixels[(size_t(y) * a.width + x) * 3 + c] = 1.0f;
+          continue;
+        }
         sum += d * d;
         worst = std::max(worst, std::abs(d));
         diff.pixels[(size_t(y) * a.width + x) * 3 + c] = float(std::abs(d));
       }
-  const double rmse = std::sqrt(sum / (double(a.width) * a.height * 3));
+  const double rmse = std::sqrt(sum / std::max(1.0, double(a.width) * a.height * 3 - double(nonfinite)));
   const double psnr = rmse > 0 ? 20 * std::log10(1.0 / rmse) : INFINITY;
   if (!decoded.empty()) std::printf("decoded from sRGB:%s\n", decoded.c_str());
   std::printf("rmse %.6g\npsnr %.2f dB\nmax_abs %.6g\n", rmse, psnr, worst);
+  if (nonfinite) std::printf("nonfinite %zu (NaN or infinite in either image; not in the rmse)\n", nonfinite);
   // With the same channels, also count the values that differ in any bit (AOVs included).
   if (a.channel_names == b.channel_names) {
     size_t differing = 0;
@@ -73,7 +82,11 @@ int compare(int argc, char** argv) {
     std::printf("channels %d\nvalues_differing %zu\n", a.channels, differing);
   }
   if (diff_path) write_image(diff, *diff_path);
-  if (threshold_text && !(rmse <= threshold)) {  // a NaN fails too
+  if (threshold_text && nonfinite) {
+    std::printf("FAIL: %zu values are NaN or infinite\n", nonfinite);
+    return kExitFailed;
+  }
+  if (threshold_text && !(rmse <= threshold)) {
     std::printf("FAIL: rmse %.6g > threshold %.6g\n", rmse, threshold);
     return kExitFailed;
   }

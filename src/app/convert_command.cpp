@@ -4,12 +4,10 @@
 #include "cli.h"
 #include "render_plan.h"
 
+#include "glint/contract/files.h"
 #include "glint/frontend/builder.h"
 
-#include <unistd.h>
-
 #include <cstdio>
-#include <fstream>
 
 namespace glint::cli {
 
@@ -27,32 +25,17 @@ int convert(int argc, char** argv) {
   try {
     scene = read_scene_file(paths[0], read);
   } catch (const SceneError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
+    std::fprintf(stderr, "%s\n", printable(describe(e)).c_str());
     return kExitFailed;
   }
-  for (const auto& w : scene.warnings) std::fprintf(stderr, "%s\n", w.c_str());
+  for (const auto& w : scene.warnings) std::fprintf(stderr, "%s\n", printable(w).c_str());
   const Json& root = scene.description.document->root();
 
-  // Atomically: a temporary beside the target, then a rename.
-  const fs::path out(*output);
-  const fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
-  const fs::path tmp = dir / ("." + out.filename().string() + ".tmp-" + std::to_string(getpid()));
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << root.dump(2) << "\n";
-    f.close();
-    if (!f) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      std::fprintf(stderr, "glint convert: cannot write %s\n", out.c_str());
-      return kExitFailed;
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, out, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    std::fprintf(stderr, "glint convert: cannot write %s: %s\n", out.c_str(), ec.message().c_str());
+  // Atomically, like every output; bytes that are not UTF-8 (a .pov string) become U+FFFD.
+  try {
+    write_file_atomically(*output, root.dump(2, ' ', false, Json::error_handler_t::replace) + "\n");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "glint convert: %s\n", printable(e.what()).c_str());
     return kExitFailed;
   }
   return kExitOk;

@@ -74,7 +74,7 @@ Json scene_json(const Job& job, Registry& reg, const SceneReadOptions& read,
     }
     if (resolve) out["resolved"] = resolve_scene(read_scene_file(job.scene, read).description, reg, overrides);
   } catch (const std::exception& e) {
-    out["error"] = e.what();
+    out["error"] = describe(e);
   }
   return out;
 }
@@ -114,7 +114,7 @@ int info(int argc, char** argv) {
   Registry& reg = registry(plugin_paths);
   std::vector<std::string> warnings;
   auto scene = load_scene(paths[0], reg, read, {}, &warnings);
-  for (const auto& w : warnings) std::printf("%s\n", w.c_str());
+  for (const auto& w : warnings) std::printf("%s\n", printable(w).c_str());
 
   const auto& f = scene->film;
   std::printf("scene: %s\n", scene->source.c_str());

@@ -1,7 +1,8 @@
 // glint: the command line.
 #include "cli.h"
 
-#include <csignal>
+#include "glint/contract/files.h"
+
 #include <cstdio>
 #include <cstring>
 #include <sstream>
@@ -38,6 +39,8 @@ usage:
 every command takes --plugin-path DIR (repeatable); GLINT_PLUGIN_PATH adds folders too.
 scenes: glint JSON (.json), glTF with a camera (.gltf, .glb), POV-Ray 3.7 (.pov; --set clock=T,
   standard includes from --pov-include, GLINT_POV_INCLUDE or POV-Ray's install).
+files a scene names: inside the scene's folder; --allow-path DIR (repeatable) or GLINT_ALLOW_PATH
+  (DIR:DIR...) allows more, for render, convert, info and farm.
 exit status: 0 success, 1 bad command line, 2 a scene or image failed.
 )";
 
@@ -68,7 +71,7 @@ bool asks_for_help(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::signal(SIGXFSZ, SIG_IGN);  // a file-size limit becomes a write error we report, not a kill
+  glint::install_temporary_cleanup();  // and a file-size limit becomes a write error, not a kill
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
     std::fputs(kUsage, argc < 2 ? stderr : stdout);
     return argc < 2 ? glint::cli::kExitUsage : 0;
@@ -92,13 +95,14 @@ int main(int argc, char** argv) {
     if (command == "synth") return glint::cli::synth(argc, argv);
     if (command == "maketx") return glint::cli::maketx(argc, argv);
     if (command == "convert") return glint::cli::convert(argc, argv);
-    std::fprintf(stderr, "glint: unknown command \"%s\"\n\n%s", command.c_str(), kUsage);
+    std::fprintf(stderr, "glint: unknown command \"%s\"\n\n%s", glint::cli::printable(command).c_str(), kUsage);
     return glint::cli::kExitUsage;
   } catch (const glint::cli::UsageError& e) {
-    std::fprintf(stderr, "glint %s: %s\n", command.c_str(), e.what());
+    std::fprintf(stderr, "glint %s: %s\n", command.c_str(), glint::cli::printable(e.what()).c_str());
     return glint::cli::kExitUsage;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "glint %s: %s\n", command.c_str(), e.what());
+    std::fprintf(stderr, "glint %s: %s\n", command.c_str(),
+                 glint::cli::printable(glint::cli::describe(e)).c_str());
     return glint::cli::kExitFailed;
   }
 }

@@ -38,6 +38,12 @@ int merge(int argc, char** argv) {
       std::getline(list, f, ',');
       if (!f.empty()) outputs.emplace_back(*output + "." + f);
     }
+  for (const auto& out : outputs)
+    for (const auto& p : paths) {
+      std::error_code ec;
+      if (std::filesystem::weakly_canonical(out, ec) == std::filesystem::weakly_canonical(p, ec))
+        throw UsageError("the output " + out.string() + " is one of the parts to merge; name another");
+    }
   for (const auto& out : outputs) {
     if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
     write_film(film, out, colors, display, view, {{"glint:version", version_string()}});

@@ -133,7 +133,7 @@ int render(int argc, char** argv) {
       const auto secs = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
       std::vector<std::string> warnings;
       auto scene = load_scene(job.scene, reg, read, overrides, &warnings);
-      for (const auto& w : warnings) std::fprintf(stderr, "%s\n", w.c_str());
+      for (const auto& w : warnings) std::fprintf(stderr, "%s\n", printable(w).c_str());
       const auto loaded = Clock::now();
       const FilmRegion region = part.region(scene->film);
       const double samples = double(region.width()) * region.height() * (region.sample_end - region.sample_begin);
@@ -170,8 +170,8 @@ int render(int argc, char** argv) {
                      t.files, t.tiles, double(t.bytes_read) / (1024.0 * 1024.0), t.memory_mb, t.max_memory_mb);
       }
     } catch (const std::exception& e) {
-      std::string message = e.what();
-      if (!dynamic_cast<const SceneError*>(&e)) message = job.scene.string() + ": " + message;
+      std::string message = printable(describe(e));
+      if (!dynamic_cast<const SceneError*>(&e)) message = printable(job.scene.string()) + ": " + message;
       std::fprintf(stderr, "glint: error: %s\n", message.c_str());
       failures.emplace_back(job.scene, message);
     }

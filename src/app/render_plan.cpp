@@ -9,6 +9,7 @@
 #include "glint/render/image_io.h"
 
 #include <algorithm>
+#include <map>
 #include <sstream>
 
 namespace glint::cli {
@@ -36,6 +37,18 @@ std::vector<Job> collect_jobs(const std::vector<std::string>& paths, const fs::p
     } else {
       jobs.push_back({path, outdir / path.stem()});
     }
+  }
+  // One output per scene: two that map to one name would overwrite each other's images.
+  std::map<fs::path, const Job*> by_output;
+  for (const auto& job : jobs) {
+    const auto [it, fresh] = by_output.emplace(job.output_stem.lexically_normal(), &job);
+    if (fresh) continue;
+    const fs::path& other = it->second->scene;
+    std::error_code ec;
+    if (fs::equivalent(other, job.scene, ec))
+      throw UsageError(job.scene.string() + " is given twice (it would render over its own image)");
+    throw UsageError(other.string() + " and " + job.scene.string() + " would both write " +
+                     job.output_stem.string() + ".*; render them into different -o folders");
   }
   return jobs;
 }
@@ -93,6 +106,11 @@ SceneReadOptions parse_read_options(Args& args) {
   }
   for (auto& a : args.values("--set")) options.assignments.push_back(std::move(a));
   for (const auto& dir : args.values("--pov-include")) options.pov.include_dirs.emplace_back(dir);
+  for (const auto& dir : args.values("--allow-path")) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec)) throw UsageError("--allow-path " + dir + ": not a folder");
+    options.allow_paths.push_back(std::filesystem::absolute(dir));
+  }
   options.pov.lenient = args.flag("--pov-lenient");
   return options;
 }

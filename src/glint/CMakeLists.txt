@@ -5,7 +5,7 @@ add_library(glint SHARED
   math/color_map.cpp math/distribution.cpp math/microfacet.cpp math/noise.cpp math/polynomial.cpp
   math/sampling.cpp math/transform.cpp math/transform_motion.cpp
   # The contract: the interfaces plugins implement, Params and schemas, the registry.
-  contract/differentials.cpp contract/document.cpp contract/material.cpp contract/params.cpp
+  contract/differentials.cpp contract/document.cpp contract/files.cpp contract/material.cpp contract/params.cpp
   contract/plugin.cpp contract/ray.cpp contract/shape.cpp contract/suggestion.cpp
   # Rendering: scene, Embree acceleration, film and parts, the tile loop, image output, colour.
   render/accel.cpp render/color.cpp render/film.cpp render/film_parts.cpp render/image_io.cpp
@@ -13,7 +13,7 @@ add_library(glint SHARED
   # Kits for families of plugins.
   kits/shading/area_light.cpp kits/shading/photon_map.cpp kits/shading/photon_tracing.cpp
   kits/shading/whitted_shading.cpp
-  kits/texturing/bump.cpp kits/texturing/filtered_pattern.cpp kits/texturing/image_mapping.cpp
+  kits/texturing/bump.cpp kits/texturing/file_cache.cpp kits/texturing/filtered_pattern.cpp kits/texturing/image_mapping.cpp
   kits/texturing/pattern_params.cpp kits/texturing/solid_pattern.cpp
   kits/texturing/synthesis_cache.cpp
   kits/texturing/texture_synthesis.cpp kits/texturing/texture_system.cpp

@@ -2,8 +2,8 @@
 
 Each case is NAME.json or NAME.pov (a scene, rendered) or images/NAME.png|.exr (an image, read by
 `glint info`), with NAME.err beside it: the lines that must appear after "glint: error: " (or
-"glint info: "), in order. NAME.args adds command-line arguments. Every case must exit with
-status 2 and never crash. Prints "N passed, M failed"."""
+"glint info: "), in order ({here} and {root} stand for this folder and the project's). NAME.args
+adds command-line arguments. Every case must exit with status 2 and never crash. Prints "N passed, M failed"."""
 import os
 import subprocess
 import sys
@@ -16,7 +16,9 @@ BAD_PLUGINS = os.environ.get("GLINT_BAD_PLUGINS", str(HERE.parents[1] / "build" 
 
 
 def substitute(text):
-    return text.replace("{bad_plugins}", BAD_PLUGINS)
+    # {here}: this folder, {root}: the project's, as glint resolves them (messages about files a
+    # scene may not read name absolute paths).
+    return text.replace("{bad_plugins}", BAD_PLUGINS).replace("{here}", str(HERE)).replace("{root}", str(HERE.parents[1]))
 
 
 def run_case(case: Path, out_dir: str):

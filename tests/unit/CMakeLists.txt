@@ -54,3 +54,6 @@ add_dependencies(glint_tests texture_synthesized)
 # Sampling against densities (chi-square): area lights, glossy lobes, the lens.
 target_sources(glint_tests PRIVATE chi_square.cpp light_sampling_test.cpp lobe_sampling_test.cpp)
 add_dependencies(glint_tests light_rect light_disc light_sphere)
+
+# Files as hostile input: reads by type, size and scope; atomic, checked writes; the cache seal.
+target_sources(glint_tests PRIVATE files_test.cpp)

@@ -1,4 +1,5 @@
 #include "glint/contract/document.h"
+#include "glint/contract/files.h"
 
 #include <algorithm>
 #include <fstream>
@@ -144,6 +145,11 @@ class LocatingParser : public nlohmann::json_sax<Json> {
 
   bool open(Json v) {
     const int line = token_line();
+    if (stack_.size() >= kMaxJsonDepth) {
+      error_ = SceneError(where(line), "arrays and objects are nested more than " + std::to_string(kMaxJsonDepth) +
+                                           " deep");
+      return false;
+    }
     Json* node = insert(std::move(v), line);
     stack_.push_back({node, {}, 0, {}, line});
     return true;
@@ -191,6 +197,19 @@ std::shared_ptr<Document> Document::from_json(Json root, const std::string& name
   return doc;
 }
 
+size_t nesting_depth(const Json& value) {
+  size_t deepest = 0;
+  std::vector<std::pair<const Json*, size_t>> todo{{&value, 0}};
+  while (!todo.empty()) {
+    const auto [n, depth] = todo.back();
+    todo.pop_back();
+    if (!n->is_structured()) continue;
+    deepest = std::max(deepest, depth + 1);
+    for (const auto& child : *n) todo.push_back({&child, depth + 1});
+  }
+  return deepest;
+}
+
 void Document::locate(const Json& node, const SourceLocation& where) {
   std::vector<const Json*> todo{&node};
   while (!todo.empty()) {
@@ -203,12 +222,13 @@ void Document::locate(const Json& node, const SourceLocation& where) {
 }
 
 std::shared_ptr<Document> Document::parse_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError({path.string(), 0}, "cannot open scene file: " + std::string(std::strerror(errno)));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw SceneError({path.string(), 0}, "cannot read scene file");
-  return parse_string(text.str(), path.string(), path.parent_path());
+  std::string text;
+  try {
+    text = read_whole_file(path, kMaxSceneTextBytes);
+  } catch (const FileError& e) {
+    throw SceneError({path.string(), 0}, e.reason());
+  }
+  return parse_string(text, path.string(), path.parent_path());
 }
 
 SourceLocation Document::location(const Json& node) const {
@@ -217,12 +237,15 @@ SourceLocation Document::location(const Json& node) const {
 }
 
 void Document::apply_override(const std::string& assignment) {
-  const SourceLocation where{"--set " + assignment, 0};
+  // Located at the assignment, cut short: every value it holds keeps a copy of the location.
+  const SourceLocation where{"--set " + (assignment.size() > 80 ? assignment.substr(0, 77) + "..." : assignment), 0};
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) throw SceneError(where, "expected KEY=VALUE");
   const std::string path = assignment.substr(0, eq), text = assignment.substr(eq + 1);
   Json value = Json::parse(text, nullptr, false);
   if (value.is_discarded()) value = text;  // a bare word is a string
+  if (nesting_depth(value) > kMaxJsonDepth)
+    throw SceneError(where, "arrays and objects are nested more than " + std::to_string(kMaxJsonDepth) + " deep");
 
   Json* node = &root_;
   std::stringstream keys(path);

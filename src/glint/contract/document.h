@@ -33,6 +33,11 @@ class SceneError : public std::runtime_error {
   std::string message_;
 };
 
+// Scene files nest arrays and objects this deep at most: deeper is an error, not a deep recursion.
+inline constexpr size_t kMaxJsonDepth = 256;
+// How deep arrays and objects nest in value (0 for a number or string), counted without recursion.
+size_t nesting_depth(const Json& value);
+
 class Document {
  public:
   // Throws SceneError naming the file and line of a syntax error.

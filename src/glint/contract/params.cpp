@@ -1,4 +1,5 @@
 #include "glint/contract/params.h"
+#include "glint/contract/files.h"
 
 #include "glint/contract/build_context.h"
 #include "glint/contract/suggestion.h"
@@ -391,6 +392,8 @@ std::filesystem::path Params::get_path(std::string_view name) const {
   const Node v = value(name);
   std::filesystem::path p = v.json->get<std::string>();
   if (p.is_relative() && v.document) p = v.document->base_dir() / p;
+  if (const std::string problem = read_scope_problem(p); !problem.empty())
+    v.fail("\"" + std::string(name) + "\": " + problem);
   if (context_) context_->note_input(p);
   return p;
 }

@@ -1,5 +1,6 @@
 #include "glint/frontend/builder.h"
 
+#include "glint/contract/files.h"
 #include "glint/contract/plugin.h"
 #include "glint/contract/suggestion.h"
 #include "glint/frontend/gltf_scene.h"
@@ -51,10 +52,26 @@ Color read_ambient_light(const SceneDescription& d) {
   return read_color(d.ambient_light, "ambient_light", Color(1.0));
 }
 
+// Plugins nest (CSG in CSG, textures in textures) at most this deep: each level is a recursion
+// here, and some (CSG) cost more than linearly in their depth.
+constexpr int kMaxPluginNesting = 64;
+
+struct NestingGuard {
+  int& depth;
+  NestingGuard(SceneBuildContext& c, const Node& value) : depth(c.nesting_) {
+    if (++depth > kMaxPluginNesting) {
+      --depth;
+      value.fail("shapes, materials and textures are nested more than " + std::to_string(kMaxPluginNesting) + " deep");
+    }
+  }
+  ~NestingGuard() { --depth; }
+};
+
 std::shared_ptr<const Texture> SceneBuildContext::texture(const Node& value) {
   const Json& j = *value.json;
   if (j.is_number()) return std::make_shared<ConstantTexture>(Color(j.get<double>()));
   if (j.is_array()) return std::make_shared<ConstantTexture>(Color(j[0].get<double>(), j[1].get<double>(), j[2].get<double>()));
+  const NestingGuard guard(*this, value);
   return registry_.create<Texture>(value, this);
 }
 
@@ -70,10 +87,14 @@ std::shared_ptr<const Material> SceneBuildContext::material(const Node& value) {
     }
     return it->second;
   }
+  const NestingGuard guard(*this, value);
   return registry_.create<Material>(value, this);
 }
 
-std::shared_ptr<Shape> SceneBuildContext::shape(const Node& value) { return registry_.create<Shape>(value, this); }
+std::shared_ptr<Shape> SceneBuildContext::shape(const Node& value) {
+  const NestingGuard guard(*this, value);
+  return registry_.create<Shape>(value, this);
+}
 
 namespace {
 
@@ -94,6 +115,8 @@ void describe_into(SceneDescription& d, const std::shared_ptr<const Document>& d
       const Node inc{&entry, document.get()};
       if (!entry.is_string()) inc.fail("\"include\" entries must be file paths");
       const auto path = document->base_dir() / entry.get<std::string>();
+      if (const std::string problem = read_scope_problem(path); !problem.empty())
+        inc.fail("cannot include " + entry.get<std::string>() + ": " + problem);
       std::error_code ec;
       const auto canonical = std::filesystem::weakly_canonical(path, ec);
       if (std::find(chain.begin(), chain.end(), canonical) != chain.end()) {
@@ -236,7 +259,28 @@ std::unique_ptr<Scene> build_scene(const SceneDescription& d, const Registry& re
   return scene;
 }
 
+namespace {
+
+// What a scene may read: its own folder tree, and for a .pov file POV-Ray's include folders.
+std::vector<std::filesystem::path> scene_read_roots(const std::filesystem::path& file, const SceneReadOptions& options) {
+  std::vector<std::filesystem::path> roots{file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path()};
+  roots.insert(roots.end(), options.allow_paths.begin(), options.allow_paths.end());
+  if (const char* env = std::getenv("GLINT_ALLOW_PATH"); env && *env) {
+    std::stringstream list(env);
+    for (std::string dir; std::getline(list, dir, ':');)
+      if (!dir.empty()) roots.emplace_back(dir);
+  }
+  if (is_pov_path(file)) {
+    roots.insert(roots.end(), options.pov.include_dirs.begin(), options.pov.include_dirs.end());
+    for (const auto& dir : standard_pov_include_dirs()) roots.push_back(dir);
+  }
+  return roots;
+}
+
+}  // namespace
+
 SceneFile read_scene_file(const std::filesystem::path& file, const SceneReadOptions& options) {
+  const ReadScope scope(scene_read_roots(file, options));
   SceneFile out;
   std::shared_ptr<Document> document;
   std::vector<std::string> assignments = options.assignments;
@@ -275,6 +319,7 @@ SceneFile read_scene_file(const std::filesystem::path& file, const SceneReadOpti
 std::unique_ptr<Scene> load_scene(const std::filesystem::path& file, const Registry& registry,
                                   const SceneReadOptions& options,
                                   const BuildOverrides& overrides, std::vector<std::string>* warnings) {
+  const ReadScope scope(scene_read_roots(file, options));
   const SceneFile parsed = read_scene_file(file, options);  // holds a glTF model while its meshes build
   auto scene = build_scene(parsed.description, registry, overrides, warnings);
   // A .pov file's includes are inputs too (--resume redoes the image when one changes).

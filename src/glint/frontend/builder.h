@@ -67,6 +67,8 @@ class SceneBuildContext final : public BuildContext {
   std::map<std::string, std::shared_ptr<const Material>> materials_;
   std::vector<std::filesystem::path> inputs_;
   std::vector<std::string> warnings_;
+  int nesting_ = 0;  // plugins being built inside one another (CSG in CSG, texture in texture)
+  friend struct NestingGuard;
 };
 
 // The JSON front end: checks the top level and splits it into directives. "include" lists scene
@@ -84,6 +86,9 @@ struct SceneReadOptions {
   std::vector<std::string> assignments;  // --set KEY=VALUE, in order
   std::string integrator;                // --integrator NAME (also the first assignment), or ""
   PovImportOptions pov;
+  // Folders a scene may read besides its own folder tree (--allow-path DIR; GLINT_ALLOW_PATH adds
+  // more, separated by ':').
+  std::vector<std::filesystem::path> allow_paths;
   SceneReadOptions() = default;
   SceneReadOptions(std::vector<std::string> a) : assignments(std::move(a)) {}  // NOLINT: implicit on purpose
   SceneReadOptions(std::initializer_list<std::string> a) : assignments(a) {}

@@ -1,4 +1,5 @@
 #include "glint/frontend/gltf_scene.h"
+#include "glint/contract/files.h"
 
 #include "glint/kits/geometry/gltf_file.h"
 
@@ -21,8 +22,12 @@ bool is_gltf_path(const fs::path& path) {
 }
 
 bool gltf_has_camera(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string bytes;
+  try {
+    bytes = read_whole_file(path, kMaxDataFileBytes);
+  } catch (const std::exception&) {
+    return true;  // unreadable: let the full read say why
+  }
   std::string_view text = bytes;
   if (text.size() >= 20 && text.substr(0, 4) == "glTF") {  // a .glb: header, then the JSON chunk first
     uint32_t length = 0;
@@ -102,11 +107,18 @@ class Translator {
     return std::string(kind) + " " + std::to_string(index) + (name.empty() ? "" : " \"" + name + "\"");
   }
 
+  size_t placements_ = 0;
+
   void visit(int index, const Mat4& parent, int depth) {
     if (index < 0 || size_t(index) >= model_.nodes.size()) fail("", "node " + std::to_string(index) + " does not exist");
     const auto& node = model_.nodes[size_t(index)];
     const std::string node_label = label("node", size_t(index), node.name);
     if (depth > 256) fail(node_label, "the node hierarchy is deeper than 256 (a cycle?)");
+    // A node shared by many parents is placed once per path to it: a small file can ask for 2^256.
+    constexpr size_t kMaxPlacements = size_t(1) << 20;
+    if (++placements_ > kMaxPlacements)
+      fail(node_label, "the node graph places more than " + std::to_string(kMaxPlacements) +
+                           " nodes (nodes shared by many parents multiply)");
     const Mat4 world = parent * gltf_local_matrix(node);  // the parent's frame holds the child's
     if (node.camera >= 0) camera(node.camera, world, node_label);
     if (node.mesh >= 0) mesh(node.mesh, world, node_label);

@@ -1,10 +1,11 @@
 #include "glint/render/film_parts.h"
 
+#include "glint/contract/files.h"
 #include "glint/render/image_io.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstring>
@@ -99,17 +100,14 @@ void write_film_part(const FilmPart& part, const std::filesystem::path& path,
       std::memcpy(d + 26, &p.depth, 4);
       std::memcpy(d + 27, p.normal, 12);
     }
-  // Atomically, like every output: a temporary beside the target, then a rename.
-  remove_stale_temporaries(path.parent_path(), path);
-  const auto tmp = path.parent_path() / ("." + path.stem().string() + ".tmp-" + std::to_string(getpid()) + ".exr");
+  // Atomically, like every output: encoded in memory, then through an exclusive temporary.
+  std::vector<unsigned char> bytes;
+  OIIO::Filesystem::IOVecOutput memory(bytes);
   auto out = OIIO::ImageOutput::create("exr");
-  if (!out || !out->open(tmp.string(), spec) || !out->write_image(OIIO::TypeDesc::UNKNOWN, data.data()) ||
-      !out->close()) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
+  if (!out || !out->set_ioproxy(&memory) || !out->open(path.string(), spec) ||
+      !out->write_image(OIIO::TypeDesc::UNKNOWN, data.data()) || !out->close())
     throw std::runtime_error("cannot write " + path.string() + ": " + (out ? out->geterror() : OIIO::geterror()));
-  }
-  std::filesystem::rename(tmp, path);
+  write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 FilmPart read_film_part(const std::filesystem::path& path) {
@@ -125,18 +123,32 @@ FilmPart read_film_part(const std::filesystem::path& path) {
       if (spec.channelnames[f] == names[c] && spec.channelformat(f).size() == 4) at[c] = f;
   if (hash.empty() || std::find(at.begin(), at.end(), -1) != at.end())
     throw std::runtime_error(path.string() + ": not a glint partial render (rendered with --tile or --spp-range)");
+  const auto damaged = [&](const std::string& what) {
+    throw std::runtime_error(path.string() + ": damaged part metadata (" + what + ")");
+  };
   FilmSettings s;
   s.width = spec.full_width;
   s.height = spec.full_height;
+  check_image_size(path, s.width, s.height, kChannels);
   int filter = 0, aovs = 0;
-  if (std::sscanf(spec.get_string_attribute("glint:film").c_str(), "%d %d %d", &s.spp, &filter, &aovs) != 3)
-    throw std::runtime_error(path.string() + ": damaged part metadata (glint:film)");
+  if (std::sscanf(spec.get_string_attribute("glint:film").c_str(), "%d %d %d", &s.spp, &filter, &aovs) != 3 ||
+      s.spp < 1 || filter < 0 || filter > int(PixelFilter::Gaussian) || aovs < 0 || aovs > 111)
+    damaged("glint:film");
   s.filter = PixelFilter(filter);
   s.aov_depth = aovs / 100 % 10, s.aov_normal = aovs / 10 % 10, s.aov_albedo = aovs % 10;
   FilmRegion r{spec.x, spec.y, spec.x + spec.width, spec.y + spec.height, 0, 0};
-  if (std::sscanf(spec.get_string_attribute("glint:samples").c_str(), "%d %d", &r.sample_begin, &r.sample_end) != 2)
-    throw std::runtime_error(path.string() + ": damaged part metadata (glint:samples)");
-  FilmPart part{hash, std::stoull(spec.get_string_attribute("glint:seed", "0")),
+  if (std::sscanf(spec.get_string_attribute("glint:samples").c_str(), "%d %d", &r.sample_begin, &r.sample_end) != 2 ||
+      r.sample_begin < 0 || r.sample_begin >= r.sample_end || r.sample_end > s.spp)
+    damaged("glint:samples");
+  if (r.x0 < 0 || r.y0 < 0 || r.x0 >= r.x1 || r.y0 >= r.y1 || r.x1 > s.width || r.y1 > s.height)
+    throw std::runtime_error(path.string() + ": its pixels (" + std::to_string(r.x0) + "," + std::to_string(r.y0) +
+                             " to " + std::to_string(r.x1) + "," + std::to_string(r.y1) + ") lie outside its " +
+                             std::to_string(s.width) + "x" + std::to_string(s.height) + " image");
+  const std::string seed_text = spec.get_string_attribute("glint:seed", "0");
+  char* seed_end = nullptr;
+  const unsigned long long seed = std::strtoull(seed_text.c_str(), &seed_end, 10);
+  if (seed_text.empty() || *seed_end || seed_text[0] == '-') damaged("glint:seed");
+  FilmPart part{hash, seed,
                 spec.get_string_attribute("glint:label"), Film(s, r)};
   std::vector<uint32_t> data(size_t(spec.width) * spec.height * kChannels);
   if (!in->read_image(0, 0, 0, kChannels, OIIO::TypeDesc::UNKNOWN, data.data()))

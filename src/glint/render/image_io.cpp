@@ -1,14 +1,10 @@
 #include "glint/render/image_io.h"
 
+#include "glint/contract/files.h"
 #include "glint/render/color.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
-#include <signal.h>
-#include <unistd.h>
-
-#include <cerrno>
-
-#include <atomic>
 #include <stdexcept>
 
 namespace glint {
@@ -20,32 +16,12 @@ std::string lower_extension(const std::filesystem::path& p) {
   return e;
 }
 
-}  // namespace
-
-void remove_stale_temporaries(const std::filesystem::path& dir, const std::filesystem::path& path) {
-  const std::string prefix = "." + path.stem().string() + ".tmp-";
-  std::error_code ec;
-  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind(prefix, 0) != 0 || entry.path().extension() != path.extension()) continue;
-    const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
-    if (pid > 0 && kill(pid_t(pid), 0) != 0 && errno == ESRCH) std::filesystem::remove(entry.path(), ec);
-  }
-}
-
-namespace {
-
-// Writes through a temporary file in the same folder, then renames it into place.
+// Encodes in memory where the format's writer can (PNG, EXR, TIFF, JPEG...), so that every byte
+// reaches the disk through write_file_atomically's checked writes; other writers get an
+// exclusive temporary by name.
 void write_atomically(const std::filesystem::path& path, int width, int height,
                       const std::vector<std::string>& names, OIIO::TypeDesc format, const void* data,
                       OIIO::TypeDesc data_type, const Metadata& metadata = {}, bool scene_linear = false) {
-  static std::atomic<int> counter{0};
-  const auto dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
-  if (!std::filesystem::is_directory(dir))
-    throw std::runtime_error("cannot write " + path.string() + ": folder " + dir.string() + " does not exist");
-  remove_stale_temporaries(dir, path);
-  const auto tmp = dir / ("." + path.stem().string() + ".tmp-" + std::to_string(getpid()) + "-" +
-                          std::to_string(counter++) + path.extension().string());
   auto out = OIIO::ImageOutput::create(path.string());
   if (!out) throw std::runtime_error("cannot write " + path.string() + ": no image format for \"" + path.extension().string() + "\"");
   OIIO::ImageSpec spec(width, height, int(names.size()), format);
@@ -58,19 +34,20 @@ void write_atomically(const std::filesystem::path& path, int width, int height,
     spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), rec709);
     spec.attribute("glint:colorspace", "lin_srgb");
   }
-  bool ok = out->open(tmp.string(), spec) && out->write_image(data_type, data) && out->close();
-  if (!ok) {
-    const std::string err = out->geterror();
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error("cannot write " + path.string() + ": " + err);
+  const auto fail = [&](const std::string& why) { throw std::runtime_error("cannot write " + path.string() + ": " + why); };
+  if (out->supports("ioproxy")) {
+    std::vector<unsigned char> bytes;
+    OIIO::Filesystem::IOVecOutput memory(bytes);
+    if (!out->set_ioproxy(&memory) || !out->open(path.string(), spec) || !out->write_image(data_type, data) ||
+        !out->close())
+      fail(out->geterror());
+    write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+    return;
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error("cannot write " + path.string() + ": " + ec.message());
-  }
+  TemporaryFile tmp(path);
+  if (!out->open(tmp.path().string(), spec) || !out->write_image(data_type, data) || !out->close())
+    fail(out->geterror());
+  tmp.commit();
 }
 
 }  // namespace
@@ -130,6 +107,17 @@ void check_output_format(const std::string& extension) {
   }
 }
 
+void check_image_size(const std::filesystem::path& path, int64_t width, int64_t height, int64_t channels) {
+  if (width <= 0 || height <= 0 || channels <= 0)
+    throw std::runtime_error("cannot read " + path.string() + ": its header gives a size of " + std::to_string(width) +
+                             "x" + std::to_string(height) + " with " + std::to_string(channels) + " channels");
+  if (width > kMaxImageSide || height > kMaxImageSide || width * height > kMaxImagePixels || channels > 64)
+    throw std::runtime_error("cannot read " + path.string() + ": its header gives " + std::to_string(width) + "x" +
+                             std::to_string(height) + " pixels of " + std::to_string(channels) +
+                             " channels, more than glint reads (" + std::to_string(kMaxImagePixels >> 20) +
+                             " Mpixels, " + std::to_string(kMaxImageSide) + " a side, 64 channels)");
+}
+
 Image read_image(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw std::runtime_error("cannot read " + path.string() + ": no such file");
@@ -138,6 +126,7 @@ Image read_image(const std::filesystem::path& path) {
   auto in = OIIO::ImageInput::open(path.string());
   if (!in) throw std::runtime_error("cannot read " + path.string() + ": " + OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();
+  check_image_size(path, spec.width, spec.height, spec.nchannels);
   Image image;
   image.width = spec.width;
   image.height = spec.height;

@@ -28,12 +28,13 @@ void write_film(const Film& film, const std::filesystem::path& path, const Color
 void write_image(const Image& image, const std::filesystem::path& path);
 // Throws std::runtime_error when no image writer takes files ending in `.extension`.
 void check_output_format(const std::string& extension);
+// Images glint reads: at most this many pixels and this long a side (a header is checked before
+// any pixel is allocated; an absurd one is an error naming the file, not an allocation failure).
+inline constexpr int64_t kMaxImagePixels = int64_t(1) << 28;
+inline constexpr int64_t kMaxImageSide = int64_t(1) << 17;
+void check_image_size(const std::filesystem::path& path, int64_t width, int64_t height, int64_t channels);
 // Throws std::runtime_error with OIIO's message.
 Image read_image(const std::filesystem::path& path);
-// Temporaries are ".<stem>.tmp-<pid>[-<n>]<ext>" beside their target. Removes those of `path`
-// whose process no longer runs (killed mid-write), so an interrupted batch leaves nothing behind
-// once it is run again.
-void remove_stale_temporaries(const std::filesystem::path& dir, const std::filesystem::path& path);
 // A string attribute of an image's header ("" when absent or unreadable).
 std::string read_image_attribute(const std::filesystem::path& path, const std::string& name);
 

@@ -1,6 +1,7 @@
 // The running language: the token stream with its directives, identifiers and scopes, macros,
 // loops and include files (docs/povray_import.md, "Language").
 #include "glint/frontend/pov/pov_parser.h"
+#include "glint/contract/files.h"
 
 #include <cmath>
 #include <fstream>
@@ -16,11 +17,11 @@ constexpr int kMaxMacroDepth = 200;
 constexpr size_t kMaxFrames = 300;
 
 std::string read_text(const std::filesystem::path& path, const SourceLocation& where) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(where, "cannot read " + path.string());
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  try {
+    return read_whole_file(path, kMaxSceneTextBytes);
+  } catch (const std::exception& e) {
+    throw SceneError(where, e.what());
+  }
 }
 
 // While a directive reads its own arguments, a directive that follows them in the same file must
@@ -503,6 +504,8 @@ void Parser::include(const std::string& name, const SourceLocation& where) {
   if (found.empty())
     throw SceneError(where, "cannot find include file \"" + name + "\" beside the scene or in the include "
                                 "folders (--pov-include adds one)");
+  if (const std::string problem = read_scope_problem(found); !problem.empty())
+    throw SceneError(where, "cannot include \"" + name + "\": " + problem);
   auto& cached = include_cache_[found.string()];
   if (!cached) {
     cached = tokenize(read_text(found, where), found.string());

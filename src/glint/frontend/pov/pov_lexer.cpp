@@ -188,6 +188,16 @@ std::shared_ptr<const TokenFile> tokenize(const std::string& text, const std::st
   auto out = std::make_shared<TokenFile>();
   out->file = file;
   out->tokens = Lexer(text, file).run();
+  // Blocks and parentheses nest at most this deep in one file: the parser descends recursively.
+  constexpr int kMaxNesting = 256;
+  int depth = 0;
+  for (const Token& t : out->tokens) {
+    if (t.is("{") || t.is("(") || t.is("[")) ++depth;
+    else if (t.is("}") || t.is(")") || t.is("]")) --depth;
+    if (depth > kMaxNesting)
+      throw SceneError({file, t.line}, "braces, parentheses and brackets nest more than " + std::to_string(kMaxNesting) +
+                                           " deep");
+  }
   return out;
 }
 

@@ -1,5 +1,6 @@
 #include "glint/kits/geometry/mesh_data.h"
 
+#include "glint/contract/files.h"
 #include "glint/kits/geometry/gltf_file.h"
 
 #include <tiny_gltf.h>
@@ -9,7 +10,6 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <cstring>
-#include <fstream>
 #include <iterator>
 #include <mutex>
 #include <stdexcept>
@@ -34,9 +34,15 @@ void MeshData::append(const MeshData& other, const Transform& t) {
 
 namespace {
 
+// An accessor's elements (2^28: 3 GiB of positions as doubles) and the node placements a file's
+// node graph may expand to (a node shared by many parents is placed once per path to it).
+constexpr size_t kMaxAccessorCount = size_t(1) << 28;
+constexpr size_t kMaxNodePlacements = size_t(1) << 20;
+
 struct GltfReader {
   const tinygltf::Model& model;
   std::string file;
+  mutable size_t placements = 0;
 
   [[noreturn]] void fail(const std::string& what) const { throw std::runtime_error(file + ": " + what); }
 
@@ -52,14 +58,23 @@ struct GltfReader {
     const auto& buffer = model.buffers[view.buffer];
     const int n = tinygltf::GetNumComponentsInType(acc.type);
     const int size = tinygltf::GetComponentSizeInBytes(acc.componentType);
+    const std::string name = "accessor " + std::to_string(accessor_index);
     if (n != components || size <= 0)
-      fail("accessor " + std::to_string(accessor_index) + " has " + std::to_string(n) +
-           " components, expected " + std::to_string(components));
-    const size_t stride = view.byteStride ? view.byteStride : size_t(n) * size;
+      fail(name + " has " + std::to_string(n) + " components, expected " + std::to_string(components));
+    if (acc.sparse.isSparse) fail(name + " is sparse, which glint does not read");
+    // Every bound checked without arithmetic that could wrap (counts and offsets come from the file).
+    const size_t element = size_t(n) * size_t(size);
+    if (view.byteStride != 0 && (view.byteStride < element || view.byteStride > 252))
+      fail(name + ": its buffer view's byteStride " + std::to_string(view.byteStride) + " is not between its element size " +
+           std::to_string(element) + " and 252");
+    const size_t stride = view.byteStride ? view.byteStride : element;
+    if (view.byteLength > buffer.data.size() || view.byteOffset > buffer.data.size() - view.byteLength)
+      fail("buffer view " + std::to_string(acc.bufferView) + " lies outside its buffer");
+    if (acc.count > kMaxAccessorCount) fail(name + " has " + std::to_string(acc.count) + " elements, more than glint reads");
+    if (acc.count > 0 && (acc.byteOffset > view.byteLength || view.byteLength - acc.byteOffset < element ||
+                          (acc.count - 1) > (view.byteLength - acc.byteOffset - element) / stride))
+      fail(name + " reads past the end of its buffer");
     const size_t start = view.byteOffset + acc.byteOffset;
-    if (acc.count > 0 && (start + (acc.count - 1) * stride + size_t(n) * size > view.byteOffset + view.byteLength ||
-                          view.byteOffset + view.byteLength > buffer.data.size()))
-      fail("accessor " + std::to_string(accessor_index) + " reads past the end of its buffer");
     std::vector<double> out(acc.count * n);
     for (size_t i = 0; i < acc.count; ++i)
       for (int c = 0; c < n; ++c) {
@@ -95,7 +110,14 @@ struct GltfReader {
       if (m.uvs.size() != m.positions.size()) fail("TEXCOORD_0 and POSITION counts differ");
     }
     if (prim.indices >= 0) {
-      for (double i : read(prim.indices, 1)) m.indices.push_back(uint32_t(i));
+      if (size_t(prim.indices) < model.accessors.size() &&
+          model.accessors[size_t(prim.indices)].componentType == TINYGLTF_COMPONENT_TYPE_FLOAT)
+        fail("accessor " + std::to_string(prim.indices) + ": indices must be unsigned integers, not floats");
+      for (double i : read(prim.indices, 1)) {
+        if (i >= double(m.positions.size()))
+          fail("index " + std::to_string(uint64_t(i)) + " is past the " + std::to_string(m.positions.size()) + " vertices");
+        m.indices.push_back(uint32_t(i));
+      }
     } else {
       for (uint32_t i = 0; i < m.positions.size(); ++i) m.indices.push_back(i);
     }
@@ -106,6 +128,9 @@ struct GltfReader {
   void visit(int index, const Transform& parent, MeshData& out, int depth) const {
     if (index < 0 || size_t(index) >= model.nodes.size()) fail("node " + std::to_string(index) + " does not exist");
     if (depth > 256) fail("the node hierarchy is deeper than 256 (a cycle?)");
+    if (++placements > kMaxNodePlacements)
+      fail("the node graph places more than " + std::to_string(kMaxNodePlacements) +
+           " nodes (nodes shared by many parents multiply)");
     const auto& node = model.nodes[index];
     const Transform t = parent * Transform(gltf_local_matrix(node));
     if (node.mesh >= 0) {
@@ -123,24 +148,18 @@ bool file_exists(const std::string& path, void*) {
   return std::filesystem::is_regular_file(path, ec);
 }
 std::string expand_path(const std::string& path, void*) { return path; }
-bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    if (err) *err += "not a file: " + path + "\n";
+// Buffers come from the folders the scene may read, regular files only, within the size limit.
+bool read_buffer_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
+  try {
+    if (const std::string problem = read_scope_problem(path); !problem.empty())
+      throw std::runtime_error("refused to read a buffer: " + problem);
+    const std::string bytes = read_whole_file(path, kMaxDataFileBytes);
+    out->assign(bytes.begin(), bytes.end());
+    return true;
+  } catch (const std::exception& e) {
+    if (err) *err += std::string(e.what()) + "\n";
     return false;
   }
-  const auto size = std::filesystem::file_size(path, ec);
-  if (ec || size > (uintmax_t(1) << 32)) {
-    if (err) *err += "cannot read " + path + "\n";
-    return false;
-  }
-  std::ifstream in(path, std::ios::binary);
-  out->resize(size_t(size));
-  if (size > 0 && !in.read(reinterpret_cast<char*>(out->data()), std::streamsize(size))) {
-    if (err) *err += "cannot read " + path + "\n";
-    return false;
-  }
-  return true;
 }
 bool write_whole_file(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
   if (err) *err += "glint does not write glTF files\n";
@@ -156,7 +175,7 @@ std::shared_ptr<const tinygltf::Model> parse_gltf_model(const uint8_t* data, siz
   loader.SetImageLoader([](tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*,
                            int, void*) { return true; },
                         nullptr);
-  loader.SetFsCallbacks(tinygltf::FsCallbacks{file_exists, expand_path, read_whole_file, write_whole_file, nullptr});
+  loader.SetFsCallbacks(tinygltf::FsCallbacks{file_exists, expand_path, read_buffer_file, write_whole_file, nullptr});
   auto model = std::make_shared<tinygltf::Model>();
   std::string err, warn;
   if (size > std::numeric_limits<unsigned int>::max()) throw std::runtime_error(name + ": larger than 4 GiB");
@@ -229,14 +248,8 @@ MeshData gltf_mesh_primitives(const tinygltf::Model& model, const std::string& n
 
 namespace {
 
-std::vector<uint8_t> read_bytes(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw std::runtime_error(path.string() + ": no such file");
-  std::ifstream in(path, std::ios::binary);
-  std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (!in.good() && !in.eof()) throw std::runtime_error(path.string() + ": cannot read the file");
-  return bytes;
-}
+std::string read_bytes(const std::filesystem::path& path) { return read_whole_file(path, kMaxDataFileBytes); }
+const uint8_t* data_of(const std::string& bytes) { return reinterpret_cast<const uint8_t*>(bytes.data()); }
 
 }  // namespace
 
@@ -258,7 +271,7 @@ std::shared_ptr<const tinygltf::Model> load_gltf_model(const std::filesystem::pa
       if (auto model = cached.model.lock()) return model;
   }
   const auto bytes = read_bytes(path);
-  auto model = parse_gltf_model(bytes.data(), bytes.size(), path.string(), path.parent_path());
+  auto model = parse_gltf_model(data_of(bytes), bytes.size(), path.string(), path.parent_path());
   if (!ec) {
     std::lock_guard lock(mutex);
     cached = {path, size, time, model};
@@ -272,7 +285,7 @@ MeshData load_gltf_mesh(const std::filesystem::path& path, int mesh, int primiti
 
 MeshData load_gltf_meshes(const std::filesystem::path& path) {
   const auto bytes = read_bytes(path);
-  return parse_gltf_meshes(bytes.data(), bytes.size(), path.string(), path.parent_path());
+  return parse_gltf_meshes(data_of(bytes), bytes.size(), path.string(), path.parent_path());
 }
 
 }  // namespace glint

@@ -1,6 +1,7 @@
 // Synthesized textures kept on disk between runs, keyed by everything the result depends on: the
 // example file's bytes, every synthesis option and the algorithm's version. The folder is
-// $GLINT_CACHE_DIR when set, else $XDG_CACHE_HOME/glint/synth, else ~/.cache/glint/synth.
+// $GLINT_CACHE_DIR when set, else $XDG_CACHE_HOME/glint/synth, else ~/.cache/glint/synth (else a
+// private folder in the temporary folder); an entry is used only while its seal matches.
 #pragma once
 
 #include "glint/kits/texturing/texture_synthesis.h"

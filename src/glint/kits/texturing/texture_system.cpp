@@ -1,6 +1,9 @@
 #include "glint/kits/texturing/texture_system.h"
 
+#include "glint/contract/files.h"
 #include "glint/contract/plugin.h"
+#include "glint/kits/texturing/file_cache.h"
+#include "glint/render/image_io.h"
 
 #include <OpenImageIO/Imath.h>
 #include <OpenImageIO/color.h>
@@ -15,7 +18,6 @@
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace glint {
 namespace {
@@ -23,14 +25,6 @@ namespace {
 constexpr const char* kLinear = "lin_srgb";  // glint's scene-linear space in its OCIO config
 
 std::filesystem::path ocio_config() { return data_directory() / "ocio" / "config.ocio"; }
-
-// Where converted textures are kept between runs: $GLINT_TEXTURE_CACHE, else the user's cache.
-std::filesystem::path cache_folder() {
-  if (const char* dir = std::getenv("GLINT_TEXTURE_CACHE"); dir && *dir) return dir;
-  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return std::filesystem::path(xdg) / "glint" / "textures";
-  if (const char* home = std::getenv("HOME"); home && *home) return std::filesystem::path(home) / ".cache" / "glint" / "textures";
-  return std::filesystem::temp_directory_path() / "glint-textures";
-}
 
 OIIO::TextureOpt::Wrap oiio_wrap(TextureWrap w) {
   switch (w) {
@@ -48,6 +42,7 @@ OIIO::ImageSpec read_spec(const std::filesystem::path& path) {
                              (std::filesystem::exists(path) ? ": not a file" : ": no such file"));
   auto in = OIIO::ImageInput::open(path.string());
   if (!in) throw std::runtime_error("cannot read image " + path.string() + ": " + OIIO::geterror());
+  check_image_size(path, in->spec().width, in->spec().height, in->spec().nchannels);
   return in->spec();
 }
 
@@ -98,17 +93,14 @@ void make_texture_file(const std::filesystem::path& in, const std::filesystem::p
     config.attribute("maketx:outcolorspace", kLinear);
     config.attribute("maketx:colorconfig", ocio_config().string());
   }
-  // Written under a temporary name and renamed: a reader never sees half a texture.
-  std::filesystem::path tmp = out;
-  tmp.replace_filename("." + out.filename().string() + ".tmp-" + std::to_string(getpid()) + ".exr");
+  // Written under an exclusive temporary name and renamed: a reader never sees half a texture.
+  TemporaryFile tmp(out);
   std::ostringstream log;
   const auto mode = environment ? OIIO::ImageBufAlgo::MakeTxEnvLatl : OIIO::ImageBufAlgo::MakeTxTexture;
-  if (!OIIO::ImageBufAlgo::make_texture(mode, in.string(), tmp.string(), config, &log)) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
+  config.attribute("maketx:fileformatname", "exr");
+  if (!OIIO::ImageBufAlgo::make_texture(mode, in.string(), tmp.path().string(), config, &log))
     throw std::runtime_error("cannot make a texture of " + in.string() + ": " + OIIO::geterror());
-  }
-  std::filesystem::rename(tmp, out);
+  tmp.commit();
 }
 
 struct TextureSystem::Impl {
@@ -150,14 +142,14 @@ const TextureFile& TextureSystem::open(const std::filesystem::path& path, const 
     std::ostringstream key;
     key << absolute.string() << '|' << std::filesystem::file_size(path) << '|'
         << std::filesystem::last_write_time(path).time_since_epoch().count() << '|' << space << "|1";
-    const auto folder = cache_folder();
-    std::error_code ec;
-    std::filesystem::create_directories(folder, ec);
-    if (ec) throw std::runtime_error("cannot create the texture cache " + folder.string() + ": " + ec.message());
+    const auto folder = file_cache_folder("GLINT_TEXTURE_CACHE", "textures");
     char name[40];
     std::snprintf(name, sizeof name, "%016zx.exr", std::hash<std::string>()(key.str()));
     file->resolved = folder / (absolute.stem().string() + "-" + name);
-    if (!std::filesystem::exists(file->resolved)) make_texture_file(path, file->resolved, colorspace);
+    if (!cache_entry_sealed(file->resolved, key.str())) {
+      make_texture_file(path, file->resolved, colorspace);
+      seal_cache_entry(file->resolved, key.str());
+    }
   }
   const OIIO::ImageSpec spec = read_spec(file->resolved);
   file->width = spec.width, file->height = spec.height, file->channels = spec.nchannels;
