@@ -35,7 +35,9 @@ if(POVRAY)
     add_test(NAME pov.${_name}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/pov/compare_pov.py --glint $<TARGET_FILE:glint_app>
                      --scene ${PROJECT_SOURCE_DIR}/${_scene}.json --threshold 0.0005 --resolution 160x120)
-    set_tests_properties(pov.${_name} PROPERTIES LABELS pov TIMEOUT 300)
+    # teapot_grid reads the bundled teapot from scenes/, outside its own folder.
+    set_tests_properties(pov.${_name} PROPERTIES LABELS pov TIMEOUT 300
+                         ENVIRONMENT "GLINT_ALLOW_PATH=${PROJECT_SOURCE_DIR}/scenes")
   endforeach()
   # Solid noise patterns: glint's noise is not POV-Ray's point by point, so their statistics.
   add_test(NAME pov.pattern_statistics

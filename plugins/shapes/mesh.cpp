@@ -38,10 +38,10 @@ std::unique_ptr<Shape> make_mesh(const Params& p) {
   if (p.has("mesh") && !p.has("file")) p.fail("mesh", "selects a mesh of a glTF \"file\"");
   MeshData data;
   if (p.has("file")) {
+    const std::filesystem::path file = p.get_path("file");
     try {
-      data = p.has("mesh") ? load_gltf_mesh(p.get_path("file"), int(p.get_int("mesh")),
-                                            p.has("primitive") ? int(p.get_int("primitive")) : -1)
-                           : load_gltf_meshes(p.get_path("file"));
+      data = p.has("mesh") ? load_gltf_mesh(file, int(p.get_int("mesh")), p.has("primitive") ? int(p.get_int("primitive")) : -1)
+                           : load_gltf_meshes(file);
     } catch (const std::exception& e) {
       p.fail("file", e.what());
     }

@@ -291,8 +291,9 @@ std::unique_ptr<Shape> make_subdiv(const Params& p) {
     p.fail(p.has("file") ? "positions" : "file", "give either \"file\" (glTF) or an inline cage (\"positions\")");
   Cage cage;
   if (p.has("file")) {
+    const std::filesystem::path file = p.get_path("file");
     try {
-      cage = cage_from_gltf(load_gltf_meshes(p.get_path("file")));
+      cage = cage_from_gltf(load_gltf_meshes(file));
     } catch (const std::exception& e) {
       p.fail("file", e.what());
     }

@@ -97,7 +97,7 @@ class Errors(TempDirTest):
     def test_missing_file(self):
         out = glint("render", self.dir / "nope.json", "-o", self.dir / "out")
         self.assertEqual(out.returncode, 2)
-        self.assertIn(f"{self.dir}/nope.json: cannot open scene file: No such file or directory", out.stderr)
+        self.assertIn(f"{self.dir}/nope.json: no such file", out.stderr)
 
     def test_exact_messages(self):
         self.check('{"camera": {"type": "pinhole", "fov": 200}}', '1: "fov" must be in (0, 180), not 200')
@@ -107,7 +107,7 @@ class Errors(TempDirTest):
         self.check('{"camera": {"type": "pinhole", "position": [0, 0, 0], "look_at": [0, 0, 0]}}',
                    '1: "look_at": is the camera position')
         self.check('{"camera": {"type": "pinhole"},\n"shapes": [{"type": "mesh", "file": "missing.glb"}]}',
-                   f'2: "file": {self.dir}/missing.glb: no such file')
+                   f'2: "file": cannot read {self.dir}/missing.glb: no such file')
         self.check('{"camera": {"type": "pinhole"},\n"backgroud": 1}',
                    '2: unknown top-level key "backgroud" (did you mean "background"?) (known: film, ')
         self.check('{"camera": {"type": "pinhole"},\n"materials": {"m": {"type": "mirorr"}}}',
@@ -521,7 +521,7 @@ class Gltf(TempDirTest):
         twin = self.write("twin.json", scene)
         for path in (gltf, twin):
             out = glint("render", path, "-o", self.dir, "--resolution", "160x120", "--spp", "2", "--format", "exr",
-                        "--quiet")
+                        "--quiet", "--allow-path", SOURCE / "scenes")  # the twin names the bundled file
             self.assertEqual(out.returncode, 0, out.stderr)
         cmp = glint("compare", self.dir / "gltf_scene.exr", self.dir / "twin.exr", "--threshold", "1e-5")
         self.assertEqual(cmp.returncode, 0, cmp.stdout + cmp.stderr)

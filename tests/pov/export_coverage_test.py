@@ -13,6 +13,8 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 GLINT = os.environ.get("GLINT", str(ROOT / "build" / "bin" / "glint"))
+# The scenes written here, in a temporary folder, name the bundled textures.
+os.environ["GLINT_ALLOW_PATH"] = str(ROOT / "scenes")
 sys.path.insert(0, str(ROOT / "tools"))
 import export_pov  # noqa: E402
 

@@ -259,7 +259,8 @@ class SynthesisCache : public ::testing::Test {
   }
   std::vector<std::filesystem::path> entries() const {
     std::vector<std::filesystem::path> out;
-    for (const auto& e : std::filesystem::directory_iterator(dir_ / "cache")) out.push_back(e.path());
+    for (const auto& e : std::filesystem::directory_iterator(dir_ / "cache"))
+      if (e.path().extension() != ".seal") out.push_back(e.path());
     return out;
   }
   std::filesystem::path dir_;
@@ -296,6 +297,14 @@ TEST_F(SynthesisCache, SecondLoadReusesTheEntryAndACorruptOneIsMadeAgain) {
   EXPECT_TRUE(remade.generated);
   const Image second = read_image(remade.file);
   EXPECT_EQ(second.pixels, first.pixels);
+
+  // A planted entry (a whole image of the right size, but not the one glint sealed) is made again.
+  std::filesystem::path other;
+  for (const auto& e : entries())
+    if (e != files[0]) other = e;
+  std::filesystem::copy_file(other, files[0], std::filesystem::copy_options::overwrite_existing);
+  EXPECT_TRUE(cached_synthesis(dir_ / "example.png", o).generated);
+  EXPECT_EQ(read_image(files[0]).pixels, first.pixels);
 
   // The texture shows the cached pixels, sRGB-decoded (the example is an 8-bit PNG): the nearest
   // texel when unfiltered (the filtered lookup interpolates bicubically, so is not exact there).

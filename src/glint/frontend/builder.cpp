@@ -130,7 +130,7 @@ void describe_into(SceneDescription& d, const std::shared_ptr<const Document>& d
         child = Document::parse_file(path);
       } catch (const SceneError& e) {
         if (e.where().line > 0) throw;
-        inc.fail("cannot include " + path.string() + ": " + e.message());
+        inc.fail("cannot include " + entry.get<std::string>() + ": " + e.message());
       }
       chain.push_back(canonical);
       describe_into(d, child, chain);

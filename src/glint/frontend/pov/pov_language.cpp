@@ -496,7 +496,7 @@ void Parser::include(const std::string& name, const SourceLocation& where) {
   for (size_t i = 0; i < dirs.size() && found.empty(); ++i) {
     const std::filesystem::path p = std::filesystem::path(name).is_absolute() ? std::filesystem::path(name) : dirs[i] / name;
     std::error_code ec;
-    if (std::filesystem::is_regular_file(p, ec)) {
+    if (std::filesystem::exists(p, ec) && !std::filesystem::is_directory(p, ec)) {  // a FIFO is found, then refused
       found = p;
       standard = i >= own;
     }
