@@ -105,7 +105,8 @@ std::unique_ptr<Shape> make_bezier_patch(const Params& p) {
     for (Vec3& q : patches[i].points) {
       q = to_world.point(q);
       if (!is_finite(q) || max_component(glm::abs(q)) > kMaxCoordinate)
-        p.fail(source, "patch " + std::to_string(i) + " has a control point that is not finite or lies beyond 1e30");
+        p.fail(source, "patch " + std::to_string(i) + " has a control point that is not finite or lies beyond " +
+                             kMaxCoordinateText);
     }
 
   std::vector<bezier::Steps> steps(patches.size());

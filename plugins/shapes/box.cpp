@@ -8,10 +8,13 @@ namespace {
 class Box final : public AnalyticShape {
  public:
   explicit Box(const Params& p) : AnalyticShape(p.get_transform("transform")) {
-    box_.lo = glm::min(p.get_vec3("min"), p.get_vec3("max"));
-    box_.hi = glm::max(p.get_vec3("min"), p.get_vec3("max"));
-    for (int a = 0; a < 3; ++a)
+    box_.lo = p.get_vec3("min");
+    box_.hi = p.get_vec3("max");
+    for (int a = 0; a < 3; ++a) {
+      if (box_.lo[a] > box_.hi[a])
+        p.fail("max", std::string("is below \"min\" in ") + "xyz"[a] + ": an inverted box (glint's corners are ordered)");
       if (box_.lo[a] == box_.hi[a]) p.fail("max", "the box has no volume (min and max share a coordinate)");
+    }
   }
 
   Bounds3 object_bounds() const override { return box_; }

@@ -32,7 +32,7 @@ add_test(NAME cli.StudioColour COMMAND ${Python3_EXECUTABLE} -m unittest -v stud
 set_tests_properties(cli.StudioColour PROPERTIES ENVIRONMENT "${_cli_env}" TIMEOUT 300)
 
 # Hostile input and faults: the read scope, non-files, failing writes, planted links, collisions.
-foreach(_case ReadScope NotFiles Writes Collisions Compare Messages)
+foreach(_case ReadScope NotFiles Writes Collisions Compare Meaning Messages)
   add_test(NAME hostile.${_case} COMMAND ${Python3_EXECUTABLE} -m unittest -v hostile_test.${_case}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(hostile.${_case} PROPERTIES ENVIRONMENT "${_cli_env}" TIMEOUT 300)

@@ -2,6 +2,7 @@
 are not files, writes that fail part-way, links planted at outputs, outputs that collide, parts
 merged over themselves, NaN images compared, terminal escapes in messages. Each case checks the
 exact message and that nothing is left behind."""
+import json
 import os
 import resource
 import signal
@@ -180,6 +181,31 @@ class Compare(TempDirTest):
         self.assertIn("FAIL: 1 values are NaN or infinite", out.stdout)
         out = glint("compare", self.dir / "a.exr", self.dir / "b.exr", "--threshold", "nan")
         self.assertEqual(out.returncode, 1)
+
+
+class Meaning(TempDirTest):
+    def test_a_camera_or_material_defined_again_through_an_include_is_named_with_both_places(self):
+        base = small_scene()
+        self.write("base.json", base)
+        scene = self.write("a.json", {"include": ["base.json"], "camera": base["camera"],
+                                      "materials": {"red": {"type": "phong", "color": [0.1, 0.8, 0.1]}}})
+        out = glint("render", scene, "-o", self.dir / "out", "--quiet")
+        self.assertEqual(out.returncode, 0, out.stderr)
+        base_path = self.dir / "base.json"
+        self.assertIn(f'{scene}:{line_of(scene, "camera")}: warning: this "camera" replaces the one at '
+                      f'{base_path}:{line_of(base_path, "camera")}', out.stderr)
+        self.assertIn(f'{scene}:{line_of(scene, "red")}: warning: material "red" replaces the one at '
+                      f'{base_path}:{line_of(base_path, "red")}', out.stderr)
+
+    def test_the_scene_hash_covers_the_files_a_scene_reads(self):
+        scene = self.write("a.json", textured_scene("chart.png"))
+        chart = self.dir / "chart.png"
+        chart.write_bytes(CHART.read_bytes())
+        first = glint("info", "--json", scene).stdout
+        chart.write_bytes(CHART.read_bytes() + b"\0")  # the same image, other bytes
+        second = glint("info", "--json", scene).stdout
+        h1, h2 = (json.loads(t)["scenes"][0]["hash"] for t in (first, second))
+        self.assertNotEqual(h1, h2)
 
 
 class Messages(TempDirTest):

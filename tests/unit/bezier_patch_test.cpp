@@ -240,10 +240,10 @@ TEST(BezierPatch, BadInputIsAnErrorAtItsParameter) {
   EXPECT_NE(scene_error(with_shape(R"({"type": "bezier_patch", "material": "m"})")).find("give either"),
             std::string::npos);
   std::string far = "[";
-  for (int i = 0; i < 48; ++i) far += std::string(i ? ", " : "") + (i == 7 ? "1e20" : "0");
+  for (int i = 0; i < 48; ++i) far += std::string(i ? ", " : "") + (i == 7 ? "1e5" : "0");
   EXPECT_NE(scene_error(with_shape(R"({"type": "bezier_patch", "material": "m", "points": )" + far +
                                    R"(], "transform": [{"scale": 1e15}]})"))
-                .find("not finite or lies beyond 1e30"),
+                .find("not finite or lies beyond 1e18"),
             std::string::npos);
 }
 

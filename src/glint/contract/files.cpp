@@ -217,12 +217,22 @@ TemporaryFile::TemporaryFile(const fs::path& target) : target_(target) {
   for (int attempt = 0; attempt < 16 && fd_ < 0; ++attempt) {
     temp_ = dir / (temporary_prefix(target) + std::to_string(getpid()) + "-" + random_hex() +
                    target.extension().string());
+    // Registered before it exists: a signal between the two must still find it.
+    slot_ = claim_slot(temp_);
     fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
-    if (fd_ < 0 && errno != EEXIST)
-      throw std::runtime_error("cannot write " + target.string() + ": " + error_text(errno));
+    if (fd_ >= 0) break;
+    const int err = errno;
+    release_slot(slot_);
+    slot_ = -1;
+    if (err != EEXIST) {
+      temp_.clear();
+      throw std::runtime_error("cannot write " + target.string() + ": " + error_text(err));
+    }
   }
-  if (fd_ < 0) throw std::runtime_error("cannot write " + target.string() + ": no free temporary name");
-  slot_ = claim_slot(temp_);
+  if (fd_ < 0) {
+    temp_.clear();
+    throw std::runtime_error("cannot write " + target.string() + ": no free temporary name");
+  }
 }
 
 TemporaryFile::~TemporaryFile() {

@@ -5,6 +5,7 @@
 #include "glint/contract/suggestion.h"
 
 #include <charconv>
+#include <cmath>
 #include <sstream>
 
 namespace glint {
@@ -19,6 +20,9 @@ std::string format_number(double v) {
 // What a JSON value is, for "must be X, not Y" messages.
 std::string describe_value(const Json& j) {
   if (j.is_string()) return "string \"" + j.get<std::string>() + "\"";
+  if (j.is_number_float() && std::isfinite(j.get<double>()) && j.get<double>() == std::floor(j.get<double>()) &&
+      std::abs(j.get<double>()) < 1e15)
+    return format_number(j.get<double>()) + ".0";  // written with a fraction: not an integer in JSON
   if (j.is_number()) return format_number(j.get<double>());
   if (j.is_array()) return "an array of " + std::to_string(j.size());
   if (j.is_object()) return "an object";
@@ -189,13 +193,17 @@ void Params::validate(const ParamSpec& p, const Node& v) const {
       // Embree traces in float: a coordinate past its range cannot be intersected.
       if (std::abs(e.get<double>()) > kMaxCoordinate)
         Node{&e, v.document}.fail(key + " has " + format_number(e.get<double>()) +
-                                  ", beyond the coordinates glint can trace (magnitude up to 1e30)");
+                                  ", beyond the coordinates glint can trace (magnitude up to " + kMaxCoordinateText + ")");
     }
   };
   switch (p.type) {
     case ParamType::Float:
       if (!j.is_number()) type_error("a number");
       check_range(v);
+      // A length, a size or an intensity past this overflows float when squared.
+      if (std::abs(j.get<double>()) > kMaxCoordinate)
+        v.fail(key + " has " + format_number(j.get<double>()) + ", beyond the magnitudes glint can trace (up to " +
+               kMaxCoordinateText + ")");
       break;
     case ParamType::Int:
       if (!j.is_number_integer()) type_error("an integer");

@@ -44,9 +44,10 @@ enum class ParamType {
 
 std::string_view to_string(ParamType type);
 
-// The largest coordinate a scene may hold: rays are traced in float (up to 3.4e38), and there
-// must be room left for transforms and ray offsets.
-inline constexpr double kMaxCoordinate = 1e30;
+// The largest coordinate (or length, or size) a scene may hold: Embree traces rays in float and
+// refuses origins past 1.8e18, and a value past this overflows float when squared.
+inline constexpr double kMaxCoordinate = 1e18;
+inline constexpr const char* kMaxCoordinateText = "1e18";
 
 struct Range {
   double lo = -kInfinity, hi = kInfinity;

@@ -56,6 +56,12 @@ Color read_ambient_light(const SceneDescription& d) {
 // here, and some (CSG) cost more than linearly in their depth.
 constexpr int kMaxPluginNesting = 64;
 
+// Embree holds geometry and rays in float and refuses rays beyond about 1.8e18; past
+// kMaxCoordinate a scene is refused where it says so, not by Embree's assertion mid-render.
+bool beyond_float_range(const Vec3& v) {
+  return !(std::abs(v.x) <= kMaxCoordinate && std::abs(v.y) <= kMaxCoordinate && std::abs(v.z) <= kMaxCoordinate);
+}
+
 struct NestingGuard {
   int& depth;
   NestingGuard(SceneBuildContext& c, const Node& value) : depth(c.nesting_) {
@@ -142,12 +148,23 @@ void describe_into(SceneDescription& d, const std::shared_ptr<const Document>& d
                            std::pair{"integrator", &d.integrator}, std::pair{"background", &d.background},
                            std::pair{"ambient_light", &d.ambient_light}}) {
     const Node n = root.member(key);
-    if (!n.json->is_null()) *slot = n;
+    if (n.json->is_null()) continue;
+    if (!slot->json->is_null())  // the including file, or a later include, wins: say so
+      d.warnings.push_back(n.location().str() + ": warning: this \"" + key + "\" replaces the one at " +
+                           slot->location().str());
+    *slot = n;
   }
   const Node materials = root.member("materials");
   if (!materials.json->is_null()) {
     if (!materials.json->is_object()) materials.fail("\"materials\" must be an object of named materials");
-    for (const auto& [name, m] : materials.json->items()) d.materials.emplace_back(name, Node{&m, document.get()});
+    for (const auto& [name, m] : materials.json->items()) {
+      const Node node{&m, document.get()};
+      for (const auto& [other, earlier] : d.materials)
+        if (other == name)
+          d.warnings.push_back(node.location().str() + ": warning: material \"" + name + "\" replaces the one at " +
+                               earlier.location().str());
+      d.materials.emplace_back(name, node);
+    }
   }
   for (const auto& [key, list] : {std::pair{"shapes", &d.shapes}, std::pair{"lights", &d.lights}}) {
     const Node n = root.member(key);
@@ -207,6 +224,9 @@ std::unique_ptr<Scene> build_scene(const SceneDescription& d, const Registry& re
     scene->materials[name] = m;
   }
   auto camera = registry.create<Camera>(d.camera, &context);
+  if (beyond_float_range(camera->position()))
+    d.camera.fail("the camera lies beyond " + std::string(kMaxCoordinateText) + " from the origin, further than " +
+                  "rays in float (Embree's) can start");
   context.set_camera(camera.get());
   scene->set_camera(std::move(camera));
 
@@ -220,6 +240,9 @@ std::unique_ptr<Scene> build_scene(const SceneDescription& d, const Registry& re
 
   for (const Node& n : d.shapes) {
     auto shape = context.shape(n);
+    if (const Bounds3 b = shape->bounds(); !b.empty() && (beyond_float_range(b.lo) || beyond_float_range(b.hi)))
+      n.fail("the shape reaches beyond " + std::string(kMaxCoordinateText) + " from the origin, further than " +
+             "Embree's float geometry holds");
     if (!shape->material() && !shape->has_part_materials())
       context.warn(n.location(), "shape has no \"material\"; it renders black");
     scene->add_shape(std::move(shape));
@@ -251,6 +274,17 @@ std::unique_ptr<Scene> build_scene(const SceneDescription& d, const Registry& re
   };
   mix(*d.document);
   for (const auto& doc : d.included) mix(*doc);
+  // And the bytes of every file the scene's plugins read (meshes, textures): parts rendered
+  // before a mesh changed do not merge with parts rendered after.
+  for (const auto& input : context.inputs()) {
+    std::string bytes;
+    try {
+      bytes = read_whole_file(input, kMaxDataFileBytes);
+    } catch (const std::exception&) {
+      bytes = "unreadable";
+    }
+    for (unsigned char c : input.string() + '\0' + bytes) hash = (hash ^ c) * 0x100000001b3ULL;
+  }
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
   scene->hash = hex;
@@ -313,6 +347,7 @@ SceneFile read_scene_file(const std::filesystem::path& file, const SceneReadOpti
   }
   for (const auto& a : assignments) document->apply_override(a);
   out.description = describe_json_scene(std::move(document));
+  out.warnings.insert(out.warnings.end(), out.description.warnings.begin(), out.description.warnings.end());
   return out;
 }
 

@@ -26,6 +26,7 @@ struct SceneDescription {
   Node film, camera, integrator, background, ambient_light;
   std::vector<std::pair<std::string, Node>> materials;  // named, in file order
   std::vector<Node> shapes, lights;
+  std::vector<std::string> warnings;  // a camera, film or material defined again by an include
 };
 
 // Command-line settings that win over the scene's.

@@ -223,11 +223,14 @@ unsigned Accel::add_instance(const Accel& prototype, const Transform& to_world, 
 
 void Accel::commit() { rtcCommitScene(impl_->scene); }
 
-// Embree requires finite float rays; a ray that does not fit in float hits nothing.
+// Embree asserts that a ray's origin and direction lie within ±1.844e18 (its FLT_LARGE) and
+// that tnear is not negative; a ray that does not fit hits nothing (the builder refuses scenes
+// that reach that far, so only a degenerate secondary ray gets here).
 bool traceable(const RTCRay& r) {
-  return std::isfinite(r.org_x) && std::isfinite(r.org_y) && std::isfinite(r.org_z) && std::isfinite(r.dir_x) &&
-         std::isfinite(r.dir_y) && std::isfinite(r.dir_z) && r.tnear >= 0 && !(r.tnear > r.tfar) &&
-         (r.dir_x != 0 || r.dir_y != 0 || r.dir_z != 0);
+  constexpr float kLarge = 1.8e18f;
+  const auto fits = [&](float v) { return std::abs(v) <= kLarge; };  // false for NaN
+  return fits(r.org_x) && fits(r.org_y) && fits(r.org_z) && fits(r.dir_x) && fits(r.dir_y) && fits(r.dir_z) &&
+         r.tnear >= 0 && !(r.tnear > r.tfar) && (r.dir_x != 0 || r.dir_y != 0 || r.dir_z != 0);
 }
 
 bool Accel::intersect(const Ray& ray, RawHit& out, bool shadow) const {

@@ -131,8 +131,10 @@ void ColorManager::check_display_view(const std::string& display, const std::str
     found = found || name == d;
   }
   if (!found) throw std::runtime_error("the OpenColorIO config has no display \"" + d + "\" (displays: " + list + ")");
-  const std::string v = view.empty() ? impl_->config->getDefaultView(d.c_str()) : view;
   const auto known = views(d);
+  if (known.empty())
+    throw std::runtime_error("display \"" + d + "\" of the OpenColorIO config has no views; choose another with --display");
+  const std::string v = view.empty() ? impl_->config->getDefaultView(d.c_str()) : view;
   if (std::find(known.begin(), known.end(), v) == known.end()) {
     list.clear();
     for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;

@@ -71,10 +71,12 @@ std::shared_ptr<Object> Parser::shape(const std::string& k) {
     comma();
     p["radius"] = float_expr();
   } else if (k == "box") {
-    o->type = "box";
-    p["min"] = json_vec(vector_expr());
+    o->type = "box";  // POV-Ray takes the two corners in either order
+    const Vec3 a = vector_expr();
     comma();
-    p["max"] = json_vec(vector_expr());
+    const Vec3 b = vector_expr();
+    p["min"] = json_vec(glm::min(a, b));
+    p["max"] = json_vec(glm::max(a, b));
   } else if (k == "cylinder") {
     o->type = "cylinder";
     p["base"] = json_vec(vector_expr());

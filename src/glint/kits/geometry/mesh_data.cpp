@@ -184,6 +184,12 @@ std::shared_ptr<const tinygltf::Model> parse_gltf_model(const uint8_t* data, siz
   while (first < size && std::isspace(data[first])) ++first;
   if (!binary && (first == size || data[first] != '{'))
     throw std::runtime_error(name + ": not a glTF file (neither a binary glTF header nor JSON)");
+  if (binary && size >= 8) {
+    uint32_t version = 0;
+    std::memcpy(&version, data + 4, 4);
+    if (version != 2)
+      throw std::runtime_error(name + ": a binary glTF of version " + std::to_string(version) + " (glint reads version 2)");
+  }
   const bool ok = binary ? loader.LoadBinaryFromMemory(model.get(), &err, &warn, data, unsigned(size), base_dir.string())
                          : loader.LoadASCIIFromString(model.get(), &err, &warn, reinterpret_cast<const char*>(data),
                                                       unsigned(size), base_dir.string());
@@ -193,6 +199,8 @@ std::shared_ptr<const tinygltf::Model> parse_gltf_model(const uint8_t* data, siz
   for (char& c : err)
     if (static_cast<unsigned char>(c) >= 0x80 || (c < 0x20 && c != '\n')) c = '?';  // no raw bytes in messages
   if (!ok) throw std::runtime_error(name + ": cannot read glTF: " + (err.empty() ? "unknown error" : err));
+  if (model->asset.version.rfind("2.", 0) != 0)
+    throw std::runtime_error(name + ": glTF version \"" + model->asset.version + "\" (glint reads 2.x)");
   return model;
 }
 

@@ -16,7 +16,8 @@ TriangleMesh::TriangleMesh(const MeshData& data, const Transform& to_world, cons
     const Vec3 w = to_world.point(data.positions[i]);
     if (!is_finite(w)) p.fail(source, "vertex " + std::to_string(i) + " is not finite (NaN or infinite)");
     if (max_component(glm::abs(w)) > kMaxCoordinate)
-      p.fail(source, "vertex " + std::to_string(i) + " lands beyond the coordinates glint can trace (magnitude up to 1e30)");
+      p.fail(source, "vertex " + std::to_string(i) + " lands beyond the coordinates glint can trace (magnitude up to " +
+                             kMaxCoordinateText + ")");
     for (int k = 0; k < 3; ++k) positions_.push_back(float(w[k]));
     bounds_.extend(Vec3(float(w.x), float(w.y), float(w.z)));
   }
