@@ -24,11 +24,15 @@ case $(basename "$fuzzer") in
         < <(find "$examples" -name '*.pov' -size -64k)
     fi ;;
 esac
+# A dictionary of the target's keys and hostile values, where the project has one.
+dict=$root/tests/fuzz/$(basename "$fuzzer" _fuzzer).dict
+dict_flag=()
+[[ -f $dict ]] && dict_flag=(-dict="$dict")
 log="$artifacts/$(basename "$fuzzer").log"
 status=0
 # -timeout only catches a true hang (every input is capped to milliseconds of work); it is
 # generous so that a loaded machine under the sanitizers never trips it.
-"$fuzzer" "$corpus" -runs="$runs" -seed=1 -max_len=65536 -timeout=300 -rss_limit_mb=4096 \
+"$fuzzer" "$corpus" "${dict_flag[@]}" -runs="$runs" -seed=1 -max_len=65536 -timeout=300 -rss_limit_mb=4096 \
   -artifact_prefix="$artifacts/" -print_final_stats=1 >"$log" 2>&1 || status=$?
 # The last coverage line and the final statistics; the whole log on failure.
 if ((status)); then cat "$log"; else grep -a -E '^#[0-9]+' "$log" | tail -1; grep -a '^stat::' "$log"; fi

@@ -40,7 +40,7 @@ def last_error(out):
 
 class ReadScope(TempDirTest):
     def test_a_texture_outside_the_scene_folder_is_refused_unless_allowed(self):
-        scene = self.write("scene/a.json", textured_scene("../../" + os.path.relpath(CHART, self.dir)))
+        scene = self.write("scene/a.json", textured_scene(os.path.relpath(CHART, self.dir / "scene")))
         out = glint("render", scene, "-o", self.dir / "out", "--quiet")
         self.assertEqual(out.returncode, 2, out.stderr)
         self.assertEqual(last_error(out), f'{scene}:{line_of(scene, "chart.png")}: "file": {CHART.resolve()} lies outside the folders the '
