@@ -73,7 +73,11 @@ class Translator {
     if (model_.scenes.empty()) fail("", "has no scene, so no camera to render from");
     const int s = model_.defaultScene >= 0 ? model_.defaultScene : 0;
     if (size_t(s) >= model_.scenes.size()) fail("", "the default scene " + std::to_string(s) + " does not exist");
-    for (int n : model_.scenes[size_t(s)].nodes) visit(n, Mat4(1.0), 0);
+    const auto& roots = model_.scenes[size_t(s)].nodes;
+    if (gltf_node_placements(model_, roots, kMaxGltfPlacements) > kMaxGltfPlacements)
+      fail("", "the node graph places more than " + std::to_string(kMaxGltfPlacements) +
+                   " nodes (nodes shared by many parents multiply)");
+    for (int n : roots) visit(n, Mat4(1.0), 0);
     if (!camera_found_)
       fail("", orthographic_seen_ ? "has no perspective camera in its default scene (orthographic cameras are not "
                                     "supported)"
@@ -107,18 +111,11 @@ class Translator {
     return std::string(kind) + " " + std::to_string(index) + (name.empty() ? "" : " \"" + name + "\"");
   }
 
-  size_t placements_ = 0;
-
   void visit(int index, const Mat4& parent, int depth) {
     if (index < 0 || size_t(index) >= model_.nodes.size()) fail("", "node " + std::to_string(index) + " does not exist");
     const auto& node = model_.nodes[size_t(index)];
     const std::string node_label = label("node", size_t(index), node.name);
     if (depth > 256) fail(node_label, "the node hierarchy is deeper than 256 (a cycle?)");
-    // A node shared by many parents is placed once per path to it: a small file can ask for 2^256.
-    constexpr size_t kMaxPlacements = size_t(1) << 20;
-    if (++placements_ > kMaxPlacements)
-      fail(node_label, "the node graph places more than " + std::to_string(kMaxPlacements) +
-                           " nodes (nodes shared by many parents multiply)");
     const Mat4 world = parent * gltf_local_matrix(node);  // the parent's frame holds the child's
     if (node.camera >= 0) camera(node.camera, world, node_label);
     if (node.mesh >= 0) mesh(node.mesh, world, node_label);

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace tinygltf {
 class Model;
@@ -22,6 +23,14 @@ std::shared_ptr<const tinygltf::Model> parse_gltf_model(const uint8_t* data, siz
 // The same from a file. While a caller holds the model of the last file read (and its size and
 // time are unchanged) it is handed out again, so the mesh shapes of one glTF scene parse it once.
 std::shared_ptr<const tinygltf::Model> load_gltf_model(const std::filesystem::path& path);
+
+// The node placements a glTF scene may expand to: a node shared by several parents is placed once
+// per path to it, so 40 nodes can ask for 2^40.
+inline constexpr uint64_t kMaxGltfPlacements = uint64_t(1) << 20;
+// How many placements the node graph under roots expands to, counted in time linear in the
+// graph (each node once), and at most cap + 1. Missing nodes and paths deeper than 256 count
+// once: visiting the graph reports them.
+uint64_t gltf_node_placements(const tinygltf::Model& model, const std::vector<int>& roots, uint64_t cap);
 
 // A node's local matrix: its "matrix", or translation * rotation * scale (glTF 2.0, 5.25).
 Mat4 gltf_local_matrix(const tinygltf::Node& node);

@@ -34,15 +34,12 @@ void MeshData::append(const MeshData& other, const Transform& t) {
 
 namespace {
 
-// An accessor's elements (2^28: 3 GiB of positions as doubles) and the node placements a file's
-// node graph may expand to (a node shared by many parents is placed once per path to it).
+// An accessor's elements (2^28: 3 GiB of positions as doubles).
 constexpr size_t kMaxAccessorCount = size_t(1) << 28;
-constexpr size_t kMaxNodePlacements = size_t(1) << 20;
 
 struct GltfReader {
   const tinygltf::Model& model;
   std::string file;
-  mutable size_t placements = 0;
 
   [[noreturn]] void fail(const std::string& what) const { throw std::runtime_error(file + ": " + what); }
 
@@ -128,9 +125,6 @@ struct GltfReader {
   void visit(int index, const Transform& parent, MeshData& out, int depth) const {
     if (index < 0 || size_t(index) >= model.nodes.size()) fail("node " + std::to_string(index) + " does not exist");
     if (depth > 256) fail("the node hierarchy is deeper than 256 (a cycle?)");
-    if (++placements > kMaxNodePlacements)
-      fail("the node graph places more than " + std::to_string(kMaxNodePlacements) +
-           " nodes (nodes shared by many parents multiply)");
     const auto& node = model.nodes[index];
     const Transform t = parent * Transform(gltf_local_matrix(node));
     if (node.mesh >= 0) {
@@ -214,7 +208,11 @@ MeshData parse_gltf_meshes(const uint8_t* data, size_t size, const std::string& 
     if (!model.scenes.empty()) {
       const int s = model.defaultScene >= 0 ? model.defaultScene : 0;
       if (size_t(s) >= model.scenes.size()) reader.fail("the default scene does not exist");
-      for (int n : model.scenes[size_t(s)].nodes) reader.visit(n, Transform(), out, 0);
+      const auto& roots = model.scenes[size_t(s)].nodes;
+      if (gltf_node_placements(model, roots, kMaxGltfPlacements) > kMaxGltfPlacements)
+        reader.fail("the node graph places more than " + std::to_string(kMaxGltfPlacements) +
+                    " nodes (nodes shared by many parents multiply)");
+      for (int n : roots) reader.visit(n, Transform(), out, 0);
     } else {
       for (const auto& mesh : model.meshes)
         for (const auto& prim : mesh.primitives) out.append(reader.primitive(prim), Transform());
@@ -224,6 +222,29 @@ MeshData parse_gltf_meshes(const uint8_t* data, size_t size, const std::string& 
   }
   if (out.indices.empty()) reader.fail("holds no triangles");
   return out;
+}
+
+namespace {
+
+uint64_t placements_under(const tinygltf::Model& model, int node, int depth, uint64_t cap, std::vector<uint64_t>& memo) {
+  if (node < 0 || size_t(node) >= model.nodes.size() || depth > 256) return 1;
+  constexpr uint64_t kOnPath = ~uint64_t(0);  // a cycle: counted once, reported by the visit
+  if (memo[size_t(node)] == kOnPath) return 1;
+  if (memo[size_t(node)]) return memo[size_t(node)];
+  memo[size_t(node)] = kOnPath;
+  uint64_t total = 1;
+  for (int child : model.nodes[size_t(node)].children)
+    total = std::min(total + placements_under(model, child, depth + 1, cap, memo), cap + 1);
+  return memo[size_t(node)] = total;
+}
+
+}  // namespace
+
+uint64_t gltf_node_placements(const tinygltf::Model& model, const std::vector<int>& roots, uint64_t cap) {
+  std::vector<uint64_t> memo(model.nodes.size(), 0);
+  uint64_t total = 0;
+  for (int root : roots) total = std::min(total + placements_under(model, root, 0, cap, memo), cap + 1);
+  return total;
 }
 
 Mat4 gltf_local_matrix(const tinygltf::Node& node) {
