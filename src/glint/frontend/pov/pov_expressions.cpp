@@ -341,6 +341,15 @@ Value Parser::color_literal(bool bare_float_is_rgb) {
 double Parser::float_expr_additive() { return as_float(additive()); }
 
 Value Parser::primary() {
+  // Expressions descend recursively; past this depth (no scene nests so deep) it is an error, not
+  // a stack overflow. Braces and parentheses are limited by the lexer; keyword chains are not.
+  constexpr int kMaxExpressionDepth = 256;
+  struct Depth {
+    int& d;
+    ~Depth() { --d; }
+  } depth{++expression_depth_};
+  if (expression_depth_ > kMaxExpressionDepth)
+    fail("expressions nest more than " + std::to_string(kMaxExpressionDepth) + " deep");
   const Token t = peek();
   if (t.kind == TokenKind::Number) {
     next();
@@ -382,9 +391,11 @@ Value Parser::primary() {
   if (w == "image_width") return next(), Value::number(options_.image_width);
   if (w == "image_height") return next(), Value::number(options_.image_height);
   if (w == "version") return next(), Value::number(scene_.version);
-  if (w == "color" || w == "colour" || w.rfind("rgb", 0) == 0 || w.rfind("srgb", 0) == 0 || w == "red" ||
-      w == "green" || w == "blue" || w == "filter" || w == "transmit")
-    return color_literal(w.rfind("rgb", 0) == 0 || w.rfind("srgb", 0) == 0);
+  // The colour keywords exactly: an identifier that merely starts with "rgb" (rgb_white) is not one.
+  static const std::set<std::string> kRgbWords = {"rgb", "rgbf", "rgbt", "rgbft", "srgb", "srgbf", "srgbt", "srgbft"};
+  if (w == "color" || w == "colour" || kRgbWords.count(w) || w == "red" || w == "green" || w == "blue" ||
+      w == "filter" || w == "transmit")
+    return color_literal(kRgbWords.count(w) > 0);
 
   bool found = false;
   Value b = builtin(w, found);

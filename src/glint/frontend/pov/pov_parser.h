@@ -229,6 +229,7 @@ class Parser {
   std::map<int, uint64_t> random_streams_;
   std::vector<Vec3> mesh_normals_;  // the corner normals of the mesh being read
   int macro_depth_ = 0;
+  int expression_depth_ = 0;  // primary() inside primary(): `color color color ...` recurses
   int no_greater_ = 0;
   size_t directive_guard_ = 0;  // directives in frames up to this depth wait (DirectiveGuard)          // inside <...> a '>' ends the vector, not a comparison
   uint64_t steps_ = 0;
