@@ -32,4 +32,13 @@ export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/tests/sanitizers/lsan.sup
 # tests.
 asan_exclude=(-LE "kill${exclude[1]:+|${exclude[1]}}"
               -E "^(Subdiv\.LoopIcosahedronIsClosedAndSmooth|pov\.export_coverage)$")
-(cd "$root/build-asan" && ctest --output-on-failure -j2 "${asan_exclude[@]}")
+# LeakSanitizer's tracer itself can crash at a process's exit ("Tracer caught signal 11"), rarely and
+# in a different test each time, after the test has passed. A run where that happened gets one
+# rerun of its failed tests, leak checks still on; any other failure stands.
+mkdir -p "$root/build-asan/Testing"
+log="$root/build-asan/Testing/sanitizer-run.log"
+if ! (cd "$root/build-asan" && ctest --output-on-failure -j2 "${asan_exclude[@]}" 2>&1 | tee "$log"; exit "${PIPESTATUS[0]}"); then
+  grep -q "LeakSanitizer has encountered a fatal error" "$log" || exit 1
+  echo "== LeakSanitizer's tracer crashed: rerunning the failed tests once =="
+  (cd "$root/build-asan" && ctest --output-on-failure --rerun-failed)
+fi

@@ -341,15 +341,8 @@ Value Parser::color_literal(bool bare_float_is_rgb) {
 double Parser::float_expr_additive() { return as_float(additive()); }
 
 Value Parser::primary() {
-  // Expressions descend recursively; past this depth (no scene nests so deep) it is an error, not
-  // a stack overflow. Braces and parentheses are limited by the lexer; keyword chains are not.
-  constexpr int kMaxExpressionDepth = 256;
-  struct Depth {
-    int& d;
-    ~Depth() { --d; }
-  } depth{++expression_depth_};
-  if (expression_depth_ > kMaxExpressionDepth)
-    fail("expressions nest more than " + std::to_string(kMaxExpressionDepth) + " deep");
+  // Braces and parentheses are limited by the lexer; keyword chains (`color color ...`) are not.
+  const Nesting nesting(*this, "expressions");
   const Token t = peek();
   if (t.kind == TokenKind::Number) {
     next();

@@ -291,7 +291,15 @@ double Parser::condition() {
   return float_expr();
 }
 
+Parser::Nesting::Nesting(Parser& p, const char* what) : parser(p) {
+  if (++parser.nesting_ > kMax) {
+    --parser.nesting_;
+    parser.fail(std::string(what) + " nest more than " + std::to_string(kMax) + " deep");
+  }
+}
+
 void Parser::directive(const Token& t) {
+  const Nesting nesting(*this, "directives and expressions");
   const std::string& d = t.text;
   if (d == "declare" || d == "local") return declare(d == "local");
   if (d == "include") {
@@ -385,20 +393,23 @@ void Parser::directive(const Token& t) {
 }
 
 void Parser::declare(bool local) {
-  if (peek().is_word("deprecated")) {
+  // raw: up to its '=' a declaration is plain tokens; a directive there is an error, not a
+  // statement to run (`#declare X #end` inside a #while would otherwise re-enter the loop).
+  if (raw_peek().is_word("deprecated")) {
     raw_next();
-    if (peek().is_word("once")) raw_next();
-    if (peek().kind == TokenKind::String) raw_next();
+    if (raw_peek().is_word("once")) raw_next();
+    if (raw_peek().kind == TokenKind::String) raw_next();
   }
   const Token name = raw_next();
   if (name.kind != TokenKind::Identifier) fail_at(name, "#declare needs an identifier, found " + name.describe());
   std::vector<int> index;
-  while (peek().is("[")) {
-    next();
+  while (raw_peek().is("[")) {
+    raw_next();
     index.push_back(int(std::floor(float_expr())));
     expect("]");
   }
-  expect("=");
+  const Token equals = raw_next();
+  if (!equals.is("=")) fail_at(equals, "expected \"=\" after #declare " + name.text + ", found " + equals.describe());
 
   // A feature glint does not translate makes the identifier unusable, not the scene: the
   // standard includes declare much that a scene never uses.

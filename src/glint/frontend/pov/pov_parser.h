@@ -101,6 +101,16 @@ class Parser {
     int line = 0;
   };
 
+  // One level of the parser's recursive descent: an expression inside an expression, or a
+  // directive run while another reads its argument. Past kMax levels the scene is refused where
+  // the stack would otherwise overflow; no real scene nests half so deep.
+  struct Nesting {
+    static constexpr int kMax = 256;
+    Parser& parser;
+    Nesting(Parser& p, const char* what);
+    ~Nesting() { --parser.nesting_; }
+  };
+
   void run();
   const Token& peek();  // runs directives and expands macros until a plain token is next
   Token next();
@@ -229,9 +239,9 @@ class Parser {
   std::map<int, uint64_t> random_streams_;
   std::vector<Vec3> mesh_normals_;  // the corner normals of the mesh being read
   int macro_depth_ = 0;
-  int expression_depth_ = 0;  // primary() inside primary(): `color color color ...` recurses
-  int no_greater_ = 0;
-  size_t directive_guard_ = 0;  // directives in frames up to this depth wait (DirectiveGuard)          // inside <...> a '>' ends the vector, not a comparison
+  int nesting_ = 0;     // primary() and directive() calls open: see Nesting in pov_language.cpp
+  int no_greater_ = 0;  // inside <...> a '>' ends the vector, not a comparison
+  size_t directive_guard_ = 0;  // directives in frames up to this depth wait (DirectiveGuard)
   uint64_t steps_ = 0;
 };
 

@@ -1,0 +1,4 @@
+#declare I = 0;
+#while (I < 10)
+  #declare J1e308
+#end
