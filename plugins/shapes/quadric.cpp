@@ -2,10 +2,64 @@
 // axis-aligned box in object space so cylinders, cones, paraboloids and hyperboloids are bounded.
 #include "glint/contract/plugin.h"
 
+#include <array>
 #include <sstream>
 
 namespace glint {
 namespace {
+
+// The eigenvalues of a symmetric 4x4 matrix by cyclic Jacobi rotations (exact enough for their
+// signs, which is all the quadric needs).
+std::array<double, 4> symmetric_eigenvalues(const double m[4][4]) {
+  double a[4][4];
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) a[r][c] = m[r][c];
+  for (int sweep = 0; sweep < 50; ++sweep) {
+    double off = 0, diag = 0;
+    for (int r = 0; r < 4; ++r) {
+      diag += a[r][r] * a[r][r];
+      for (int c = r + 1; c < 4; ++c) off += a[r][c] * a[r][c];
+    }
+    if (off <= 1e-30 * diag) break;
+    for (int p = 0; p < 4; ++p)
+      for (int q = p + 1; q < 4; ++q) {
+        if (a[p][q] == 0) continue;
+        // The rotation in the (p, q) plane that zeroes a[p][q].
+        const double theta = (a[q][q] - a[p][p]) / (2 * a[p][q]);
+        const double t = std::copysign(1.0, theta) / (std::abs(theta) + std::sqrt(theta * theta + 1));
+        const double cs = 1 / std::sqrt(t * t + 1), sn = t * cs;
+        for (int k = 0; k < 4; ++k) {  // columns p and q
+          const double kp = a[k][p], kq = a[k][q];
+          a[k][p] = cs * kp - sn * kq;
+          a[k][q] = sn * kp + cs * kq;
+        }
+        for (int k = 0; k < 4; ++k) {  // rows p and q
+          const double pk = a[p][k], qk = a[q][k];
+          a[p][k] = cs * pk - sn * qk;
+          a[q][k] = sn * pk + cs * qk;
+        }
+      }
+  }
+  return {a[0][0], a[1][1], a[2][2], a[3][3]};
+}
+
+// Where p^T Q p = 0 has no solution but p = 0 in some direction, Q is semidefinite; then its real
+// points are Q's null space, which spans no surface: nothing, a point, a line or a plane counted
+// twice (along which the gradient vanishes). Returns why, or "" for a true surface.
+std::string why_no_surface(const double q[4][4]) {
+  const auto lambda = symmetric_eigenvalues(q);
+  double largest = 0;
+  for (double l : lambda) largest = std::max(largest, std::abs(l));
+  int positive = 0, negative = 0;
+  for (double l : lambda) {
+    positive += l > 1e-12 * largest;
+    negative += l < -1e-12 * largest;
+  }
+  if (positive != 0 && negative != 0) return "";
+  if (positive + negative == 4) return "has no real points: p^T Q p keeps one sign everywhere";
+  return "has no surface: Q is semidefinite, so its real points are at most a plane counted twice "
+         "(where the gradient vanishes), a line or a point";
+}
 
 class Quadric final : public AnalyticShape {
  public:
@@ -37,7 +91,9 @@ class Quadric final : public AnalyticShape {
     bool all_zero = true;
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 4; ++c) all_zero = all_zero && q_[r][c] == 0;
-    if (all_zero) p.fail(p.has("Q") ? "Q" : "coefficients", "describes no surface: every term in x, y, z is zero");
+    const char* given = p.has("Q") ? "Q" : "coefficients";
+    if (all_zero) p.fail(given, "describes no surface: every term in x, y, z is zero");
+    if (const std::string why = why_no_surface(q_); !why.empty()) p.fail(given, why);
     box_.lo = p.get_vec3("bounds_min");
     box_.hi = p.get_vec3("bounds_max");
     if (!(box_.lo.x < box_.hi.x && box_.lo.y < box_.hi.y && box_.lo.z < box_.hi.z))

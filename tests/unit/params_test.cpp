@@ -72,6 +72,17 @@ TEST(Params, SingularTransformAndQuadricWithoutSurface) {
             "test.json:4: bad transform: transform matrix is singular (determinant 0)");
   EXPECT_EQ(shape_error(R"({"type": "quadric", "coefficients": [0,0,0,0,0,0,0,0,0,1]})"),
             "test.json:4: \"coefficients\": describes no surface: every term in x, y, z is zero");
+  // x^2 + xy + y^2 + z^2 + 1 > 0 everywhere (the xy block's eigenvalues are 1/2 and 3/2)
+  EXPECT_EQ(shape_error(R"({"type": "quadric", "coefficients": [1,1,1,1,0,0,0,0,0,1]})"),
+            "test.json:4: \"coefficients\": has no real points: p^T Q p keeps one sign everywhere");
+  // x^2 + y^2 = 0 is the z axis; x^2 = 0 a plane counted twice
+  for (const char* semidefinite : {"[1,1,0,0,0,0,0,0,0,0]", "[1,0,0,0,0,0,0,0,0,0]"})
+    EXPECT_NE(shape_error(std::string(R"({"type": "quadric", "coefficients": )") + semidefinite + "}")
+                  .find("has no surface: Q is semidefinite"),
+              std::string::npos)
+        << semidefinite;
+  // x^2 + 3xy + y^2 + z^2 + 1 = 0 is a hyperboloid (eigenvalues 5/2 and -1/2): a surface
+  EXPECT_EQ(shape_error(R"({"type": "quadric", "coefficients": [1,1,1,3,0,0,0,0,0,1]})"), "");
 }
 
 TEST(Params, MeshIndicesAndVertices) {
