@@ -41,7 +41,8 @@ scenes: glint JSON (.json), glTF with a camera (.gltf, .glb), POV-Ray 3.7 (.pov;
   standard includes from --pov-include, GLINT_POV_INCLUDE or POV-Ray's install).
 files a scene names: inside the scene's folder; --allow-path DIR (repeatable) or GLINT_ALLOW_PATH
   (DIR:DIR...) allows more, for render, convert, info and farm.
-exit status: 0 success, 1 bad command line, 2 a scene or image failed.
+exit status: 0 success, 1 bad command line, 2 a scene or image failed, 130/143 render stopped by
+  SIGINT/SIGTERM (the finished tiles saved; --resume goes on).
 )";
 
 // The usage lines of one command (its line and the deeper-indented ones after it) and the

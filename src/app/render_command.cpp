@@ -1,6 +1,8 @@
 // glint render: one scene file, or every scene under a folder; a bad scene is reported and the
 // rest still render.
 #include "cli.h"
+#include "interrupt.h"
+#include "interrupted_render.h"
 #include "progress.h"
 #include "render_plan.h"
 
@@ -16,6 +18,7 @@
 #include <tbb/global_control.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <sstream>
@@ -117,13 +120,16 @@ int render(int argc, char** argv) {
   if (overrides.spp) settings += "--spp " + std::to_string(*overrides.spp) + " ";
   if (overrides.width) settings += "--resolution " + std::to_string(*overrides.width) + "x" + std::to_string(*overrides.height) + " ";
   if (overrides.seed) settings += "--seed " + std::to_string(*overrides.seed) + " ";
-  size_t skipped = 0;
+  size_t skipped = 0, finished = 0;
+  const StopOnSignal stop;
 
   for (const auto& job : jobs) {
+    if (stop.requested()) break;
     const auto start = Clock::now();
     std::vector<fs::path> outputs;
     for (const auto& format : part.partial() ? std::vector<std::string>{"exr"} : formats)
       outputs.push_back(fs::path(job.output_stem.string() + part.suffix() + "." + format));
+    const fs::path interrupted(job.output_stem.string() + part.suffix() + ".interrupted.exr");
     if (resume && up_to_date(outputs, settings)) {
       ++skipped;
       if (!quiet) std::fprintf(stderr, "glint: %s: up to date, skipped\n", job.scene.c_str());
@@ -137,10 +143,25 @@ int render(int argc, char** argv) {
       const auto loaded = Clock::now();
       const FilmRegion region = part.region(scene->film);
       const double samples = double(region.width()) * region.height() * (region.sample_end - region.sample_begin);
+      InterruptedRender earlier{Film(scene->film, region), {}};
+      std::string why_not;
+      if (resume) {
+        if (auto loaded = load_interrupted(interrupted, scene->hash, scene->film.seed, region, settings, why_not)) {
+          earlier = std::move(*loaded);
+          if (!quiet) std::fprintf(stderr, "glint: %s: going on from %s\n", job.scene.c_str(), interrupted.c_str());
+        } else if (!why_not.empty()) {
+          std::fprintf(stderr, "glint: %s: warning: not going on from %s (%s); rendering it all\n", job.scene.c_str(),
+                       printable(interrupted.string()).c_str(), printable(why_not).c_str());
+        }
+      }
+      Film& film = earlier.film;
+      std::vector<uint8_t>& tiles = earlier.tiles;
       Progress progress(job.scene.string(), progress_mode, samples);
       RenderOptions options;
       options.progress = [&](double f) { progress.update(f); };
-      Film film = render_image(*scene, scene->film, region, options);
+      options.cancel = &stop.requested();
+      options.tiles = &tiles;
+      render_into(*scene, film, options);
       progress.finish();
       if (const auto nan = film.nonfinite_summary(); !nan.empty())
         std::fprintf(stderr, "%s: warning: %s\n", job.scene.c_str(), nan.c_str());
@@ -150,6 +171,19 @@ int render(int argc, char** argv) {
       for (const auto& input : scene->inputs) inputs += fs::absolute(input).string() + "\n";
       Metadata metadata{{"glint:scene_hash", scene->hash}, {"glint:inputs", inputs}, {"glint:settings", settings},
                         {"glint:version", version_string()}, {"glint:seed", std::to_string(scene->film.seed)}};
+      const size_t tiles_done = size_t(std::count(tiles.begin(), tiles.end(), uint8_t(1)));
+      if (const int sig = stop.signal_number(); sig && (tiles.empty() || tiles_done < tiles.size())) {
+        std::string saved = "nothing saved: integrator \"" + scene->integrator().name() + "\" cannot go on later";
+        if (!tiles.empty() && tiles_done == 0) saved = "no tile had finished, nothing saved";
+        if (tiles_done > 0) {
+          save_interrupted(interrupted, {scene->hash, scene->film.seed, part.label(), std::move(film)}, tiles, metadata);
+          saved = "saved " + std::to_string(tiles_done) + " of " + std::to_string(tiles.size()) + " tiles to " +
+                  interrupted.string() + "; the same command with --resume goes on from there";
+        }
+        std::fprintf(stderr, "glint: %s: interrupted by %s; %s\n", job.scene.c_str(), StopOnSignal::name(sig),
+                     printable(saved).c_str());
+        break;
+      }
       const RenderStats render_stats{secs(start, loaded), secs(loaded, rendered), samples};
       if (stats) metadata.emplace_back("glint:stats", render_stats.json().dump());
       std::string written;
@@ -158,6 +192,9 @@ int render(int argc, char** argv) {
         else write_film(film, out, colors, display, view, metadata);
         written += (written.empty() ? "" : ", ") + out.string();
       }
+      std::error_code no_file;
+      fs::remove(interrupted, no_file);  // finished: what it saved is in the outputs now
+      ++finished;
       if (stats) std::fprintf(stderr, "glint: stats: %s, write %.3fs\n", render_stats.text().c_str(),
                               secs(rendered, Clock::now()));
       if (!quiet)
@@ -178,13 +215,18 @@ int render(int argc, char** argv) {
   }
 
   if (jobs.size() > 1 || !failures.empty()) {
-    std::fprintf(stderr, "glint: rendered %zu of %zu scenes", jobs.size() - failures.size() - skipped, jobs.size());
+    std::fprintf(stderr, "glint: rendered %zu of %zu scenes", finished, jobs.size());
     if (skipped) std::fprintf(stderr, " (%zu up to date)", skipped);
     if (failures.empty()) std::fprintf(stderr, "\n");
     else {
       std::fprintf(stderr, "; failed:\n");
       for (const auto& [scene, why] : failures) std::fprintf(stderr, "  %s\n", why.c_str());
     }
+  }
+  // Stopped by a signal: the shell's convention, 128 + its number (130 for SIGINT, 143 SIGTERM).
+  if (const int sig = stop.signal_number()) {
+    std::fprintf(stderr, "glint: stopped by %s\n", StopOnSignal::name(sig));
+    return 128 + sig;
   }
   return failures.empty() ? kExitOk : kExitFailed;
 }

@@ -173,6 +173,87 @@ class Resume(TempDir):
         self.assertEqual(len(re.findall(r" -> ", out.stderr)), 8)
 
 
+class Interrupt(TempDir):
+    """Ctrl-C or SIGTERM during a render saves its finished tiles; --resume goes on from them to
+    the bits an uninterrupted render gives."""
+
+    def interrupt(self, sig, *args):
+        """Starts a one-thread render, signals it once a tenth is done; (exit status, stderr)."""
+        with (self.dir / "log").open("w+") as log:
+            proc = subprocess.Popen([GLINT, "render", *map(str, args), "--threads", "1", "--format", "exr"],
+                                    stderr=log, env=dict(os.environ, GLINT_PROGRESS_SECONDS="0"))
+            deadline = time.monotonic() + 300
+            while time.monotonic() < deadline and proc.poll() is None:
+                log.seek(0)
+                if re.search(r": \d+%, ", log.read()):
+                    break
+                time.sleep(0.01)
+            proc.send_signal(sig)
+            status = proc.wait(timeout=300)
+            log.seek(0)
+            return status, log.read()
+
+    def test_interrupted_render_resumes_to_the_same_bits(self):
+        s = self.write("s.json", scene(spp=48, width=160, height=120))
+        out = self.dir / "out"
+        plain = glint("render", s, "-o", self.dir / "plain", "--format", "exr")
+        self.assertEqual(plain.returncode, 0, plain.stderr)
+        partial = out / "s.interrupted.exr"
+
+        status, log = self.interrupt(signal.SIGINT, s, "-o", out)
+        self.assertEqual(status, 130, log)
+        saved = re.search(r"interrupted by SIGINT; saved (\d+) of (\d+) tiles to ", log)
+        self.assertTrue(saved, log)
+        self.assertLess(int(saved.group(1)), int(saved.group(2)), "the render finished before the signal")
+        self.assertTrue(partial.is_file())
+        self.assertEqual(sorted(p.name for p in out.iterdir()), ["s.interrupted.exr"])  # no output, no temporary
+
+        # Interrupted again while going on (SIGTERM): more tiles saved.
+        status, log = self.interrupt(signal.SIGTERM, s, "-o", out, "--resume")
+        self.assertEqual(status, 143, log)
+        self.assertIn("going on from", log)
+        again = re.search(r"interrupted by SIGTERM; saved (\d+) of ", log)
+        self.assertTrue(again, log)
+        self.assertGreater(int(again.group(1)), int(saved.group(1)))
+
+        done = glint("render", s, "-o", out, "--format", "exr", "--resume", "--threads", "2")
+        self.assertEqual(done.returncode, 0, done.stderr)
+        self.assertIn("going on from", done.stderr)
+        self.assertFalse(partial.exists())
+        identical(self, self.dir / "plain" / "s.exr", out / "s.exr")
+
+    def test_a_stale_interrupted_render_is_not_used(self):
+        s = self.write("s.json", scene(spp=48, width=160, height=120))
+        out = self.dir / "out"
+        status, log = self.interrupt(signal.SIGINT, s, "-o", out)
+        self.assertEqual(status, 130, log)
+        time.sleep(0.01)
+        s.write_text(json.dumps(scene(spp=48, width=160, height=120, x=0.3)))
+        done = glint("render", s, "-o", out, "--format", "exr", "--resume")
+        self.assertEqual(done.returncode, 0, done.stderr)
+        self.assertIn("not going on from", done.stderr)
+        plain = glint("render", s, "-o", self.dir / "plain", "--format", "exr")
+        self.assertEqual(plain.returncode, 0, plain.stderr)
+        identical(self, self.dir / "plain" / "s.exr", out / "s.exr")
+        # A damaged one, or one whose tile list is not this render's, is not used either.
+        for damage in (b"not an image", None):
+            (out / "s.exr").unlink()
+            status, log = self.interrupt(signal.SIGINT, s, "-o", out)
+            self.assertEqual(status, 130, log)
+            partial = out / "s.interrupted.exr"
+            data = partial.read_bytes()
+            partial.write_bytes(damage or data.replace(b"glint:tiles", b"glint:tilez"))
+            done = glint("render", s, "-o", out, "--format", "exr", "--resume")
+            self.assertEqual(done.returncode, 0, done.stderr)
+            self.assertIn("not going on from", done.stderr)
+            identical(self, self.dir / "plain" / "s.exr", out / "s.exr")
+        # Without --resume an interrupted render is rendered from the start and then removed.
+        status, log = self.interrupt(signal.SIGINT, s, "-o", out)
+        self.assertEqual(status, 130, log)
+        self.assertEqual(glint("render", s, "-o", out, "--format", "exr").returncode, 0)
+        self.assertFalse((out / "s.interrupted.exr").exists())
+
+
 class Farm(TempDir):
     def test_local_cluster_survives_a_killed_worker(self):
         for i in range(3):

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace glint {
 
@@ -17,7 +18,11 @@ class BuildContext;
 // How a render runs; what it renders (size, samples, seed, the part of the image) is the Film's.
 struct RenderOptions {
   std::function<void(double fraction)> progress;  // called from worker threads
-  const std::atomic<bool>* cancel = nullptr;
+  const std::atomic<bool>* cancel = nullptr;  // stop at the next tile
+  // A render that can stop and go on later. An integrator that renders by tiles sizes this to
+  // its tile count and marks each tile the film holds with 1; tiles marked on entry (an
+  // interrupted render's, already in the film) are skipped. Left empty, the render cannot resume.
+  std::vector<uint8_t>* tiles = nullptr;
 };
 
 // The light transport a scene has and an integrator covers, as features of the scene (Heckbert's

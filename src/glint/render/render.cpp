@@ -7,6 +7,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <atomic>
 #include <stdexcept>
 
@@ -16,8 +17,7 @@ void SamplingIntegrator::render(const Scene& scene, Film& film, const RenderOpti
   const FilmRegion& region = film.region();
   const int w = film.width(), h = film.height();
   const int tiles_x = (region.width() + kTileSize - 1) / kTileSize;
-  const int tiles_y = (region.height() + kTileSize - 1) / kTileSize;
-  const int tile_count = tiles_x * tiles_y;
+  const int tiles_total = tile_count(region);
   // The filter offset depends on the scene's sample count, not on the range this film renders.
   const FilmSettings& fs = film.settings();
   const int spp = std::max(1, fs.spp);
@@ -28,11 +28,18 @@ void SamplingIntegrator::render(const Scene& scene, Film& film, const RenderOpti
   // Shutter times only for scenes with motion, so that still scenes draw the same samples.
   bool motion = false;
   for (const auto& shape : scene.shapes()) motion = motion || shape->has_motion();
-  std::atomic<int> done{0};
+  std::vector<uint8_t> own_tiles;
+  std::vector<uint8_t>& tiles = options.tiles ? *options.tiles : own_tiles;
+  if (tiles.empty()) tiles.assign(size_t(tiles_total), 0);
+  if (tiles.size() != size_t(tiles_total))
+    throw std::runtime_error("the interrupted render has " + std::to_string(tiles.size()) + " tiles, this one " +
+                             std::to_string(tiles_total));
+  std::atomic<int> done{int(std::count(tiles.begin(), tiles.end(), uint8_t(1)))};
 
-  tbb::parallel_for(tbb::blocked_range<int>(0, tile_count, 1), [&](const tbb::blocked_range<int>& range) {
+  tbb::parallel_for(tbb::blocked_range<int>(0, tiles_total, 1), [&](const tbb::blocked_range<int>& range) {
     enable_fast_float_mode();
     for (int tile = range.begin(); tile != range.end(); ++tile) {
+      if (tiles[size_t(tile)]) continue;
       if (options.cancel && options.cancel->load()) return;
       const int x0 = region.x0 + (tile % tiles_x) * kTileSize, y0 = region.y0 + (tile / tiles_x) * kTileSize;
       for (int y = y0; y < std::min(y0 + kTileSize, region.y1); ++y)
@@ -67,20 +74,25 @@ void SamplingIntegrator::render(const Scene& scene, Film& film, const RenderOpti
           film.sum(x, y) = pixel;
           if (bad) film.report_nonfinite(x, y, bad);
         }
+      tiles[size_t(tile)] = 1;  // each tile's byte is written by the one thread that renders it
       const int finished = ++done;
-      if (options.progress) options.progress(double(finished) / tile_count);
+      if (options.progress) options.progress(double(finished) / tiles_total);
     }
   });
 }
 
-Film render_image(const Scene& scene, const FilmSettings& settings, const FilmRegion& region,
-                  const RenderOptions& options) {
-  Film film(settings, region);
+void render_into(const Scene& scene, Film& film, const RenderOptions& options) {
   try {
     scene.integrator().render(scene, film, options);
   } catch (const std::exception& e) {
     throw std::runtime_error("integrator \"" + scene.integrator().name() + "\" failed while rendering: " + e.what());
   }
+}
+
+Film render_image(const Scene& scene, const FilmSettings& settings, const FilmRegion& region,
+                  const RenderOptions& options) {
+  Film film(settings, region);
+  render_into(scene, film, options);
   return film;
 }
 

@@ -26,12 +26,18 @@ class SamplingIntegrator : public Integrator {
 };
 
 inline constexpr int kTileSize = 16;
+// The kTileSize squares a SamplingIntegrator renders a region in, numbered row by row.
+inline int tile_count(const FilmRegion& r) {
+  return ((r.width() + kTileSize - 1) / kTileSize) * ((r.height() + kTileSize - 1) / kTileSize);
+}
 
 // Renders the part `region` of an image of `film` (size, samples, seed) with the scene's
 // integrator: the one render step the command line and the tests share. Errors from the
 // integrator come back naming it.
 Film render_image(const Scene& scene, const FilmSettings& film, const FilmRegion& region,
                   const RenderOptions& options = {});
+// Renders into a film that may hold tiles already (options.tiles): an interrupted render going on.
+void render_into(const Scene& scene, Film& film, const RenderOptions& options);
 // The whole image the scene's own film settings describe.
 Film render_image(const Scene& scene, const RenderOptions& options = {});
 
