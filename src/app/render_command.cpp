@@ -146,8 +146,8 @@ int render(int argc, char** argv) {
       InterruptedRender earlier{Film(scene->film, region), {}};
       std::string why_not;
       if (resume) {
-        if (auto loaded = load_interrupted(interrupted, scene->hash, scene->film.seed, region, settings, why_not)) {
-          earlier = std::move(*loaded);
+        if (auto saved = load_interrupted(interrupted, scene->hash, scene->film.seed, region, settings, why_not)) {
+          earlier = std::move(*saved);
           if (!quiet) std::fprintf(stderr, "glint: %s: going on from %s\n", job.scene.c_str(), interrupted.c_str());
         } else if (!why_not.empty()) {
           std::fprintf(stderr, "glint: %s: warning: not going on from %s (%s); rendering it all\n", job.scene.c_str(),
