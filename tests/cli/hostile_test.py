@@ -131,6 +131,24 @@ class Writes(TempDirTest):
         leftovers = [p.name for p in (self.dir / "out").rglob(".*tmp-*")]
         self.assertEqual(leftovers, [])
 
+    def test_sigterm_during_maketx_leaves_no_temporary(self):
+        # OpenImageIO writes a file of its own beside glint's temporary, named after it.
+        w = h = 3000
+        row = bytes((x * 7) % 256 for x in range(w * 3))
+        with (self.dir / "big.ppm").open("wb") as f:
+            f.write(b"P6 %d %d 255\n" % (w, h))
+            f.write(row * h)
+        out = self.dir / "out"
+        out.mkdir()
+        proc = subprocess.Popen([GLINT, "maketx", self.dir / "big.ppm", out / "big.tx"], stderr=subprocess.PIPE)
+        while proc.poll() is None and not any(".temp." in p.name for p in out.iterdir()):
+            time.sleep(0.005)
+        self.assertIsNone(proc.poll(), "maketx finished before its own temporary was seen")
+        proc.send_signal(signal.SIGTERM)
+        proc.communicate(timeout=240)
+        self.assertEqual(proc.returncode, -signal.SIGTERM)
+        self.assertEqual(list(out.iterdir()), [])
+
 
 class Collisions(TempDirTest):
     def test_two_scenes_that_would_write_one_image_are_refused_before_rendering(self):

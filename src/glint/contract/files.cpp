@@ -1,5 +1,6 @@
 #include "glint/contract/files.h"
 
+#include <dirent.h>
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/random.h>
@@ -138,14 +139,16 @@ namespace {
 // Pending temporaries, for the signal handler: plain arrays, since a handler may only unlink.
 constexpr int kSlots = 64;
 std::array<std::array<char, PATH_MAX>, kSlots> slot_paths;
+std::array<size_t, kSlots> slot_extension_lengths;
 std::array<std::atomic<int>, kSlots> slot_state{};  // 0 free, 1 being filled, 2 pending
 
-int claim_slot(const fs::path& p) {
+int claim_slot(const fs::path& p, size_t extension_length) {
   if (p.native().size() >= PATH_MAX) return -1;
   for (int i = 0; i < kSlots; ++i) {
     int expected = 0;
     if (slot_state[size_t(i)].compare_exchange_strong(expected, 1)) {
       std::memcpy(slot_paths[size_t(i)].data(), p.c_str(), p.native().size() + 1);
+      slot_extension_lengths[size_t(i)] = extension_length;
       slot_state[size_t(i)].store(2);
       return i;
     }
@@ -157,9 +160,40 @@ void release_slot(int slot) {
   if (slot >= 0) slot_state[size_t(slot)].store(0);
 }
 
+// Removes a temporary and its companions: a library given the temporary's name may write a file
+// of its own beside it, named after it (OpenImageIO's maketx writes NAME.<hex>.temp.tx and renames
+// it onto NAME.tx). The temporary's stem (its name less the target's extension) ends in a random
+// number, so every file in its folder whose name is that stem and a dot is this process's. Only
+// system calls and string functions on fixed buffers: this runs in a signal handler.
+void remove_with_companions(const char* path, size_t extension_length) {
+  ::unlink(path);
+  const char* slash = std::strrchr(path, '/');
+  const char* name = slash ? slash + 1 : path;
+  const size_t length = std::strlen(name);
+  if (extension_length >= length) return;
+  const size_t stem = length - extension_length;
+  char dir[PATH_MAX] = ".";
+  if (slash) {
+    const size_t n = slash == path ? 1 : size_t(slash - path);  // "/x": the root
+    std::memcpy(dir, path, n);
+    dir[n] = 0;
+  }
+  const int fd = ::open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  alignas(dirent64) char entries[4096];
+  for (ssize_t n; (n = getdents64(fd, entries, sizeof entries)) > 0;)
+    for (ssize_t at = 0; at < n;) {
+      const auto* entry = reinterpret_cast<const dirent64*>(entries + at);
+      at += entry->d_reclen;
+      if (std::strncmp(entry->d_name, name, stem) == 0 && entry->d_name[stem] == '.') ::unlinkat(fd, entry->d_name, 0);
+    }
+  ::close(fd);
+}
+
 void remove_pending_and_reraise(int sig) {
   for (int i = 0; i < kSlots; ++i)
-    if (slot_state[size_t(i)].load() == 2) ::unlink(slot_paths[size_t(i)].data());
+    if (slot_state[size_t(i)].load() == 2)
+      remove_with_companions(slot_paths[size_t(i)].data(), slot_extension_lengths[size_t(i)]);
   ::signal(sig, SIG_DFL);
   ::raise(sig);
 }
@@ -218,7 +252,7 @@ TemporaryFile::TemporaryFile(const fs::path& target) : target_(target) {
     temp_ = dir / (temporary_prefix(target) + std::to_string(getpid()) + "-" + random_hex() +
                    target.extension().string());
     // Registered before it exists: a signal between the two must still find it.
-    slot_ = claim_slot(temp_);
+    slot_ = claim_slot(temp_, target.extension().native().size());
     fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
     if (fd_ >= 0) break;
     const int err = errno;
@@ -237,7 +271,7 @@ TemporaryFile::TemporaryFile(const fs::path& target) : target_(target) {
 
 TemporaryFile::~TemporaryFile() {
   if (fd_ >= 0) ::close(fd_);
-  if (!temp_.empty()) ::unlink(temp_.c_str());
+  if (!temp_.empty()) remove_with_companions(temp_.c_str(), target_.extension().native().size());
   release_slot(slot_);
 }
 
