@@ -42,6 +42,25 @@ StopOnSignal::~StopOnSignal() {
 }
 
 const std::atomic<bool>& StopOnSignal::requested() const { return stop; }
+
+RenderWatch::RenderWatch(const StopOnSignal& stop, std::optional<int> seconds) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(seconds.value_or(0));
+  thread_ = std::jthread([this, &stop, seconds, deadline](std::stop_token done) {
+    std::unique_lock lock(mutex_);
+    while (!done.stop_requested()) {
+      if (stop.requested()) {
+        cancel_.store(true);
+        return;
+      }
+      if (seconds && std::chrono::steady_clock::now() >= deadline) {
+        timed_out_.store(true);
+        cancel_.store(true);
+        return;
+      }
+      wake_.wait_for(lock, done, std::chrono::milliseconds(10), [] { return false; });
+    }
+  });
+}
 int StopOnSignal::signal_number() const { return stop_signal.load(); }
 const char* StopOnSignal::name(int signal) { return signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "a signal"; }
 

@@ -18,7 +18,7 @@ usage:
   glint render PATH... [-o OUTDIR] [--spp N] [--threads N] [--seed S] [--resolution WxH]
                        [--set KEY=VALUE]... [--integrator NAME] [--display D] [--view V]
                        [--format LIST] [--tile I/N] [--spp-range A:B] [--resume] [--quiet]
-                       [--texture-cache-mb MB] [--texture-stats] [--stats]
+                       [--texture-cache-mb MB] [--texture-stats] [--stats] [--time-limit SECONDS]
                        [--pov-include DIR]... [--pov-lenient]
   glint convert SCENE -o OUT.json [--set KEY=VALUE]... [--integrator NAME] [--pov-include DIR]...
                                   [--pov-lenient]

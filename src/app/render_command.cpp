@@ -92,6 +92,8 @@ int render(int argc, char** argv) {
   const bool resume = args.flag("--resume");
   const bool texture_stats = args.flag("--texture-stats");
   const bool stats = args.flag("--stats");
+  std::optional<int> time_limit;
+  if (auto v = args.value("--time-limit")) time_limit = parse_int("--time-limit", *v, 1, 100'000'000);
   if (auto v = args.value("--texture-cache-mb"))
     TextureSystem::shared().set_max_memory_mb(parse_int("--texture-cache-mb", *v, 1, 1 << 20));
   const Part part = parse_part(args.value("--tile"), args.value("--spp-range"));
@@ -159,9 +161,14 @@ int render(int argc, char** argv) {
       Progress progress(job.scene.string(), progress_mode, samples);
       RenderOptions options;
       options.progress = [&](double f) { progress.update(f); };
-      options.cancel = &stop.requested();
       options.tiles = &tiles;
-      render_into(*scene, film, options);
+      bool timed_out = false;
+      {
+        const RenderWatch watch(stop, time_limit);
+        options.cancel = &watch.cancel();
+        render_into(*scene, film, options);
+        timed_out = watch.timed_out();
+      }
       progress.finish();
       if (const auto nan = film.nonfinite_summary(); !nan.empty())
         std::fprintf(stderr, "%s: warning: %s\n", job.scene.c_str(), nan.c_str());
@@ -172,7 +179,8 @@ int render(int argc, char** argv) {
       Metadata metadata{{"glint:scene_hash", scene->hash}, {"glint:inputs", inputs}, {"glint:settings", settings},
                         {"glint:version", version_string()}, {"glint:seed", std::to_string(scene->film.seed)}};
       const size_t tiles_done = size_t(std::count(tiles.begin(), tiles.end(), uint8_t(1)));
-      if (const int sig = stop.signal_number(); sig && (tiles.empty() || tiles_done < tiles.size())) {
+      const int sig = stop.signal_number();
+      if ((sig || timed_out) && (tiles.empty() || tiles_done < tiles.size())) {
         std::string saved = "nothing saved: integrator \"" + scene->integrator().name() + "\" cannot go on later";
         if (!tiles.empty() && tiles_done == 0) saved = "no tile had finished, nothing saved";
         if (tiles_done > 0) {
@@ -180,9 +188,13 @@ int render(int argc, char** argv) {
           saved = "saved " + std::to_string(tiles_done) + " of " + std::to_string(tiles.size()) + " tiles to " +
                   interrupted.string() + "; the same command with --resume goes on from there";
         }
-        std::fprintf(stderr, "glint: %s: interrupted by %s; %s\n", job.scene.c_str(), StopOnSignal::name(sig),
-                     printable(saved).c_str());
-        break;
+        if (sig) {
+          std::fprintf(stderr, "glint: %s: interrupted by %s; %s\n", job.scene.c_str(), StopOnSignal::name(sig),
+                       printable(saved).c_str());
+          break;
+        }
+        // Over its time: this scene failed, the batch goes on.
+        throw std::runtime_error("stopped at its --time-limit of " + std::to_string(*time_limit) + " s; " + saved);
       }
       const RenderStats render_stats{secs(start, loaded), secs(loaded, rendered), samples};
       if (stats) metadata.emplace_back("glint:stats", render_stats.json().dump());

@@ -222,6 +222,23 @@ class Interrupt(TempDir):
         self.assertFalse(partial.exists())
         identical(self, self.dir / "plain" / "s.exr", out / "s.exr")
 
+    def test_a_time_limit_stops_one_scene_and_the_batch_goes_on(self):
+        # About 40 s of work at one thread (80 tiles); the limit stops it after 1 s and a tile.
+        self.write("scenes/a_slow.json", scene(spp=4000, width=160, height=120))
+        self.write("scenes/b_quick.json", scene(spp=1, width=32, height=24))
+        out = self.dir / "out"
+        run = glint("render", self.dir / "scenes", "-o", out, "--format", "exr", "--threads", "1",
+                    "--time-limit", "1")
+        self.assertEqual(run.returncode, 2, run.stderr)
+        stopped = re.search(r"a_slow\.json: stopped at its --time-limit of 1 s; saved (\d+) of 80 tiles", run.stderr)
+        self.assertTrue(stopped, run.stderr)
+        self.assertLess(int(stopped.group(1)), 80)
+        self.assertIn("rendered 1 of 2 scenes", run.stderr)
+        self.assertEqual(sorted(p.name for p in out.iterdir()), ["a_slow.interrupted.exr", "b_quick.exr"])
+        bad = glint("render", self.dir / "scenes", "--time-limit", "0")
+        self.assertEqual(bad.returncode, 1)
+        self.assertIn("--time-limit needs an integer in [1, ", bad.stderr)
+
     def test_a_stale_interrupted_render_is_not_used(self):
         s = self.write("s.json", scene(spp=48, width=160, height=120))
         out = self.dir / "out"
