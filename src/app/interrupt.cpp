@@ -43,12 +43,15 @@ StopOnSignal::~StopOnSignal() {
 
 const std::atomic<bool>& StopOnSignal::requested() const { return stop; }
 
-RenderWatch::RenderWatch(const StopOnSignal& stop, std::optional<int> seconds) {
+int StopOnSignal::signal_number() const { return stop_signal.load(); }
+const char* StopOnSignal::name(int signal) { return signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "a signal"; }
+
+RenderWatch::RenderWatch(const StopOnSignal& signals, std::optional<int> seconds) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(seconds.value_or(0));
-  thread_ = std::jthread([this, &stop, seconds, deadline](std::stop_token done) {
+  thread_ = std::jthread([this, &signals, seconds, deadline](std::stop_token done) {
     std::unique_lock lock(mutex_);
     while (!done.stop_requested()) {
-      if (stop.requested()) {
+      if (signals.requested()) {
         cancel_.store(true);
         return;
       }
@@ -61,7 +64,5 @@ RenderWatch::RenderWatch(const StopOnSignal& stop, std::optional<int> seconds) {
     }
   });
 }
-int StopOnSignal::signal_number() const { return stop_signal.load(); }
-const char* StopOnSignal::name(int signal) { return signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "a signal"; }
 
 }  // namespace glint::cli

@@ -33,7 +33,7 @@ class StopOnSignal {
 // signal nor the clock waits for a tile to finish before the render learns of it.
 class RenderWatch {
  public:
-  RenderWatch(const StopOnSignal& stop, std::optional<int> seconds);
+  RenderWatch(const StopOnSignal& signals, std::optional<int> seconds);
   RenderWatch(const RenderWatch&) = delete;
   RenderWatch& operator=(const RenderWatch&) = delete;
 
