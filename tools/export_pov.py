@@ -39,7 +39,7 @@ from pathlib import Path
 
 import pov_export_base as base
 from pov_export_base import (EXPORTED, ExportError, Params, as_vec3, cross, dot, fail, is_identity, length,  # noqa: F401
-                             mirror, mirrored_matrix, normalize, num, parse_transform, pov_matrix,
+                             as_color, mirror, mirrored_matrix, normalize, num, parse_transform, pov_matrix,
                              rgb, run_glint, sub, vec, warn, xform_point)
 from pov_export_textures import (Textures, checker_block, normal_text, parse_texture, pigment_text,
                                  sky_sphere_text, uses_uv, uv_functions)
@@ -91,9 +91,44 @@ def surface_normal(p, ctx):
     return (" " + bump if bump else ""), uv
 
 
+def constant_scalar(p, key):
+    """A scalar texture parameter that must be a constant for the export."""
+    v = p.raw(key)
+    c = None if isinstance(v, dict) else as_color(v, p.at(key))
+    if c is None or len(set(c)) != 1:
+        fail(p.at(key), f'material "{p.type}": a textured or coloured "{key}" has no POV-Ray export')
+    return c[0]
+
+
+def finish_principled(p, ctx):
+    """POV-Ray's classic finish nearest to the principled material: the base as diffuse, the GGX
+    lobe as a normalised Phong highlight of the same width (alpha = roughness^2, Blinn-Phong
+    exponent 2/alpha^2 - 2, a quarter of it about the mirror direction; Walter et al. 2007) with
+    its peak (n + 2) / 2 times F0, and a near-smooth metal as a tinted mirror."""
+    metallic, roughness = constant_scalar(p, "metallic"), constant_scalar(p, "roughness")
+    specular = constant_scalar(p, "specular")
+    f0 = ((p.float("ior") - 1) / (p.float("ior") + 1)) ** 2 * specular
+    ctx.warn_once("principled", f"{p.where}: POV-Ray has no microfacet material; the principled material becomes "
+                  "a diffuse finish with a Phong highlight of the same width, which loses its Fresnel and "
+                  "energy compensation")
+    if metallic >= 0.5 and roughness < 0.2:
+        return "finish { ambient 0 diffuse 0 reflection { 1 } metallic }"
+    alpha = max(roughness * roughness, 0.05)
+    size = (2 / alpha ** 2 - 2) / 4
+    peak = (f0 * (1 - metallic) + metallic) * (size + 2) / 2
+    return (f"finish {{ ambient 0 diffuse {num(1 - metallic)} phong {num(peak)} phong_size {num(size)}"
+            f"{' metallic' if metallic >= 0.5 else ''} }}")
+
+
 def material_body(obj, where, ctx):
     """The inside of a POV material { } for a glint material object, and whether it reads uv."""
     p = Params("material", obj, where)
+    if p.type in ("diffuse", "principled"):
+        key = "reflectance" if p.type == "diffuse" else "base_color"
+        tex = parse_texture(p.raw(key), p.at(key), ctx)
+        normal, uv = surface_normal(p, ctx)
+        finish = "finish { ambient 0 diffuse 1 }" if p.type == "diffuse" else finish_principled(p, ctx)
+        return f"texture {{ {pigment_text(tex)}{normal} {finish} }}", uv or uses_uv(tex)
     if p.type == "phong":
         tex = parse_texture(p.raw("color"), p.at("color"), ctx)
         normal, uv = surface_normal(p, ctx)

@@ -142,6 +142,8 @@ EXPORTED = {
                             "roughness", "reflection", "bump", "bump_strength"},
     ("material", "mirror"): {"tint", "fresnel", "ior", "roughness", "bump", "bump_strength"},
     ("material", "glass"): {"ior", "tint", "absorption", "roughness", "bump", "bump_strength"},
+    ("material", "diffuse"): {"reflectance", "bump", "bump_strength"},
+    ("material", "principled"): {"base_color", "metallic", "roughness", "ior", "specular", "bump", "bump_strength"},
     ("shape", "sphere"): SHAPE_BASE | {"center", "radius"},
     ("shape", "quadric"): SHAPE_BASE | {"Q", "coefficients", "bounds_min", "bounds_max"},
     ("shape", "plane"): SHAPE_BASE | {"normal", "offset", "two_sided"},

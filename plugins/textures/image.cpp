@@ -10,7 +10,7 @@ namespace {
 
 class ImageTexture final : public MappedImageTexture {
  public:
-  explicit ImageTexture(const Params& p) : MappedImageTexture(p) {
+  explicit ImageTexture(const Params& p) : MappedImageTexture(p), scale_(p.get_color("scale")) {
     const std::filesystem::path path = p.get_path("file");
     try {
       set_file(TextureSystem::shared().open(path, p.get_string("colorspace")));
@@ -18,6 +18,10 @@ class ImageTexture final : public MappedImageTexture {
       p.fail("file", e.what());
     }
   }
+  Color evaluate(const Hit& hit) const override { return MappedImageTexture::evaluate(hit) * scale_; }
+
+ private:
+  Color scale_;
 };
 
 }  // namespace
@@ -34,6 +38,7 @@ GLINT_PLUGIN(registry) {
                  {"colorspace", ParamType::String, "auto",
                   "What the pixels are: auto (integer images sRGB, float images linear), sRGB, linear, raw (data, "
                   "as stored) or a colour space of glint's OpenColorIO config"},
+                 {"scale", ParamType::Color, 1.0, "Multiplies every texel (glTF's factors)", Range::non_negative()},
              }, ImageMapping::params())},
       [](const Params& p) { return std::make_unique<ImageTexture>(p); });
 }

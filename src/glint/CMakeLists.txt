@@ -2,7 +2,7 @@
 # the bottom up (docs/architecture.md): each includes only the ones listed before it.
 add_library(glint SHARED
   # Maths and sampling: vectors, transforms, polynomials, distributions, noise, optics.
-  math/color_map.cpp math/distribution.cpp math/microfacet.cpp math/noise.cpp math/polynomial.cpp
+  math/color_map.cpp math/distribution.cpp math/microfacet.cpp math/microfacet_albedo.cpp math/noise.cpp math/polynomial.cpp
   math/sampling.cpp math/transform.cpp math/transform_motion.cpp
   # The contract: the interfaces plugins implement, Params and schemas, the registry.
   contract/differentials.cpp contract/document.cpp contract/files.cpp contract/material.cpp contract/params.cpp

@@ -473,9 +473,10 @@ class Gltf(TempDirTest):
         info = glint("info", scene)
         self.assertEqual(info.returncode, 0, info.stderr)
         self.assertIn("film: 640x480", info.stdout)  # 480 high, aspectRatio 4/3
-        self.assertIn("gold_metal: mirror", info.stdout)
+        self.assertIn("gold_metal: principled", info.stdout)
         self.assertIn("clear_glass: glass", info.stdout)
-        self.assertIn("diffuse_white: phong", info.stdout)
+        self.assertIn("diffuse_white: principled", info.stdout)
+        self.assertIn("integrator: auto", info.stdout)
         self.assertIn("spot (delta) at (3.5, 6, 2.5)", info.stdout)
         self.assertIn("camera: pinhole at (1.68232, 1.9, 6.27852)", info.stdout)  # (0, 1.9, 6.5) turned 15 deg
 
@@ -490,11 +491,8 @@ class Gltf(TempDirTest):
         forward = [-c12 * s15, -s12, -c12 * c15]  # -z tilted down 12 degrees, then turned
         group = [{"scale": 1.25}, {"rotate": {"axis": [0, 1, 0], "angle": 30}}]
 
-        def phong(color, roughness):
-            alpha = max(roughness ** 2, 0.05)
-            n = (2 / alpha ** 2 - 2) / 4
-            return {"type": "phong", "color": color, "ambient": 0, "diffuse": 1, "phong": 0.04 * (n + 2) / 2,
-                    "phong_size": n}
+        def principled(color, metallic, roughness):
+            return {"type": "principled", "base_color": color, "metallic": metallic, "roughness": roughness}
 
         def mesh(index, material, steps):
             return {"type": "mesh", "file": str(gltf), "mesh": index, "primitive": 0, "material": material,
@@ -503,8 +501,9 @@ class Gltf(TempDirTest):
         scene = {
             "camera": {"type": "pinhole", "position": eye, "look_at": [e + f for e, f in zip(eye, forward)],
                        "up": [-s12 * s15, c12, -s12 * c15], "fov": 40},
-            "materials": {"floor": phong([0.8, 0.8, 0.75], 0.9), "red": phong([0.7, 0.12, 0.1], 0.4),
-                          "gold": {"type": "mirror", "tint": [0.95, 0.75, 0.35]},
+            "integrator": {"type": "auto"},
+            "materials": {"floor": principled([0.8, 0.8, 0.75], 0, 0.9), "red": principled([0.7, 0.12, 0.1], 0, 0.4),
+                          "gold": principled([0.95, 0.75, 0.35], 1, 0.05),
                           "glass": {"type": "glass", "ior": 1.45, "tint": [0.95, 1.0, 0.97]}},
             "shapes": [mesh(0, "floor", []),
                        mesh(1, "gold", [{"translate": [-1.1, 0.5, 0]}] + group),

@@ -6,7 +6,7 @@ add_executable(glint_tests
   differentials_test.cpp texture_test.cpp)
 target_link_libraries(glint_tests PRIVATE glint GTest::gtest_main TBB::tbb)
 add_dependencies(glint_tests camera_pinhole camera_thin_lens shape_sphere shape_quadric shape_mesh shape_plane shape_disc shape_box shape_torus shape_cylinder shape_cone shape_csg shape_polygon shape_instance shape_subdiv
-                 material_phong material_mirror material_glass texture_checker texture_image light_point
+                 material_phong material_mirror material_glass material_diffuse material_principled texture_checker texture_image light_point
                  light_directional light_spot integrator_whitted test_plugin_wrong_abi test_plugin_not_a_plugin)
 target_compile_definitions(glint_tests PRIVATE
   GLINT_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/bad_plugins")
@@ -52,7 +52,7 @@ target_sources(glint_tests PRIVATE texture_synthesis_test.cpp)
 add_dependencies(glint_tests texture_synthesized)
 
 # Sampling against densities (chi-square): area lights, glossy lobes, the lens.
-target_sources(glint_tests PRIVATE chi_square.cpp light_sampling_test.cpp lobe_sampling_test.cpp)
+target_sources(glint_tests PRIVATE chi_square.cpp light_sampling_test.cpp lobe_sampling_test.cpp principled_test.cpp)
 add_dependencies(glint_tests light_rect light_disc light_sphere)
 
 # Files as hostile input: reads by type, size and scope; atomic, checked writes; the cache seal.

@@ -202,12 +202,14 @@ TEST_F(GltfSceneTest, LightUnitsAreConvertedToIrradiance) {
   EXPECT_NEAR(built[2]->sample(Vec3(0.0), Vec2(0.5)).irradiance.b, 2, 1e-12);
 }
 
-TEST_F(GltfSceneTest, MaterialsMapToTheNearestGlintMaterial) {
+TEST_F(GltfSceneTest, MaterialsMapToPrincipledOrGlass) {
   auto pbr = [](Json base, double metallic, double roughness) {
     return Json{{"baseColorFactor", base}, {"metallicFactor", metallic}, {"roughnessFactor", roughness}};
   };
   const Json materials = {
-      {{"name", "matte"}, {"pbrMetallicRoughness", pbr({0.5, 0.25, 0.125, 1}, 0, 0.5)}},
+      {{"name", "matte"},
+       {"pbrMetallicRoughness", pbr({0.5, 0.25, 0.125, 1}, 0, 0.5)},
+       {"extensions", {{"KHR_materials_specular", {{"specularFactor", 0.5}, {"specularColorFactor", {1, 0.5, 0.25}}}}}}},
       {{"name", "chrome"}, {"pbrMetallicRoughness", pbr({0.9, 0.8, 0.7, 1}, 1, 0.1)}},
       {{"name", "water"},
        {"pbrMetallicRoughness", pbr({1, 1, 1, 1}, 0, 0)},
@@ -219,40 +221,46 @@ TEST_F(GltfSceneTest, MaterialsMapToTheNearestGlintMaterial) {
        {"pbrMetallicRoughness", pbr({0.6, 0.3, 0.3, 1}, 1, 1)},
        {"emissiveFactor", {1, 0, 0}}},
       {{"name", "textured"},
-       {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}},
-      {{"name", "textured too"},
-       {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+       {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}, {"baseColorFactor", {0.5, 0.5, 1, 1}},
+                                 {"metallicRoughnessTexture", {{"index", 1}}}}}},
+      {{"name", "embedded"},
+       {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 2}}}, {"baseColorFactor", {0.2, 0.3, 0.4, 1}}}}}};
+  const Json textures = {
+      {"textures", {{{"source", 0}, {"sampler", 0}}, {{"source", 1}}, {{"source", 2}}}},
+      {"samplers", {{{"wrapS", 33071}, {"wrapT", 33071}}}},
+      {"images", {{{"uri", "chart%20one.png"}}, {{"uri", "mr.png"}}, {{"bufferView", 0}, {"mimeType", "image/png"}}}}};
   const Json nodes = {{{"camera", 0}}, {{"mesh", 0}}};
-  const GltfScene g = translate_gltf_scene(write(gltf(nodes, {0, 1}, materials)));
+  const GltfScene g = translate_gltf_scene(write(gltf(nodes, {0, 1}, materials, textures)));
   const Json& m = g.document->root()["materials"];
   ASSERT_EQ(m.size(), 7u);
-  // Dielectric phong: alpha = 0.5^2, Phong exponent (2/alpha^2 - 2)/4 = 7.5, peak 0.04 * (7.5 + 2)/2.
-  EXPECT_EQ(m["matte"]["type"], "phong");
-  EXPECT_EQ(m["matte"]["color"], Json({0.5, 0.25, 0.125}));
-  EXPECT_EQ(m["matte"]["diffuse"], 1);
-  EXPECT_EQ(m["matte"]["ambient"], 0);
-  EXPECT_NEAR(m["matte"]["phong_size"].get<double>(), 7.5, 1e-12);
-  EXPECT_NEAR(m["matte"]["phong"].get<double>(), 0.19, 1e-12);
-  EXPECT_EQ(m["chrome"]["type"], "mirror");
-  EXPECT_EQ(m["chrome"]["tint"], Json({0.9, 0.8, 0.7}));
+  EXPECT_EQ(m["matte"], Json({{"type", "principled"}, {"base_color", {0.5, 0.25, 0.125}}, {"metallic", 0},
+                              {"roughness", 0.5}, {"ior", 1.5}, {"specular", 0.5},
+                              {"specular_color", {1, 0.5, 0.25}}}));
+  EXPECT_EQ(m["chrome"]["type"], "principled");
+  EXPECT_EQ(m["chrome"]["base_color"], Json({0.9, 0.8, 0.7}));
+  EXPECT_EQ(m["chrome"]["metallic"], 1);
+  EXPECT_EQ(m["chrome"]["roughness"], 0.1);
   EXPECT_EQ(m["water"]["type"], "glass");
   EXPECT_EQ(m["water"]["ior"], 1.33);
   EXPECT_EQ(m["glass"]["type"], "glass");
   EXPECT_EQ(m["glass"]["ior"], 1.5);  // KHR_materials_ior's default
   EXPECT_EQ(m["glass"]["tint"], Json({0.9, 1, 0.9}));
-  // A rough metal: phong, alpha = 1, exponent 0, peak F0 = the mean base colour 0.4, times (0 + 2)/2.
-  EXPECT_EQ(m["brushed"]["type"], "phong");
-  EXPECT_NEAR(m["brushed"]["phong_size"].get<double>(), 0, 1e-12);
-  EXPECT_NEAR(m["brushed"]["phong"].get<double>(), 0.4, 1e-12);
-  // glTF's default: white, metallic 1, roughness 1.
-  EXPECT_EQ(m["textured"]["type"], "phong");
-  EXPECT_EQ(m["textured"]["color"], Json({1, 1, 1}));
+  EXPECT_EQ(m["brushed"]["roughness"], 1);
+  // A texture beside the file: an sRGB image times the factor, the URI decoded, the sampler's wrap;
+  // the packed metallic-roughness texture read as data. glTF's defaults: metallic 1, roughness 1.
+  EXPECT_EQ(m["textured"]["base_color"], Json({{"type", "image"}, {"file", "chart one.png"}, {"colorspace", "sRGB"},
+                                              {"scale", {0.5, 0.5, 1}}, {"wrap", "clamp"}}));
+  EXPECT_EQ(m["textured"]["metallic_roughness"], Json({{"type", "image"}, {"file", "mr.png"}, {"colorspace", "raw"}}));
+  EXPECT_EQ(m["textured"]["metallic"], 1);
+  EXPECT_EQ(m["textured"]["roughness"], 1);
+  // An image inside the file: the factor, with a warning.
+  EXPECT_EQ(m["embedded"]["base_color"], Json({0.2, 0.3, 0.4}));
   // Each shape names its primitive's material.
   EXPECT_EQ(g.document->root()["shapes"][1]["material"], "chrome");
   // One warning per topic, not per material.
   ASSERT_EQ(g.warnings.size(), 2u);
   EXPECT_NE(g.warnings[0].find("emission is not rendered"), std::string::npos) << g.warnings[0];
-  EXPECT_NE(g.warnings[1].find("(material 5 \"textured\"): warning: baseColorTexture is not mapped yet"),
+  EXPECT_NE(g.warnings[1].find("(material 6 \"embedded\"): warning: images stored inside the file"),
             std::string::npos)
       << g.warnings[1];
 }
@@ -260,7 +268,8 @@ TEST_F(GltfSceneTest, MaterialsMapToTheNearestGlintMaterial) {
 TEST_F(GltfSceneTest, APrimitiveWithoutMaterialGetsGltfsDefault) {
   const Json root = translate(gltf({{{"camera", 0}}, {{"mesh", 0}}}, {0, 1}));
   EXPECT_EQ(root["shapes"][0]["material"], "default");
-  EXPECT_EQ(root["materials"]["default"]["type"], "phong");  // metallic 1 but roughness 1
+  EXPECT_EQ(root["materials"]["default"],
+            Json({{"type", "principled"}, {"base_color", {1, 1, 1}}, {"metallic", 1}, {"roughness", 1}, {"ior", 1.5}}));
 }
 
 TEST_F(GltfSceneTest, NoCameraIsAClearError) {

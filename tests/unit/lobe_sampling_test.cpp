@@ -1,8 +1,7 @@
 // Material lobes and the lens: sampling against the claimed density (chi-square, p > 1e-3 for
 // every seed), weights equal to eval / pdf, densities that integrate to the fraction of samples
 // returned, energy (white furnace), reciprocity, and the limit of small roughness.
-#include "chi_square.h"
-#include "test_util.h"
+#include "lobe_test_util.h"
 
 #include "glint/math/microfacet.h"
 #include "glint/math/sampling.h"
@@ -11,61 +10,6 @@
 
 namespace glint::test {
 namespace {
-
-constexpr double kMinPValue = 1e-3;
-constexpr int kSamples = 1000000;
-const std::vector<uint64_t> kSeeds = {11, 12};
-
-std::unique_ptr<Scene> material_scene(const std::string& materials) {
-  return scene_from_json(R"({"film": {"width": 4, "height": 4},
-    "camera": {"type": "pinhole", "position": [0, 0, 10], "look_at": [0, 0, 0]},
-    "materials": {)" + materials + R"(}, "shapes": []})");
-}
-
-// A hit on a surface with normal +z, seen along wo (front_face from the side of wo).
-Hit hit_seen_from(const Vec3& wo) {
-  Hit h;
-  h.t = 1;
-  h.ng = h.ns = Vec3(0, 0, 1);
-  h.dpdu = Vec3(1, 0, 0);
-  h.dpdv = Vec3(0, 1, 0);
-  h.wo = wo;
-  h.front_face = wo.z > 0;
-  return h;
-}
-
-Vec3 direction_at(double theta_degrees, double phi_degrees = 0) {
-  const double t = radians(theta_degrees), p = radians(phi_degrees);
-  return Vec3(std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t));
-}
-
-// Chi-square of m.sample against m.pdf at this hit, binned about axis, for each seed; and every
-// sample's weight is eval / pdf.
-void expect_lobe_matches_pdf(const Material& m, const Hit& hit, const Vec3& axis, const std::string& what) {
-  int checked = 0;
-  const auto sample = [&](const Vec2& u) -> std::optional<Vec3> {
-    const auto s = m.sample(hit, hit.wo, u);
-    if (!s) return std::nullopt;
-    if (checked++ < 2000) {
-      EXPECT_NEAR(m.pdf(hit, hit.wo, s->wi) / s->pdf, 1.0, 1e-6) << what;
-      const Color expected = m.eval(hit, hit.wo, s->wi) / s->pdf;
-      EXPECT_NEAR(s->weight.x, expected.x, 1e-6 * (1 + expected.x)) << what;
-      EXPECT_TRUE(is_finite(s->weight)) << what;
-    }
-    return s->wi;
-  };
-  const auto pdf = [&](const Vec3& w) { return m.pdf(hit, hit.wo, glm::normalize(w)); };
-  const auto results = chi_square_directions(sample, pdf, axis, kSamples, kSeeds);
-  for (size_t k = 0; k < results.size(); ++k) {
-    const ChiSquareResult& r = results[k];
-    const double returned = 1.0 - double(r.failed_samples) / kSamples;
-    std::printf("  chi-square %-46s seed %d: p = %.4f (X2 %.1f, dof %d, pdf integral %.5f, returned %.5f)\n",
-                what.c_str(), int(kSeeds[k]), r.p_value, r.statistic, r.dof, r.pdf_integral, returned);
-    EXPECT_GT(r.p_value, kMinPValue) << what << ", " << r.worst_bin;
-    // The density integrates to the fraction of samples the routine returns.
-    EXPECT_NEAR(r.pdf_integral, returned, 3e-3) << what;
-  }
-}
 
 TEST(LobeSampling, GgxNormalsAndVisibleNormalsIntegrateToOne) {
   // Projected normals integrate to 1 (the microfacets cover the macro-surface), and so do the
@@ -143,21 +87,6 @@ TEST(LobeSampling, ChiSquareRejectsAWrongLobePdf) {
   std::printf("  chi-square of roughness 0.5 samples against the 0.55 pdf: p = %.3g (X2 %.0f, dof %d)\n", r.p_value,
               r.statistic, r.dof);
   EXPECT_LT(r.p_value, 1e-9);
-}
-
-// Directional albedo: the mean sample weight, with its standard error.
-std::pair<double, double> albedo(const Material& m, const Hit& hit, int n) {
-  Pcg32 rng(21);
-  double sum = 0, sum2 = 0;
-  for (int i = 0; i < n; ++i) {
-    const double a = rng.next_double();
-    const auto s = m.sample(hit, hit.wo, Vec2(a, rng.next_double()));
-    const double w = s ? s->weight.x : 0.0;
-    sum += w;
-    sum2 += w * w;
-  }
-  const double mean = sum / n;
-  return {mean, std::sqrt(std::max(0.0, sum2 / n - mean * mean) / n)};
 }
 
 TEST(LobeSampling, GlossyMirrorWhiteFurnace) {

@@ -83,8 +83,10 @@ class Translator {
                                     "supported)"
                                   : "has no camera in its default scene; glint renders a glTF scene from its first "
                                     "perspective camera");
-    Json root{{"film", film_}, {"camera", camera_}, {"materials", materials_}, {"shapes", shapes_},
-              {"lights", lights_}};
+    // A glTF file says nothing of light transport: its physically based materials get the
+    // integrator that covers what the scene holds.
+    Json root{{"film", film_},           {"camera", camera_}, {"integrator", {{"type", "auto"}}},
+              {"materials", materials_}, {"shapes", shapes_}, {"lights", lights_}};
     auto doc = Document::from_json(std::move(root), name_, path_.parent_path());
     const Json& r = doc->root();
     doc->locate(r["camera"], where(camera_label_));
@@ -199,33 +201,89 @@ class Translator {
     return key;
   }
 
+  // glTF's metallic-roughness model is glint's principled material, parameter for parameter
+  // (docs/gltf.md); transmission is still glass.
   Json map_material(const tinygltf::Material& m, const std::string& element) {
     const auto& pbr = m.pbrMetallicRoughness;
     const auto& f = pbr.baseColorFactor;
-    const Json base = f.size() >= 3 ? Json::array({f[0], f[1], f[2]}) : Json::array({1.0, 1.0, 1.0});
-    if (pbr.baseColorTexture.index >= 0)
-      warn_once("baseColorTexture", element, "baseColorTexture is not mapped yet; the base colour factor is used");
-    if (pbr.metallicRoughnessTexture.index >= 0 || m.normalTexture.index >= 0 || m.occlusionTexture.index >= 0)
-      warn_once("textures", element, "metallic-roughness, normal and occlusion textures are not mapped; ignored");
+    const Json factor = f.size() >= 3 ? Json::array({f[0], f[1], f[2]}) : Json::array({1.0, 1.0, 1.0});
+    if (m.normalTexture.index >= 0 || m.occlusionTexture.index >= 0)
+      warn_once("textures", element, "normal and occlusion textures are not mapped; ignored");
     const bool emissive = std::any_of(m.emissiveFactor.begin(), m.emissiveFactor.end(), [](double e) { return e != 0; });
     if (emissive || m.emissiveTexture.index >= 0) warn_once("emissive", element, "emission is not rendered; ignored");
+    if (m.alphaMode == "MASK" || m.alphaMode == "BLEND")
+      warn_once("alpha", element, "alphaMode " + m.alphaMode + " is not rendered; surfaces are opaque");
 
+    const double ior = extension_number(m.extensions, "KHR_materials_ior", "ior", 1.5);
     const double transmission = extension_number(m.extensions, "KHR_materials_transmission", "transmissionFactor", 0);
-    if (transmission >= 0.5)
-      return {{"type", "glass"}, {"ior", extension_number(m.extensions, "KHR_materials_ior", "ior", 1.5)}, {"tint", base}};
-    const double metallic = pbr.metallicFactor, roughness = pbr.roughnessFactor;
-    if (metallic >= 0.5 && roughness < 0.2) return {{"type", "mirror"}, {"tint", base}};
-    // A normalised Phong lobe as wide as the microfacet one: GGX alpha = roughness^2, the Blinn-Phong
-    // exponent of that width 2/alpha^2 - 2 (Walter et al. 2007), a quarter of it for a lobe around
-    // the reflected direction rather than the half vector; its peak (n + 2)/2 times F0, which is
-    // 0.04 for a dielectric and the mean base colour for a (rough) metal.
-    const double alpha = std::max(roughness * roughness, 0.05);
-    const double phong_size = (2 / (alpha * alpha) - 2) / 4;
-    double f0 = 0.04;
-    if (metallic >= 0.5 && f.size() >= 3) f0 = (f[0] + f[1] + f[2]) / 3;
-    return {{"type", "phong"}, {"color", base},         {"ambient", 0},
-            {"diffuse", 1},    {"phong", f0 * (phong_size + 2) / 2}, {"phong_size", phong_size}};
+    if (transmission >= 0.5) return {{"type", "glass"}, {"ior", ior}, {"tint", factor}};
+    Json out{{"type", "principled"},
+             {"base_color", texture_or(pbr.baseColorTexture, factor, "sRGB", element)},
+             {"metallic", pbr.metallicFactor},
+             {"roughness", pbr.roughnessFactor},
+             {"ior", ior}};
+    if (pbr.metallicRoughnessTexture.index >= 0)
+      out["metallic_roughness"] = texture_or(pbr.metallicRoughnessTexture, 1.0, "raw", element);
+    if (const auto it = m.extensions.find("KHR_materials_specular"); it != m.extensions.end()) {
+      out["specular"] = extension_number(m.extensions, "KHR_materials_specular", "specularFactor", 1);
+      if (it->second.IsObject() && it->second.Has("specularColorFactor")) {
+        const tinygltf::Value& c = it->second.Get("specularColorFactor");
+        if (c.IsArray() && c.ArrayLen() == 3 && c.Get(0).IsNumber() && c.Get(1).IsNumber() && c.Get(2).IsNumber())
+          out["specular_color"] = Json::array({c.Get(0).GetNumberAsDouble(), c.Get(1).GetNumberAsDouble(),
+                                               c.Get(2).GetNumberAsDouble()});
+      }
+      if (it->second.IsObject() && (it->second.Has("specularTexture") || it->second.Has("specularColorTexture")))
+        warn_once("specular textures", element, "KHR_materials_specular's textures are not mapped; its factors are");
+    }
+    return out;
   }
+
+  // A glTF texture reference as a glint image texture scaled by the factor, or the factor alone
+  // where the image cannot be read through a file (with one warning).
+  Json texture_or(const tinygltf::TextureInfo& info, const Json& factor, const char* colorspace,
+                  const std::string& element) {
+    if (info.index < 0) return factor;
+    if (size_t(info.index) >= model_.textures.size()) fail(element, "names a texture that does not exist");
+    const tinygltf::Texture& texture = model_.textures[size_t(info.index)];
+    if (texture.source < 0 || size_t(texture.source) >= model_.images.size())
+      fail(element, "names a texture whose image does not exist");
+    const tinygltf::Image& image = model_.images[size_t(texture.source)];
+    if (image.uri.empty() || image.uri.rfind("data:", 0) == 0) {
+      warn_once("embedded images", element,
+                "images stored inside the file (a .glb buffer or a data: URI) are not mapped yet; the material's "
+                "factors are used");
+      return factor;
+    }
+    if (info.texCoord != 0) warn_once("texcoord", element, "only TEXCOORD_0 is read; other texture coordinates use it");
+    if (info.extensions.count("KHR_texture_transform"))
+      warn_once("texture transform", element, "KHR_texture_transform is not mapped; textures are untransformed");
+    Json node{{"type", "image"}, {"file", decode_uri(image.uri)}, {"colorspace", colorspace}};
+    if (factor != Json(1.0) && factor != Json::array({1.0, 1.0, 1.0})) node["scale"] = factor;
+    if (texture.sampler >= 0 && size_t(texture.sampler) < model_.samplers.size()) {
+      const tinygltf::Sampler& sampler = model_.samplers[size_t(texture.sampler)];
+      if (sampler.wrapS != sampler.wrapT)
+        warn_once("wrap", element, "a sampler's wrapS and wrapT differ; glint wraps both as wrapS says");
+      node["wrap"] = sampler.wrapS == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE     ? "clamp"
+                     : sampler.wrapS == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT ? "mirror"
+                                                                              : "periodic";
+    }
+    return node;
+  }
+
+  // A URI reference to a file beside the glTF: its %XX escapes decoded (glTF 2.0, 2.8.1).
+  static std::string decode_uri(const std::string& uri) {
+    std::string out;
+    for (size_t i = 0; i < uri.size(); ++i) {
+      if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(uchar(uri[i + 1])) && std::isxdigit(uchar(uri[i + 2]))) {
+        out += char(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
+        i += 2;
+      } else {
+        out += uri[i];
+      }
+    }
+    return out;
+  }
+  static unsigned char uchar(char c) { return static_cast<unsigned char>(c); }
 
   // KHR_lights_punctual: intensity is in candela (point, spot) or lux (directional). A surface
   // facing the light receives E = I/d^2 (or E) lux; glint's irradiance is pi * colour (with
