@@ -76,3 +76,10 @@ add_test(NAME mitsuba.cross_check
                  ${CMAKE_CURRENT_SOURCE_DIR}/mitsuba/scenes/cross_check.json --glint $<TARGET_FILE:glint_app>
                  --spp 256 --threshold 0.004)
 set_tests_properties(mitsuba.cross_check PROPERTIES LABELS slow SKIP_RETURN_CODE 77 TIMEOUT 900)
+# The bundled Cornell box (diffuse interreflection, which auto path traces) against Mitsuba's path
+# tracer: bias in linear RMSE once both renderers' noise is taken out (docs/principled.md).
+add_test(NAME mitsuba.cornell_box
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/compare_mitsuba.py
+                 ${PROJECT_SOURCE_DIR}/scenes/cornell_box.json --glint $<TARGET_FILE:glint_app>
+                 --spp 256 --resolution 128x128 --max-depth 16 --threshold 0.006)
+set_tests_properties(mitsuba.cornell_box PROPERTIES LABELS slow SKIP_RETURN_CODE 77 TIMEOUT 900)

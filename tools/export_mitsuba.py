@@ -6,11 +6,12 @@
 The mapping, for scenes glint's path integrator and Mitsuba's path tracer both render the same:
   camera      pinhole -> perspective, thin_lens -> thinlens (aperture_radius, focus_distance);
               fov is vertical in both (fov_axis "y"); box pixel filter on both sides.
-  shapes      sphere (center, radius); mesh with inline positions/indices -> a PLY file in a
+  shapes      sphere (center, radius); box (min, max) -> cube; mesh with inline positions/indices -> a PLY file in a
               temporary folder; shape transforms become to_world.
   materials   phong -> diffuse with reflectance colour * diffuse (only its Lambertian term: a phong
               with highlights or reflection has no exact peer and is refused); mirror -> conductor
-              "none" (perfect reflector) times tint; glass -> dielectric with int_ior = ior.
+              "none" (perfect reflector) times tint; glass -> dielectric with int_ior = ior; diffuse ->
+              diffuse.
   lights      point (falloff inverse_square only: intensity = pi * colour, glint's point light gives
               irradiance pi * colour / d^2); rect -> rectangle with an area emitter of radiance colour
               on the side of cross(edge_u, edge_v); background -> constant environment.
@@ -103,6 +104,10 @@ def export_material(name, m):
             raise ExportError(f"material {name!r}: only clear, smooth glass is exported")
         return {"type": "dielectric", "int_ior": float(m["ior"]), "ext_ior": 1.0,
                 "specular_transmittance": {"type": "rgb", "value": vec3(m["tint"])}}
+    if kind == "diffuse":
+        if isinstance(m["reflectance"], dict):
+            raise ExportError(f"material {name!r}: textured colours are not exported")
+        return {"type": "diffuse", "reflectance": {"type": "rgb", "value": vec3(m["reflectance"])}}
     raise ExportError(f"material {name!r} of type {kind!r} has no Mitsuba export")
 
 
@@ -157,6 +162,12 @@ def export(scene_path, mesh_dir, max_depth=None, spp=16, mi=None, glint=None):
             c, r = vec3(shape["center"]), float(shape["radius"])
             local = [[r, 0, 0, c[0]], [0, r, 0, c[1]], [0, 0, r, c[2]], [0, 0, 0, 1]]
             out[f"shape_{index}"] = {"type": "sphere", "to_world": to_world(mi, matmul(m, local)), "bsdf": bsdf}
+        elif shape["type"] == "box":
+            lo, hi = vec3(shape["min"]), vec3(shape["max"])
+            h, c = [(b - a) / 2 for a, b in zip(lo, hi)], [(a + b) / 2 for a, b in zip(lo, hi)]
+            # Mitsuba's cube spans [-1, 1]^3.
+            local = [[h[0], 0, 0, c[0]], [0, h[1], 0, c[1]], [0, 0, h[2], c[2]], [0, 0, 0, 1]]
+            out[f"shape_{index}"] = {"type": "cube", "to_world": to_world(mi, matmul(m, local)), "bsdf": bsdf}
         elif shape["type"] == "mesh" and "positions" in shape:
             ply = Path(mesh_dir) / f"shape_{index}.ply"
             write_ply(ply, [float(p) for p in shape["positions"]], [int(i) for i in shape["indices"]])

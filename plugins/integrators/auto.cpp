@@ -96,7 +96,8 @@ GLINT_PLUGIN(registry) {
       Schema{"integrator", "auto",
              "Picks the cheapest integrator that covers the scene's light-transport signature and says why.",
              {
-                 {"indirect", ParamType::Bool, false, "Diffuse interreflection (D D paths) is wanted"},
+                 {"indirect", ParamType::Bool, false,
+                  "Diffuse interreflection (D D paths) is wanted even where an ambient term stands in for it"},
                  {"max_depth", ParamType::Int, 5, "Ray depth passed to the chosen integrator", Range::closed(1, 256)},
                  {"photons", ParamType::Int, Default::none(), "Photon count passed to the chosen integrator, where it takes one",
                   Range::closed(1, 1 << 30)},

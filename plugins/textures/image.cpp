@@ -2,6 +2,7 @@
 // anisotropically filtered over the pixel's footprint in uv (from ray differentials), with wrap
 // modes and a uv transform. 8-bit images are sRGB unless the scene says otherwise.
 #include "glint/contract/plugin.h"
+#include "glint/kits/texturing/gltf_image.h"
 #include "glint/kits/texturing/image_mapping.h"
 #include "glint/kits/texturing/pattern_params.h"
 
@@ -13,8 +14,11 @@ class ImageTexture final : public MappedImageTexture {
   explicit ImageTexture(const Params& p) : MappedImageTexture(p), scale_(p.get_color("scale")) {
     const std::filesystem::path path = p.get_path("file");
     try {
-      set_file(TextureSystem::shared().open(path, p.get_string("colorspace")));
+      // An image stored inside a glTF file is read from glint's cache, where it is written once.
+      const auto image = p.has("gltf_image") ? gltf_image_file(path, p.get_int("gltf_image")) : path;
+      set_file(TextureSystem::shared().open(image, p.get_string("colorspace")));
     } catch (const std::exception& e) {
+      if (p.has("gltf_image")) p.fail("gltf_image", e.what());
       p.fail("file", e.what());
     }
   }
@@ -39,6 +43,9 @@ GLINT_PLUGIN(registry) {
                   "What the pixels are: auto (integer images sRGB, float images linear), sRGB, linear, raw (data, "
                   "as stored) or a colour space of glint's OpenColorIO config"},
                  {"scale", ParamType::Color, 1.0, "Multiplies every texel (glTF's factors)", Range::non_negative()},
+                 {"gltf_image", ParamType::Int, Default::none(),
+                  "file is a glTF file: read its image of this index (stored inside it or beside it)",
+                  Range::at_least(0)},
              }, ImageMapping::params())},
       [](const Params& p) { return std::make_unique<ImageTexture>(p); });
 }

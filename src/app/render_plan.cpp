@@ -27,9 +27,8 @@ std::vector<Job> collect_jobs(const std::vector<std::string>& paths, const fs::p
            it != fs::recursive_directory_iterator(); it.increment(ec)) {
         if (ec) break;
         if (!it->is_regular_file(ec)) continue;
-        // A glTF file without a camera is an asset that scenes use (a mesh), not a scene.
-        if (it->path().extension() == ".json" || is_pov_path(it->path()) ||
-            (is_gltf_path(it->path()) && gltf_has_camera(it->path())))
+        // A glTF file without a camera renders too, framed by a default camera.
+        if (it->path().extension() == ".json" || is_pov_path(it->path()) || is_gltf_path(it->path()))
           found.push_back(it->path());
       }
       std::sort(found.begin(), found.end());

@@ -533,19 +533,20 @@ class Gltf(TempDirTest):
         self.assertIn(f"{bad}: cannot read glTF", out.stderr)
         nocam = self.dir / "nocam.glb"
         shutil.copy(SOURCE / "scenes" / "assets" / "knot.glb", nocam)
-        out = glint("render", nocam, "-o", self.dir / "out")
-        self.assertEqual(out.returncode, 2)
-        self.assertIn(f"{nocam}: has no camera in its default scene", out.stderr)
+        out = glint("render", nocam, "-o", self.dir / "out", "--resolution", "32x24", "--spp", "1")
+        self.assertEqual(out.returncode, 0, out.stderr)
+        self.assertIn(f"{nocam}: warning: it has no camera; framed from the front", out.stderr)
+        self.assertIn(f"{nocam}: warning: it has no lights; lit by a uniform white environment", out.stderr)
 
-    def test_folder_skips_gltf_files_without_a_camera(self):
+    def test_folder_renders_gltf_files_with_or_without_a_camera(self):
         (self.dir / "scenes" / "assets").mkdir(parents=True)
         for name in ("gltf_scene.gltf", "gltf_mesh.json", "assets/knot.glb"):
             shutil.copy(SOURCE / "scenes" / name, self.dir / "scenes" / name)
-        out = glint("render", self.dir / "scenes", "-o", self.dir / "out", "--resolution", "32x24", "--format", "exr")
+        out = glint("render", self.dir / "scenes", "-o", self.dir / "out", "--resolution", "32x24", "--format", "exr",
+                    "--spp", "1")
         self.assertEqual(out.returncode, 0, out.stderr)
         made = sorted(str(p.relative_to(self.dir / "out")) for p in (self.dir / "out").rglob("*.exr"))
-        self.assertEqual(made, ["gltf_mesh.exr", "gltf_scene.exr"])
-        self.assertNotIn("knot", out.stderr.replace("assets/knot.glb", ""))
+        self.assertEqual(made, ["assets/knot.exr", "gltf_mesh.exr", "gltf_scene.exr"])
 
 
 class Synth(TempDirTest):

@@ -14,17 +14,24 @@ namespace {
 
 namespace fs = std::filesystem;
 
+std::string base64(const std::string& text) {
+  static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  const auto* bytes = reinterpret_cast<const unsigned char*>(text.data());
+  std::string out;
+  for (size_t i = 0; i < text.size(); i += 3) {
+    const size_t left = std::min<size_t>(3, text.size() - i);
+    uint32_t n = uint32_t(bytes[i]) << 16;
+    if (left > 1) n |= uint32_t(bytes[i + 1]) << 8;
+    if (left > 2) n |= bytes[i + 2];
+    for (size_t k = 0; k < 4; ++k) out += k <= left ? digits[(n >> (18 - 6 * k)) & 63] : '=';
+  }
+  return out;
+}
+
 // One triangle (0,0,0), (1,0,0), (0,1,0) as 36 bytes of floats, base64.
 std::string triangle_buffer() {
   const float v[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
-  const auto* bytes = reinterpret_cast<const unsigned char*>(v);
-  static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (size_t i = 0; i < sizeof v; i += 3) {  // 36 bytes: no padding
-    const uint32_t n = bytes[i] << 16 | bytes[i + 1] << 8 | bytes[i + 2];
-    for (int s = 18; s >= 0; s -= 6) out += digits[(n >> s) & 63];
-  }
-  return out;
+  return base64(std::string(reinterpret_cast<const char*>(v), sizeof v));
 }
 
 // A glTF with one triangle mesh (one primitive per material given) and the nodes given.
@@ -253,16 +260,41 @@ TEST_F(GltfSceneTest, MaterialsMapToPrincipledOrGlass) {
   EXPECT_EQ(m["textured"]["metallic_roughness"], Json({{"type", "image"}, {"file", "mr.png"}, {"colorspace", "raw"}}));
   EXPECT_EQ(m["textured"]["metallic"], 1);
   EXPECT_EQ(m["textured"]["roughness"], 1);
-  // An image inside the file: the factor, with a warning.
-  EXPECT_EQ(m["embedded"]["base_color"], Json({0.2, 0.3, 0.4}));
+  // An image inside the file: read from the file by index.
+  EXPECT_EQ(m["embedded"]["base_color"], Json({{"type", "image"}, {"file", "s.gltf"}, {"colorspace", "sRGB"},
+                                               {"scale", {0.2, 0.3, 0.4}}, {"gltf_image", 2}}));
   // Each shape names its primitive's material.
   EXPECT_EQ(g.document->root()["shapes"][1]["material"], "chrome");
   // One warning per topic, not per material.
   ASSERT_EQ(g.warnings.size(), 2u);
   EXPECT_NE(g.warnings[0].find("emission is not rendered"), std::string::npos) << g.warnings[0];
-  EXPECT_NE(g.warnings[1].find("(material 6 \"embedded\"): warning: images stored inside the file"),
-            std::string::npos)
-      << g.warnings[1];
+  EXPECT_NE(g.warnings[1].find("it has no lights"), std::string::npos) << g.warnings[1];
+}
+
+TEST_F(GltfSceneTest, AnImageInsideTheFileReadsAsTheSameImageBesideIt) {
+  const fs::path chart = fs::path(GLINT_SOURCE_DIR) / "scenes" / "textures" / "chart.png";
+  fs::copy_file(chart, dir_ / "chart.png");
+  setenv("GLINT_GLTF_IMAGE_CACHE", (dir_ / "cache").c_str(), 1);
+  std::ifstream in(chart, std::ios::binary);
+  const std::string png((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const Json materials = {{{"name", "m"}, {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+  const Json images = {{"textures", {{{"source", 0}}}},
+                       {"images", {{{"uri", "data:image/png;base64," + base64(png)}}}}};
+  auto inside = load_scene(write(gltf({{{"camera", 0}}, {{"mesh", 0}}}, {0, 1}, materials, images)), plugins(), {}, {},
+                           nullptr);
+  auto beside = scene_from_json(R"({"film": {"width": 4, "height": 4}, "camera": {"type": "pinhole"},
+    "materials": {"m": {"type": "diffuse", "reflectance": {"type": "image", "file": ")" +
+                                    (dir_ / "chart.png").string() + R"(", "colorspace": "sRGB"}}}, "shapes": []})");
+  int cached = 0;  // the image, as its PNG bytes, and its seal
+  for (const auto& e : fs::directory_iterator(dir_ / "cache")) cached += e.path().extension() == ".png";
+  EXPECT_EQ(cached, 1);
+  for (const Vec2 uv : {Vec2(0.1, 0.2), Vec2(0.5, 0.5), Vec2(0.9, 0.3)}) {
+    Hit hit;
+    hit.uv = uv;
+    const Color a = inside->materials.at("m")->albedo(hit), b = beside->materials.at("m")->albedo(hit);
+    expect_near(a, b, 0);
+  }
+  unsetenv("GLINT_GLTF_IMAGE_CACHE");
 }
 
 TEST_F(GltfSceneTest, APrimitiveWithoutMaterialGetsGltfsDefault) {
@@ -272,17 +304,27 @@ TEST_F(GltfSceneTest, APrimitiveWithoutMaterialGetsGltfsDefault) {
             Json({{"type", "principled"}, {"base_color", {1, 1, 1}}, {"metallic", 1}, {"roughness", 1}, {"ior", 1.5}}));
 }
 
-TEST_F(GltfSceneTest, NoCameraIsAClearError) {
-  const fs::path p = dir_ / "s.gltf";
-  EXPECT_EQ(error(gltf({{{"mesh", 0}}}, {0})),
-            p.string() + ": has no camera in its default scene; glint renders a glTF scene from its first "
-                         "perspective camera");
-  Json ortho = gltf({{{"camera", 0}}}, {0});
+TEST_F(GltfSceneTest, AFileWithoutCameraOrLightsIsFramedAndLit) {
+  // The triangle (0,0,0), (1,0,0), (0,1,0): bounds (0,0,0)-(1,1,0), centre (0.5,0.5,0), radius
+  // sqrt(2)/2, seen from the front and 20 degrees up at 1.05 r / sin(20 degrees).
+  const GltfScene g = translate_gltf_scene(write(gltf({{{"mesh", 0}}}, {0})));
+  const Json& root = g.document->root();
+  const double distance = 1.05 * std::sqrt(0.5) / std::sin(radians(20));
+  const Vec3 eye = Vec3(0.5, 0.5, 0) + distance * Vec3(0, std::sin(radians(20)), std::cos(radians(20)));
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(root["camera"]["position"][i].get<double>(), eye[i], 1e-12);
+  EXPECT_EQ(root["camera"]["look_at"], Json({0.5, 0.5, 0.0}));
+  EXPECT_EQ(root["camera"]["fov"], 40);
+  EXPECT_EQ(root["lights"], Json::array({{{"type", "environment"}, {"color", 1.0}}}));
+  ASSERT_EQ(g.warnings.size(), 2u);
+  EXPECT_NE(g.warnings[0].find("it has no camera; framed from the front"), std::string::npos) << g.warnings[0];
+  EXPECT_NE(g.warnings[1].find("it has no lights; lit by a uniform white environment"), std::string::npos);
+  // Nothing to frame: an error.
+  EXPECT_EQ(error(gltf(Json::array(), Json::array())),
+            (dir_ / "s.gltf").string() + ": has no camera in its default scene and no mesh to frame with one");
+  // An orthographic camera is not used: framed instead.
+  Json ortho = gltf({{{"camera", 0}}, {{"mesh", 0}}}, {0, 1});
   ortho["cameras"][0] = {{"type", "orthographic"}, {"orthographic", {{"xmag", 1}, {"ymag", 1}, {"znear", 0.1}, {"zfar", 10}}}};
-  EXPECT_EQ(error(ortho), p.string() + ": has no perspective camera in its default scene (orthographic cameras are "
-                                       "not supported)");
-  EXPECT_FALSE(gltf_has_camera(write(gltf({{{"mesh", 0}}}, {0}), "asset.gltf")));
-  EXPECT_TRUE(gltf_has_camera(write(gltf({{{"camera", 0}}}, {0}), "scene.gltf")));
+  EXPECT_EQ(translate(ortho)["camera"]["look_at"], Json({0.5, 0.5, 0.0}));
 }
 
 TEST_F(GltfSceneTest, ErrorsNameTheFileAndTheElement) {

@@ -177,6 +177,25 @@ TEST(Signature, TheProbesAreDeterministic) {
   EXPECT_EQ(transport_signature(*a).describe(), transport_signature(*b).describe());
 }
 
+TEST(Signature, InterreflectionWhereNoAmbientTermStandsInForIt) {
+  // A Lambertian ball has no ambient term: the light the floor sends it is in the image.
+  auto physical = scene_from_json(ball_over_floor(R"({"type": "diffuse"})", kPovPoint));
+  EXPECT_EQ(transport_signature(*physical).paths, "E D* D L");
+  EXPECT_EQ(transport_signature(*physical).evidence(kTransportInterreflection),
+            "between phong mesh \"floor\", diffuse sphere \"ball\"");
+  // POV-Ray's finish with its ambient term stands in for it, unless the scene has no ambient light.
+  auto pov = scene_from_json(ball_over_floor(R"({"type": "phong", "color": 0.5})", kPovPoint));
+  EXPECT_EQ(transport_signature(*pov).paths, "E D L");
+  std::string dark = ball_over_floor(R"({"type": "phong", "color": 0.5})", kPovPoint);
+  dark.insert(1, R"("ambient_light": 0, )");
+  EXPECT_EQ(transport_signature(*scene_from_json(dark)).paths, "E D* D L");
+  // One convex diffuse shape cannot light itself.
+  auto alone = scene_from_json(R"({"film": {"width": 8, "height": 8}, "camera": {"type": "pinhole", "position": [0, 0, 5]},
+    "materials": {"m": {"type": "diffuse"}}, "shapes": [{"type": "sphere", "material": "m"}],
+    "lights": [{"type": "point", "position": [0, 4, 4]}]})");
+  EXPECT_EQ(transport_signature(*alone).paths, "E D L");
+}
+
 // What a person would write for each bundled scene.
 TEST(Signature, BundledScenes) {
   const std::pair<const char*, const char*> expected[] = {
@@ -198,6 +217,8 @@ TEST(Signature, BundledScenes) {
       {"caustic_glass_sphere", "E S* D S+ L  (caustics: glass sphere \"glass ball\" over diffuse \"floor\")"},
       {"caustic_lens", "E S* D S+ L  (caustics: glass csg \"lens\" over diffuse \"floor\")"},
       {"caustic_mirror_ring", "E S* D S+ L  (caustics: mirror csg \"half ring\" over diffuse \"floor\")"},
+      {"cornell_box", "E D* D L  (soft shadows: rect light #0; interreflection: between diffuse mesh \"floor\", "
+                      "diffuse mesh \"ceiling\", diffuse mesh \"back wall\", diffuse mesh \"red wall\" and 3 more)"},
   };
   for (const auto& [name, signature] : expected) {
     const std::string path = std::string(GLINT_SOURCE_DIR) + "/scenes/" + name + ".json";

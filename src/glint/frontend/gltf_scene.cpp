@@ -6,8 +6,8 @@
 #include <tiny_gltf.h>
 
 #include <algorithm>
-#include <cstring>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <set>
 
@@ -21,30 +21,11 @@ bool is_gltf_path(const fs::path& path) {
   return ext == ".gltf" || ext == ".glb";
 }
 
-bool gltf_has_camera(const fs::path& path) {
-  std::string bytes;
-  try {
-    bytes = read_whole_file(path, kMaxDataFileBytes);
-  } catch (const std::exception&) {
-    return true;  // unreadable: let the full read say why
-  }
-  std::string_view text = bytes;
-  if (text.size() >= 20 && text.substr(0, 4) == "glTF") {  // a .glb: header, then the JSON chunk first
-    uint32_t length = 0;
-    std::memcpy(&length, bytes.data() + 12, 4);
-    if (text.substr(16, 4) != "JSON" || length > text.size() - 20) return true;
-    text = text.substr(20, length);
-  }
-  const Json root = Json::parse(text, nullptr, false);
-  if (root.is_discarded() || !root.is_object()) return true;
-  const auto nodes = root.find("nodes");
-  if (nodes == root.end() || !nodes->is_array()) return false;
-  return std::any_of(nodes->begin(), nodes->end(), [](const Json& n) { return n.is_object() && n.contains("camera"); });
-}
-
 namespace {
 
 constexpr int kDefaultFilmHeight = 480;
+constexpr int kDefaultSpp = 16;  // physically based materials are path traced: 1 sample is noise
+constexpr double kDefaultFov = 40;  // degrees, vertical, for a file without a camera
 
 Json vec3(const Vec3& v) { return Json::array({v.x, v.y, v.z}); }
 
@@ -77,12 +58,14 @@ class Translator {
     if (gltf_node_placements(model_, roots, kMaxGltfPlacements) > kMaxGltfPlacements)
       fail("", "the node graph places more than " + std::to_string(kMaxGltfPlacements) +
                    " nodes (nodes shared by many parents multiply)");
+    check_extensions();
     for (int n : roots) visit(n, Mat4(1.0), 0);
-    if (!camera_found_)
-      fail("", orthographic_seen_ ? "has no perspective camera in its default scene (orthographic cameras are not "
-                                    "supported)"
-                                  : "has no camera in its default scene; glint renders a glTF scene from its first "
-                                    "perspective camera");
+    if (!camera_found_) frame_bounds();
+    if (lights_.empty()) {
+      lights_.push_back({{"type", "environment"}, {"color", 1.0}});
+      light_labels_.push_back("");
+      warnings.push_back(name_ + ": warning: it has no lights; lit by a uniform white environment (radiance 1)");
+    }
     // A glTF file says nothing of light transport: its physically based materials get the
     // integrator that covers what the scene holds.
     Json root{{"film", film_},           {"camera", camera_}, {"integrator", {{"type", "auto"}}},
@@ -132,6 +115,52 @@ class Translator {
     for (int child : node.children) visit(child, world, depth + 1);
   }
 
+  // An extension the file requires that glint does not render is an error naming it; one it only
+  // uses is a warning, once for them all (glTF 2.0, 3.12).
+  void check_extensions() {
+    static const std::set<std::string> kRendered = {"KHR_lights_punctual", "KHR_materials_ior",
+                                                    "KHR_materials_specular", "KHR_materials_transmission"};
+    for (const std::string& e : model_.extensionsRequired)
+      if (!kRendered.count(e)) fail("", "requires the extension " + e + ", which glint does not support");
+    std::string ignored;
+    for (const std::string& e : model_.extensionsUsed)
+      if (!kRendered.count(e)) ignored += (ignored.empty() ? "" : ", ") + e;
+    if (!ignored.empty()) warnings.push_back(name_ + ": warning: extensions not rendered, ignored: " + ignored);
+  }
+
+  // The primitive's POSITION bounds (glTF requires its accessor's min and max), placed.
+  void extend_bounds(const tinygltf::Primitive& prim, const Mat4& world) {
+    const auto it = prim.attributes.find("POSITION");
+    if (it == prim.attributes.end() || it->second < 0 || size_t(it->second) >= model_.accessors.size()) return;
+    const tinygltf::Accessor& a = model_.accessors[size_t(it->second)];
+    if (a.minValues.size() != 3 || a.maxValues.size() != 3) return;
+    for (int corner = 0; corner < 8; ++corner) {
+      const Vec3 p(corner & 1 ? a.maxValues[0] : a.minValues[0], corner & 2 ? a.maxValues[1] : a.minValues[1],
+                   corner & 4 ? a.maxValues[2] : a.minValues[2]);
+      const Vec3 q(world * Vec4(p, 1.0));
+      if (is_finite(q)) bounds_.extend(q);
+    }
+  }
+
+  // A file without a camera (an asset): a camera in front of the scene, 20 degrees above it (glTF's
+  // front is +Z, its up +Y), far enough that the bounding sphere fills the vertical field of view.
+  void frame_bounds() {
+    if (orthographic_seen_) warn_once("orthographic", "", "orthographic cameras are not supported; framed instead");
+    if (bounds_.empty())
+      fail("", "has no camera in its default scene and no mesh to frame with one");
+    const Vec3 centre = 0.5 * (bounds_.lo + bounds_.hi);
+    const double radius = std::max(0.5 * glm::length(bounds_.hi - bounds_.lo), 1e-6);
+    const Vec3 direction(0, std::sin(radians(20)), std::cos(radians(20)));
+    const double distance = 1.05 * radius / std::sin(radians(kDefaultFov / 2));
+    camera_ = {{"type", "pinhole"},
+               {"position", vec3(centre + distance * direction)},
+               {"look_at", vec3(centre)},
+               {"fov", kDefaultFov}};
+    camera_label_ = "";
+    warnings.push_back(name_ + ": warning: it has no camera; framed from the front (+Z), 20 degrees above its "
+                               "bounds' centre");
+  }
+
   // glTF cameras look down their local -Z with +Y up (glTF 2.0, 3.10.1).
   void camera(int index, const Mat4& world, const std::string& node_label) {
     if (size_t(index) >= model_.cameras.size()) fail(node_label, "names a camera that does not exist");
@@ -158,7 +187,8 @@ class Translator {
                {"fov", cam.perspective.yfov * 180 / kPi}};
     if (cam.perspective.aspectRatio > 0) {
       const double width = std::round(kDefaultFilmHeight * cam.perspective.aspectRatio);
-      film_ = {{"width", int(std::clamp(width, 1.0, 32768.0))}, {"height", kDefaultFilmHeight}};
+      film_["width"] = int(std::clamp(width, 1.0, 32768.0));
+      film_["height"] = kDefaultFilmHeight;
     }
   }
 
@@ -183,6 +213,7 @@ class Translator {
                               (mesh.primitives.size() > 1 ? "/" + std::to_string(i) : "")}};
       shapes_.push_back(std::move(shape));
       shape_labels_.push_back(prim_label);
+      extend_bounds(prim, world);
     }
   }
 
@@ -238,8 +269,8 @@ class Translator {
     return out;
   }
 
-  // A glTF texture reference as a glint image texture scaled by the factor, or the factor alone
-  // where the image cannot be read through a file (with one warning).
+  // A glTF texture reference as a glint image texture scaled by the factor (the factor alone when
+  // there is no texture).
   Json texture_or(const tinygltf::TextureInfo& info, const Json& factor, const char* colorspace,
                   const std::string& element) {
     if (info.index < 0) return factor;
@@ -248,16 +279,14 @@ class Translator {
     if (texture.source < 0 || size_t(texture.source) >= model_.images.size())
       fail(element, "names a texture whose image does not exist");
     const tinygltf::Image& image = model_.images[size_t(texture.source)];
-    if (image.uri.empty() || image.uri.rfind("data:", 0) == 0) {
-      warn_once("embedded images", element,
-                "images stored inside the file (a .glb buffer or a data: URI) are not mapped yet; the material's "
-                "factors are used");
-      return factor;
-    }
+    // An image inside the file (a .glb's buffer, a data: URI) is read from the glTF by index.
+    const bool inside = image.uri.empty() || image.uri.rfind("data:", 0) == 0;
     if (info.texCoord != 0) warn_once("texcoord", element, "only TEXCOORD_0 is read; other texture coordinates use it");
     if (info.extensions.count("KHR_texture_transform"))
       warn_once("texture transform", element, "KHR_texture_transform is not mapped; textures are untransformed");
-    Json node{{"type", "image"}, {"file", decode_uri(image.uri)}, {"colorspace", colorspace}};
+    Json node{{"type", "image"}, {"file", inside ? path_.filename().string() : decode_uri(image.uri)},
+              {"colorspace", colorspace}};
+    if (inside) node["gltf_image"] = texture.source;
     if (factor != Json(1.0) && factor != Json::array({1.0, 1.0, 1.0})) node["scale"] = factor;
     if (texture.sampler >= 0 && size_t(texture.sampler) < model_.samplers.size()) {
       const tinygltf::Sampler& sampler = model_.samplers[size_t(texture.sampler)];
@@ -324,19 +353,22 @@ class Translator {
   std::string name_;
   bool camera_found_ = false, orthographic_seen_ = false;
   std::string camera_label_;
-  Json film_ = Json::object(), camera_, materials_ = Json::object(), shapes_ = Json::array(), lights_ = Json::array();
+  Json film_ = {{"spp", kDefaultSpp}}, camera_, materials_ = Json::object(), shapes_ = Json::array(), lights_ = Json::array();
   std::map<int, std::string> material_keys_;
   std::vector<std::pair<std::string, std::string>> material_labels_;
   std::vector<std::string> shape_labels_, light_labels_;
   std::set<std::string> warned_;
+  Bounds3 bounds_;
 };
 
 }  // namespace
 
-GltfScene translate_gltf_scene(const fs::path& path) {
+namespace {
+
+GltfScene translate_parsed(const std::function<std::shared_ptr<const tinygltf::Model>()>& parse, const fs::path& path) {
   std::shared_ptr<const tinygltf::Model> model;
   try {
-    model = load_gltf_model(path);
+    model = parse();
   } catch (const std::runtime_error& e) {
     std::string message = e.what();  // "path: what went wrong"
     if (message.rfind(path.string() + ": ", 0) == 0) message.erase(0, path.string().size() + 2);
@@ -348,6 +380,16 @@ GltfScene translate_gltf_scene(const fs::path& path) {
   scene.warnings = std::move(translator.warnings);
   scene.model = model;
   return scene;
+}
+
+}  // namespace
+
+GltfScene translate_gltf_scene(const fs::path& path) {
+  return translate_parsed([&] { return load_gltf_model(path); }, path);
+}
+
+GltfScene translate_gltf_bytes(const uint8_t* data, size_t size, const fs::path& path) {
+  return translate_parsed([&] { return parse_gltf_model(data, size, path.string(), path.parent_path()); }, path);
 }
 
 }  // namespace glint

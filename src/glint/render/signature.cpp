@@ -30,10 +30,35 @@ std::string join(const std::vector<std::string>& parts, const std::string& sep) 
   return out;
 }
 
+// The first `count` parts, and how many more: every diffuse surface of an asset is too many to name.
+std::string join_first(const std::vector<std::string>& parts, size_t count) {
+  if (parts.size() <= count) return join(parts, ", ");
+  return join({parts.begin(), parts.begin() + long(count)}, ", ") + " and " + std::to_string(parts.size() - count) +
+         " more";
+}
+
 // A glossy lobe counts as G only where it is a surface's own image of the scene (rough mirrors and
 // glass). POV-Ray's phong and specular highlights sit on a diffuse base and are evaluated at the
 // lights only, so they belong to the D vertex of E S* D L.
 bool sampled_glossy(unsigned lobes) { return (lobes & kLobeGlossy) && !(lobes & kLobeDiffuse); }
+
+// Whether an ambient term stands in for the diffuse light this shape's surface receives from
+// others, as in POV-Ray-style scenes: the scene has ambient light and the material an ambient
+// colour (a physically based material has none). Asked at a neutral hit.
+bool ambient_stands_in(const Scene& scene, const Shape& shape) {
+  if (is_black(scene.ambient_light)) return false;
+  if (!shape.material()) return true;  // parts with materials of their own: not asked
+  Hit hit;
+  hit.ng = hit.ns = Vec3(0, 0, 1);
+  hit.shape = &shape;
+  return !is_black(shape.material()->ambient(hit));
+}
+
+// A shape whose surface cannot light itself.
+bool convex(const Shape& shape) {
+  static const std::set<std::string> kConvex = {"sphere", "box", "disc", "plane", "polygon"};
+  return kConvex.count(shape.plugin_name()) > 0;
+}
 
 // Lights that can emit photons: those of finite power. POV-Ray's no-falloff lights have none, and
 // POV-Ray renders no caustics from them without its photon pass, so they make no L S+ D paths.
@@ -235,6 +260,7 @@ TransportSignature transport_signature(const Scene& scene, const SignatureOption
     }
   }
   std::vector<unsigned> lobes;
+  bool without_ambient = false, self_facing = false;
   for (size_t i = 0; i < scene.shapes().size(); ++i) {
     const Shape& s = *scene.shapes()[i];
     lobes.push_back(shape_lobes(scene, s, region));
@@ -242,14 +268,21 @@ TransportSignature transport_signature(const Scene& scene, const SignatureOption
     const std::string name = material + s.plugin_name() + " " + quoted_name(s, i);
     if (lobes.back() & kLobeSpecular) sig.specular.push_back(name);
     if (sampled_glossy(lobes.back())) sig.glossy.push_back(name);
-    if (lobes.back() & kLobeDiffuse) sig.diffuse.push_back(name);
+    if (lobes.back() & kLobeDiffuse) {
+      sig.diffuse.push_back(name);
+      without_ambient |= !ambient_stands_in(scene, s);
+      self_facing |= !convex(s);
+    }
     if (s.has_motion()) sig.moving.push_back(name);
   }
   if (!sig.glossy.empty()) sig.features |= kTransportGlossy;
   if (!sig.moving.empty()) sig.features |= kTransportMotion;
   sig.lens = scene.camera().has_lens();
   if (sig.lens) sig.features |= kTransportLens;
-  if (options.interreflection && !sig.diffuse.empty()) sig.features |= kTransportInterreflection;
+  // Diffuse interreflection is in the image where no ambient term stands in for it on some diffuse
+  // surface that others (or itself) can light; or where it is asked for.
+  const bool interreflects = without_ambient && (sig.diffuse.size() >= 2 || self_facing);
+  if ((options.interreflection || interreflects) && !sig.diffuse.empty()) sig.features |= kTransportInterreflection;
   find_caustics(scene, region, lobes, options.caustic_rays_per_pair, sig);
   sig.paths = heckbert(sig);
   return sig;
@@ -265,7 +298,7 @@ std::string TransportSignature::evidence(unsigned feature) const {
     case kTransportLens: return lens ? "thin-lens camera" : "";
     case kTransportCaustics: return join(caustics, "; ");
     case kTransportInterreflection:
-      return (features & kTransportInterreflection) ? "diffuse " + join(diffuse, ", ") : "";
+      return (features & kTransportInterreflection) ? "between " + join_first(diffuse, 4) : "";
     default: return "";
   }
 }

@@ -47,8 +47,9 @@ struct TransportSignature {
 };
 
 struct SignatureOptions {
-  // Diffuse interreflection (D D) is asked for, not inferred: nearly every scene has two diffuse
-  // surfaces that see each other, and POV-Ray-style scenes stand in for it with ambient light.
+  // Diffuse interreflection (D D) is inferred where a diffuse surface has no ambient term standing
+  // in for it (physically based materials, or no ambient light) and diffuse surfaces can light
+  // each other; POV-Ray-style scenes, whose ambient term stands in, have it only when asked.
   bool interreflection = false;
   int caustic_rays_per_pair = 64;  // rays from each photon-emitting light to each specular shape
 };

@@ -165,12 +165,25 @@ bool write_whole_file(std::string* err, const std::string&, const std::vector<un
 std::shared_ptr<const tinygltf::Model> parse_gltf_model(const uint8_t* data, size_t size, const std::string& name,
                                                         const std::filesystem::path& base_dir) {
   tinygltf::TinyGLTF loader;
-  // Meshes only: leave images undecoded (textures are read through OpenImageIO).
-  loader.SetImageLoader([](tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*,
-                           int, void*) { return true; },
-                        nullptr);
-  loader.SetFsCallbacks(tinygltf::FsCallbacks{file_exists, expand_path, read_buffer_file, write_whole_file, nullptr});
+  // Images stay encoded (textures are read through OpenImageIO); their bytes are kept, so that an
+  // image inside the file can be handed to it (kits/texturing/gltf_image.h). tinygltf does not
+  // check that an image's buffer view lies inside its buffer: bytes past it are not copied.
   auto model = std::make_shared<tinygltf::Model>();
+  loader.SetImageLoader(
+      [](tinygltf::Image* image, const int, std::string*, std::string*, int, int, const unsigned char* bytes, int size,
+         void* user) {
+        const auto& m = *static_cast<const tinygltf::Model*>(user);
+        if (image->bufferView >= 0) {
+          const auto& view = m.bufferViews.at(size_t(image->bufferView));
+          const auto& buffer = m.buffers.at(size_t(view.buffer));
+          if (view.byteOffset > buffer.data.size() || view.byteLength > buffer.data.size() - view.byteOffset)
+            return true;  // left empty: reading the image says it holds no data
+        }
+        if (bytes && size > 0) image->image.assign(bytes, bytes + size);
+        return true;
+      },
+      model.get());
+  loader.SetFsCallbacks(tinygltf::FsCallbacks{file_exists, expand_path, read_buffer_file, write_whole_file, nullptr});
   std::string err, warn;
   if (size > std::numeric_limits<unsigned int>::max()) throw std::runtime_error(name + ": larger than 4 GiB");
   const bool binary = size >= 4 && std::memcmp(data, "glTF", 4) == 0;

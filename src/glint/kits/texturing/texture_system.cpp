@@ -131,6 +131,7 @@ const TextureFile& TextureSystem::open(const std::filesystem::path& path, const 
   std::lock_guard lock(impl_->mutex);
   auto& slot = impl_->files[{path.string(), colorspace}];
   if (slot) return *slot;
+  read_spec(path);  // a missing, unreadable or absurdly large image is refused before any conversion
   auto file = std::make_unique<TextureFile>();
   file->source = path;
   file->resolved = path;
