@@ -83,3 +83,7 @@ add_test(NAME mitsuba.cornell_box
                  ${PROJECT_SOURCE_DIR}/scenes/cornell_box.json --glint $<TARGET_FILE:glint_app>
                  --spp 256 --resolution 128x128 --max-depth 16 --threshold 0.006)
 set_tests_properties(mitsuba.cornell_box PROPERTIES LABELS slow SKIP_RETURN_CODE 77 TIMEOUT 900)
+# Real glTF assets against Blender's Cycles (tests/cycles/run_assets.py): skipped without Blender.
+add_test(NAME cycles.assets COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cycles/run_assets.py)
+set_tests_properties(cycles.assets PROPERTIES LABELS slow SKIP_RETURN_CODE 77 TIMEOUT 1800
+                     ENVIRONMENT "GLINT=$<TARGET_FILE:glint_app>")

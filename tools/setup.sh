@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs glint's build and test dependencies from Debian 12's packages and Python tools from PyPI.
+# Installs glint's build and test dependencies from Debian 12's packages and Python tools from PyPI
+# (--cycles adds what the slow check against Blender's Cycles needs).
 # Idempotent: packages already present are skipped, so a second run costs a second or two.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -11,6 +12,9 @@ packages=(
   povray povray-examples  # POV-Ray 3.7 and its bundled scenes (the corpus glint reads)
   clang libclang-rt-14-dev  # the sanitizer build and the libFuzzer targets
 )
+# --cycles: Blender (Cycles, its glTF importer and exporter) and the Khronos glTF samples, for the
+# slow check against Cycles (tests/cycles/run_assets.py); Blender's importer needs the system numpy.
+if [ "${1:-}" = "--cycles" ]; then packages+=(blender python3-numpy assimp-testmodels); fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -6,6 +6,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <unistd.h>
 
@@ -295,6 +296,29 @@ TEST_F(GltfSceneTest, AnImageInsideTheFileReadsAsTheSameImageBesideIt) {
     expect_near(a, b, 0);
   }
   unsetenv("GLINT_GLTF_IMAGE_CACHE");
+}
+
+TEST_F(GltfSceneTest, OneWarningForTheSameProblemInManyNodes) {
+  // A triangle, and three points on a line: a degenerate one.
+  const float v[18] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 2, 0, 0};
+  const Json buffer = {
+      {"accessors", Json::array({{{"bufferView", 0}, {"componentType", 5126}, {"count", 6}, {"type", "VEC3"},
+                                  {"min", {0, 0, 0}}, {"max", {2, 1, 0}}}})},
+      {"bufferViews", Json::array({{{"buffer", 0}, {"byteLength", 72}}})},
+      {"buffers", Json::array({{{"byteLength", 72},
+                                {"uri", "data:application/octet-stream;base64," +
+                                            base64(std::string(reinterpret_cast<const char*>(v), sizeof v))}}})}};
+  std::vector<std::string> warnings;
+  load_scene(write(gltf({{{"camera", 0}}, {{"mesh", 0}}, {{"mesh", 0}}, {{"mesh", 0}}}, {0, 1, 2, 3}, Json::array(), buffer)),
+             plugins(), {}, {}, &warnings);
+  const std::string expected = (dir_ / "s.gltf").string() +
+                               ": warning: skipped 3 degenerate triangles in all, in 3 places, the first at (node 1";
+  EXPECT_EQ(std::count_if(warnings.begin(), warnings.end(),
+                          [](const std::string& w) { return w.find("degenerate") != std::string::npos; }),
+            1);
+  EXPECT_TRUE(std::any_of(warnings.begin(), warnings.end(),
+                          [&](const std::string& w) { return w.rfind(expected, 0) == 0; }))
+      << testing::PrintToString(warnings);
 }
 
 TEST_F(GltfSceneTest, APrimitiveWithoutMaterialGetsGltfsDefault) {

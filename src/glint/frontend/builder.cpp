@@ -7,8 +7,10 @@
 #include "glint/render/signature.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <map>
 
 namespace glint {
 namespace {
@@ -208,6 +210,72 @@ FilmSettings read_film(const SceneDescription& d, const BuildOverrides& override
   return f;
 }
 
+namespace {
+
+// The same warning about many elements of one file (a glTF's primitives, each with its own
+// degenerate triangles) is one line: its numbers summed where it holds one, and where it was.
+std::vector<std::string> summarize_warnings(const std::vector<std::string>& warnings) {
+  static const std::string kMark = ": warning: ";
+  struct Group {
+    std::string first, location, message;
+    int count = 0;
+    long long sum = 0;
+    int numbers = 0;
+  };
+  std::vector<Group> groups;
+  std::map<std::string, size_t> index;
+  for (const std::string& w : warnings) {
+    const size_t mark = w.find(kMark);
+    if (mark == std::string::npos) {
+      groups.push_back({w, "", "", 1});
+      continue;
+    }
+    const std::string location = w.substr(0, mark), message = w.substr(mark + kMark.size());
+    std::string shape;  // the message with its numbers taken out
+    long long number = 0;
+    int numbers = 0;
+    for (size_t i = 0; i < message.size();) {
+      if (std::isdigit(static_cast<unsigned char>(message[i]))) {
+        size_t j = i;
+        while (j < message.size() && std::isdigit(static_cast<unsigned char>(message[j]))) ++j;
+        number = std::stoll(message.substr(i, std::min<size_t>(j - i, 15)));
+        ++numbers;
+        shape += '#';
+        i = j;
+      } else {
+        shape += message[i++];
+      }
+    }
+    const std::string key = location.substr(0, location.find(" (")) + '\n' + shape;
+    const auto [it, fresh] = index.emplace(key, groups.size());
+    if (fresh) groups.push_back({w, location, message, 0, 0, numbers});
+    Group& g = groups[it->second];
+    ++g.count;
+    g.sum += number;
+  }
+  std::vector<std::string> out;
+  for (const Group& g : groups) {
+    if (g.count == 1) {
+      out.push_back(g.first);
+      continue;
+    }
+    std::string message = g.message;
+    if (g.numbers == 1) {
+      const size_t i = message.find_first_of("0123456789");
+      const size_t j = message.find_first_not_of("0123456789", i);
+      message.replace(i, (j == std::string::npos ? message.size() : j) - i, std::to_string(g.sum));
+    }
+    const size_t open = g.location.find(" (");
+    const std::string file = g.location.substr(0, open);
+    const std::string first = open == std::string::npos ? "" : ", the first at" + g.location.substr(open);
+    out.push_back(file + kMark + message + (g.numbers == 1 ? " in all" : "") + ", in " + std::to_string(g.count) +
+                  " places" + first);
+  }
+  return out;
+}
+
+}  // namespace
+
 std::unique_ptr<Scene> build_scene(const SceneDescription& d, const Registry& registry,
                                    const BuildOverrides& overrides, std::vector<std::string>* warnings) {
   auto scene = std::make_unique<Scene>();
@@ -289,7 +357,7 @@ std::unique_ptr<Scene> build_scene(const SceneDescription& d, const Registry& re
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
   scene->hash = hex;
   scene->inputs.insert(scene->inputs.end(), context.inputs().begin(), context.inputs().end());
-  if (warnings) *warnings = context.warnings();
+  if (warnings) *warnings = summarize_warnings(context.warnings());
   return scene;
 }
 

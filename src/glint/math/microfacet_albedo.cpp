@@ -70,8 +70,9 @@ GgxAlbedoTable::GgxAlbedoTable(int samples) {
 }
 
 SchlickAlbedo GgxAlbedoTable::at(double mu, double roughness) const {
-  const auto [r, fr] = locate(roughness, kRoughnessSteps);
-  const auto [k, fk] = locate(mu, kMuSteps);
+  const std::pair<int, double> rl = locate(roughness, kRoughnessSteps), kl = locate(mu, kMuSteps);
+  const int r = rl.first, k = kl.first;
+  const double fr = rl.second, fk = kl.second;
   const auto lerp2 = [&](double Entry::*part) {
     const double lo = entries_[r][k].*part * (1 - fk) + entries_[r][k + 1].*part * fk;
     const double hi = entries_[r + 1][k].*part * (1 - fk) + entries_[r + 1][k + 1].*part * fk;
