@@ -272,6 +272,34 @@ TEST_F(GltfSceneTest, MaterialsMapToPrincipledOrGlass) {
   EXPECT_NE(g.warnings[1].find("it has no lights"), std::string::npos) << g.warnings[1];
 }
 
+TEST_F(GltfSceneTest, TextureTransformInGlintsUvFrame) {
+  // glTF: uv' = o + R(r) S uv, v down, with R(r) = [[cos r, sin r], [-sin r, cos r]]. glint's uv is
+  // (u, 1 - v): a point must land on the same texel either way.
+  const double r = 0.7;
+  const Vec2 o(0.25, -0.5), sc(2, 3);
+  const Json materials = {{{"name", "m"},
+                           {"pbrMetallicRoughness",
+                            {{"baseColorTexture",
+                              {{"index", 0},
+                               {"extensions",
+                                {{"KHR_texture_transform",
+                                  {{"offset", {o.x, o.y}}, {"rotation", r}, {"scale", {sc.x, sc.y}}}}}}}}}}}};
+  const Json images = {{"textures", {{{"source", 0}}}}, {"images", {{{"uri", "a.png"}}}}};
+  const Json root = translate(gltf({{{"camera", 0}}, {{"mesh", 0}}}, {0, 1}, materials, images));
+  const Json& t = root["materials"]["m"]["base_color"];
+  for (const Vec2 uv : {Vec2(0.1, 0.2), Vec2(0.8, 0.4)}) {
+    const Vec2 q = uv * sc;
+    const Vec2 gltf_st(o.x + std::cos(r) * q.x + std::sin(r) * q.y, o.y - std::sin(r) * q.x + std::cos(r) * q.y);
+    // glint: st = R_ccw(rotate) (scale g) + offset with g = (u, 1 - v); the image is read at (s, 1 - t).
+    const Vec2 g(uv.x, 1 - uv.y), gs = g * Vec2(t["uv_scale"][0].get<double>(), t["uv_scale"][1].get<double>());
+    const double a = radians(t["uv_rotate"].get<double>());
+    const Vec2 st(std::cos(a) * gs.x - std::sin(a) * gs.y + t["uv_offset"][0].get<double>(),
+                  std::sin(a) * gs.x + std::cos(a) * gs.y + t["uv_offset"][1].get<double>());
+    EXPECT_NEAR(st.x, gltf_st.x, 1e-12);
+    EXPECT_NEAR(1 - st.y, gltf_st.y, 1e-12);
+  }
+}
+
 TEST_F(GltfSceneTest, AnImageInsideTheFileReadsAsTheSameImageBesideIt) {
   const fs::path chart = fs::path(GLINT_SOURCE_DIR) / "scenes" / "textures" / "chart.png";
   fs::copy_file(chart, dir_ / "chart.png");

@@ -282,11 +282,11 @@ class Translator {
     // An image inside the file (a .glb's buffer, a data: URI) is read from the glTF by index.
     const bool inside = image.uri.empty() || image.uri.rfind("data:", 0) == 0;
     if (info.texCoord != 0) warn_once("texcoord", element, "only TEXCOORD_0 is read; other texture coordinates use it");
-    if (info.extensions.count("KHR_texture_transform"))
-      warn_once("texture transform", element, "KHR_texture_transform is not mapped; textures are untransformed");
     Json node{{"type", "image"}, {"file", inside ? path_.filename().string() : decode_uri(image.uri)},
               {"colorspace", colorspace}};
     if (inside) node["gltf_image"] = texture.source;
+    if (const auto t = info.extensions.find("KHR_texture_transform"); t != info.extensions.end())
+      texture_transform(t->second, node, element);
     if (factor != Json(1.0) && factor != Json::array({1.0, 1.0, 1.0})) node["scale"] = factor;
     if (texture.sampler >= 0 && size_t(texture.sampler) < model_.samplers.size()) {
       const tinygltf::Sampler& sampler = model_.samplers[size_t(texture.sampler)];
@@ -297,6 +297,31 @@ class Translator {
                                                                               : "periodic";
     }
     return node;
+  }
+
+  // KHR_texture_transform, uv' = offset + R(rotation) scale uv in glTF's uv (v down), as glint's
+  // uv_scale, uv_rotate and uv_offset in its own (v up): conjugated by the flip v -> 1 - v, the
+  // rotation is glint's counter-clockwise one and the offset moves (docs/gltf.md).
+  void texture_transform(const tinygltf::Value& t, Json& node, const std::string& element) {
+    if (!t.IsObject()) return;
+    const auto pair = [&](const char* key, double fallback) {
+      Vec2 v(fallback);
+      if (t.Has(key) && t.Get(key).IsArray() && t.Get(key).ArrayLen() == 2)
+        for (int i = 0; i < 2; ++i)
+          if (t.Get(key).Get(i).IsNumber()) v[i] = t.Get(key).Get(i).GetNumberAsDouble();
+      return v;
+    };
+    const Vec2 offset = pair("offset", 0), scale = pair("scale", 1);
+    const double rotation = t.Has("rotation") && t.Get("rotation").IsNumber() ? t.Get("rotation").GetNumberAsDouble() : 0;
+    if (t.Has("texCoord")) warn_once("texcoord", element, "only TEXCOORD_0 is read; other texture coordinates use it");
+    if (!(scale.x != 0 && scale.y != 0 && std::isfinite(scale.x + scale.y + offset.x + offset.y + rotation)))
+      fail(element, "a KHR_texture_transform with a zero or non-finite value");
+    // glTF's R(r) = [[cos r, sin r], [-sin r, cos r]] turns uv clockwise in a v-down frame.
+    const double c = std::cos(rotation), s = std::sin(rotation);
+    const Vec2 r_s_e(s * scale.y, c * scale.y);  // R(r) S (0, 1)
+    node["uv_scale"] = Json::array({scale.x, scale.y});
+    node["uv_rotate"] = rotation * 180 / kPi;
+    node["uv_offset"] = Json::array({r_s_e.x + offset.x, -r_s_e.y + 1 - offset.y});
   }
 
   // A URI reference to a file beside the glTF: its %XX escapes decoded (glTF 2.0, 2.8.1).
