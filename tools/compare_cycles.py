@@ -28,17 +28,9 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent
 sys.path.insert(0, str(ROOT))
 from exr import read_exr, write_exr  # noqa: E402
+from image_metrics import rmse, srgb  # noqa: E402
 
 SKIP = 77
-
-
-def srgb(linear):
-    c = np.clip(linear, 0.0, 1.0)
-    return np.where(c <= 0.0031308, 12.92 * c, 1.055 * np.power(c, 1 / 2.4) - 0.055)
-
-
-def rmse(a, b):
-    return float(np.sqrt(np.mean((a - b) ** 2)))
 
 
 def run(cmd, what, env=None):

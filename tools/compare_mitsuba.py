@@ -25,16 +25,10 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parent
+sys.path.insert(0, str(ROOT))
+from image_metrics import rmse, srgb  # noqa: E402
+
 SKIP = 77
-
-
-def srgb(linear):
-    c = np.clip(linear, 0.0, 1.0)
-    return np.where(c <= 0.0031308, 12.92 * c, 1.055 * np.power(c, 1 / 2.4) - 0.055)
-
-
-def rmse(a, b):
-    return float(np.sqrt(np.mean((a - b) ** 2)))
 
 
 def read_exr(mi, path):
@@ -72,7 +66,6 @@ def main():
     except ImportError:
         print("flip-evaluator is not installed (pip install -r tools/requirements.txt): skipped")
         return SKIP
-    sys.path.insert(0, str(ROOT))
     from export_mitsuba import export
 
     mi.set_variant("scalar_rgb")
