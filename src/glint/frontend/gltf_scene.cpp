@@ -386,10 +386,6 @@ class Translator {
   Bounds3 bounds_;
 };
 
-}  // namespace
-
-namespace {
-
 GltfScene translate_parsed(const std::function<std::shared_ptr<const tinygltf::Model>()>& parse, const fs::path& path) {
   std::shared_ptr<const tinygltf::Model> model;
   try {
