@@ -2,6 +2,7 @@
 
 #include "glint/math/microfacet.h"
 
+#include <mutex>
 #include <utility>
 
 namespace glint {
@@ -26,8 +27,12 @@ const GgxAlbedoTable& GgxAlbedoTable::get() {
   return table;
 }
 
-GgxAlbedoTable::GgxAlbedoTable(int samples) {
-  for (int r = 0; r < kRoughnessSteps; ++r) {
+GgxAlbedoTable::GgxAlbedoTable(int samples) : samples_(samples) {}
+
+// One roughness row and its averages, on first use: a scene reads a few rows, not all 32.
+void GgxAlbedoTable::fill_row(int r) const {
+  std::call_once(row_once_[r], [this, r] {
+    const int samples = samples_;
     const GgxDistribution ggx(sqr(node(r, kRoughnessSteps)));
     for (int k = 0; k < kMuSteps; ++k) {
       // The grazing node is taken just above the horizon, where the lobe is still defined.
@@ -66,13 +71,15 @@ GgxAlbedoTable::GgxAlbedoTable(int samples) {
       sum.b += h * (e0.b * (2 * x0 + x1) + e1.b * (x0 + 2 * x1)) / 6;
     }
     averages_[r] = {2 * sum.a, 2 * sum.b};
-  }
+  });
 }
 
 SchlickAlbedo GgxAlbedoTable::at(double mu, double roughness) const {
   const std::pair<int, double> rl = locate(roughness, kRoughnessSteps), kl = locate(mu, kMuSteps);
   const int r = rl.first, k = kl.first;
   const double fr = rl.second, fk = kl.second;
+  fill_row(r);
+  fill_row(r + 1);
   const auto lerp2 = [&](double Entry::*part) {
     const double lo = entries_[r][k].*part * (1 - fk) + entries_[r][k + 1].*part * fk;
     const double hi = entries_[r + 1][k].*part * (1 - fk) + entries_[r + 1][k + 1].*part * fk;
@@ -83,6 +90,8 @@ SchlickAlbedo GgxAlbedoTable::at(double mu, double roughness) const {
 
 SchlickAlbedo GgxAlbedoTable::average(double roughness) const {
   const auto [r, fr] = locate(roughness, kRoughnessSteps);
+  fill_row(r);
+  fill_row(r + 1);
   return {averages_[r].a * (1 - fr) + averages_[r + 1].a * fr, averages_[r].b * (1 - fr) + averages_[r + 1].b * fr};
 }
 

@@ -11,6 +11,8 @@
 // the precision of the interpolation, not of a second quadrature.
 #pragma once
 
+#include <mutex>
+
 namespace glint {
 
 struct SchlickAlbedo {
@@ -24,9 +26,10 @@ class GgxAlbedoTable {
   static constexpr int kMuSteps = 32;
   static constexpr int kRoughnessSteps = 32;
 
-  // The one table, computed on first use (about 10 ms) and shared by every material.
+  // The one table, shared by every material. Each roughness row is computed when first read
+  // (about 3 ms; all 32 take 0.1 s), safely from any thread.
   static const GgxAlbedoTable& get();
-  // Computes a table by quadrature with samples^2 visible normals per entry (tests compare sizes).
+  // A table computed by quadrature with samples^2 visible normals per entry (tests compare sizes).
   explicit GgxAlbedoTable(int samples);
 
   // Albedo from direction cosine mu (0..1) for roughness r (alpha = r^2).
@@ -38,8 +41,12 @@ class GgxAlbedoTable {
   struct Entry {
     double a, b;
   };
-  Entry entries_[kRoughnessSteps][kMuSteps];
-  Entry averages_[kRoughnessSteps];
+  void fill_row(int r) const;
+
+  int samples_;
+  mutable std::once_flag row_once_[kRoughnessSteps];
+  mutable Entry entries_[kRoughnessSteps][kMuSteps];
+  mutable Entry averages_[kRoughnessSteps];
 };
 
 }  // namespace glint
