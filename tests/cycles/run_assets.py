@@ -24,7 +24,7 @@ ASSETS = [
     (SAMPLES / "ClearCoat-glTF/ClearCoatTest.gltf", 0.08),
     (SAMPLES / "2CylinderEngine-glTF-Binary/2CylinderEngine.glb", 0.13),
     (SAMPLES / "BoxTexcoords-glTF/boxTexcoords.gltf", 0.155),
-    (SAMPLES / "BoxTextured-glTF-pbrSpecularGlossiness/BoxTextured.gltf", 0.15),
+    (SAMPLES / "BoxTextured-glTF-pbrSpecularGlossiness/BoxTextured.gltf", 0.11),
     (SAMPLES / "BoxBadNormals-glTF-Binary/BoxBadNormals.glb", 0.175),
     ("sphere_grid.glb", 0.15),
     ("dielectrics.glb", 0.145),

@@ -217,7 +217,8 @@ TEST_F(GltfSceneTest, MaterialsMapToPrincipledOrGlass) {
   const Json materials = {
       {{"name", "matte"},
        {"pbrMetallicRoughness", pbr({0.5, 0.25, 0.125, 1}, 0, 0.5)},
-       {"extensions", {{"KHR_materials_specular", {{"specularFactor", 0.5}, {"specularColorFactor", {1, 0.5, 0.25}}}}}}},
+       {"extensions",
+        {{"KHR_materials_specular", {{"specularFactor", 0.5}, {"specularColorFactor", {1, 0.5, 0.25}}}}}}},
       {{"name", "chrome"}, {"pbrMetallicRoughness", pbr({0.9, 0.8, 0.7, 1}, 1, 0.1)}},
       {{"name", "water"},
        {"pbrMetallicRoughness", pbr({1, 1, 1, 1}, 0, 0)},
@@ -270,6 +271,20 @@ TEST_F(GltfSceneTest, MaterialsMapToPrincipledOrGlass) {
   ASSERT_EQ(g.warnings.size(), 2u);
   EXPECT_NE(g.warnings[0].find("emission is not rendered"), std::string::npos) << g.warnings[0];
   EXPECT_NE(g.warnings[1].find("it has no lights"), std::string::npos) << g.warnings[1];
+}
+
+TEST_F(GltfSceneTest, SpecularGlossinessIsADielectricOfThatF0) {
+  const Json materials = {{{"name", "sg"},
+                           {"pbrMetallicRoughness", {{"metallicFactor", 1}}},  // the fallback, not read
+                           {"extensions",
+                            {{"KHR_materials_pbrSpecularGlossiness",
+                              {{"diffuseFactor", {0.5, 0.4, 0.3, 1}},
+                               {"specularFactor", {0.2, 0.1, 0.04}},
+                               {"glossinessFactor", 0.75}}}}}}};
+  const Json root = translate(gltf({{{"camera", 0}}, {{"mesh", 0}}}, {0, 1}, materials));
+  EXPECT_EQ(root["materials"]["sg"], Json({{"type", "principled"}, {"base_color", {0.5, 0.4, 0.3}}, {"metallic", 0},
+                                           {"roughness", 0.25}, {"ior", 1.5},
+                                           {"specular_color", {0.2 / 0.04, 0.1 / 0.04, 1.0}}}));
 }
 
 TEST_F(GltfSceneTest, TextureTransformInGlintsUvFrame) {
@@ -337,8 +352,8 @@ TEST_F(GltfSceneTest, OneWarningForTheSameProblemInManyNodes) {
                                 {"uri", "data:application/octet-stream;base64," +
                                             base64(std::string(reinterpret_cast<const char*>(v), sizeof v))}}})}};
   std::vector<std::string> warnings;
-  load_scene(write(gltf({{{"camera", 0}}, {{"mesh", 0}}, {{"mesh", 0}}, {{"mesh", 0}}}, {0, 1, 2, 3}, Json::array(), buffer)),
-             plugins(), {}, {}, &warnings);
+  const Json nodes = {{{"camera", 0}}, {{"mesh", 0}}, {{"mesh", 0}}, {{"mesh", 0}}};
+  load_scene(write(gltf(nodes, {0, 1, 2, 3}, Json::array(), buffer)), plugins(), {}, {}, &warnings);
   const std::string expected = (dir_ / "s.gltf").string() +
                                ": warning: skipped 3 degenerate triangles in all, in 3 places, the first at (node 1";
   EXPECT_EQ(std::count_if(warnings.begin(), warnings.end(),
@@ -375,7 +390,8 @@ TEST_F(GltfSceneTest, AFileWithoutCameraOrLightsIsFramedAndLit) {
             (dir_ / "s.gltf").string() + ": has no camera in its default scene and no mesh to frame with one");
   // An orthographic camera is not used: framed instead.
   Json ortho = gltf({{{"camera", 0}}, {{"mesh", 0}}}, {0, 1});
-  ortho["cameras"][0] = {{"type", "orthographic"}, {"orthographic", {{"xmag", 1}, {"ymag", 1}, {"znear", 0.1}, {"zfar", 10}}}};
+  ortho["cameras"][0] = {{"type", "orthographic"},
+                         {"orthographic", {{"xmag", 1}, {"ymag", 1}, {"znear", 0.1}, {"zfar", 10}}}};
   EXPECT_EQ(translate(ortho)["camera"]["look_at"], Json({0.5, 0.5, 0.0}));
 }
 

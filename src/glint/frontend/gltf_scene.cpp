@@ -119,7 +119,8 @@ class Translator {
   // uses is a warning, once for them all (glTF 2.0, 3.12).
   void check_extensions() {
     static const std::set<std::string> kRendered = {"KHR_lights_punctual", "KHR_materials_ior",
-                                                    "KHR_materials_specular", "KHR_materials_transmission"};
+                                                    "KHR_materials_pbrSpecularGlossiness", "KHR_materials_specular",
+                                                    "KHR_materials_transmission", "KHR_texture_transform"};
     for (const std::string& e : model_.extensionsRequired)
       if (!kRendered.count(e)) fail("", "requires the extension " + e + ", which glint does not support");
     std::string ignored;
@@ -248,6 +249,8 @@ class Translator {
     const double ior = extension_number(m.extensions, "KHR_materials_ior", "ior", 1.5);
     const double transmission = extension_number(m.extensions, "KHR_materials_transmission", "transmissionFactor", 0);
     if (transmission >= 0.5) return {{"type", "glass"}, {"ior", ior}, {"tint", factor}};
+    if (const auto it = m.extensions.find("KHR_materials_pbrSpecularGlossiness"); it != m.extensions.end())
+      return specular_glossiness(it->second, element);
     Json out{{"type", "principled"},
              {"base_color", texture_or(pbr.baseColorTexture, factor, "sRGB", element)},
              {"metallic", pbr.metallicFactor},
@@ -267,6 +270,44 @@ class Translator {
         warn_once("specular textures", element, "KHR_materials_specular's textures are not mapped; its factors are");
     }
     return out;
+  }
+
+  // KHR_materials_pbrSpecularGlossiness (which takes precedence over the metallic-roughness values
+  // beside it): a dielectric whose F0 is the specular colour, as principled's specular_color
+  // scales the F0 of ior 1.5 (0.04), over a base of the diffuse colour; roughness 1 - glossiness.
+  Json specular_glossiness(const tinygltf::Value& v, const std::string& element) {
+    const auto numbers = [&](const char* key, size_t n, double fallback) {
+      std::vector<double> out(n, fallback);
+      if (v.IsObject() && v.Has(key) && v.Get(key).IsArray() && v.Get(key).ArrayLen() >= n)
+        for (size_t i = 0; i < n; ++i)
+          if (v.Get(key).Get(int(i)).IsNumber()) out[i] = v.Get(key).Get(int(i)).GetNumberAsDouble();
+      return out;
+    };
+    const auto diffuse = numbers("diffuseFactor", 3, 1), specular = numbers("specularFactor", 3, 1);
+    const double glossiness = v.IsObject() && v.Has("glossinessFactor") && v.Get("glossinessFactor").IsNumber()
+                                  ? v.Get("glossinessFactor").GetNumberAsDouble()
+                                  : 1.0;
+    const auto index = [&](const tinygltf::Value& t, const char* key, int fallback) {
+      if (!t.Has(key)) return fallback;
+      const double d = t.Get(key).IsNumber() ? t.Get(key).GetNumberAsDouble() : -1;
+      if (!(d >= 0 && d < 1e9 && d == std::floor(d)))
+        fail(element, std::string("diffuseTexture's ") + key + " is not an index");
+      return int(d);
+    };
+    tinygltf::TextureInfo diffuse_texture;
+    if (v.IsObject() && v.Has("diffuseTexture") && v.Get("diffuseTexture").IsObject()) {
+      diffuse_texture.index = index(v.Get("diffuseTexture"), "index", -1);
+      diffuse_texture.texCoord = index(v.Get("diffuseTexture"), "texCoord", 0);
+    }
+    if (v.IsObject() && v.Has("specularGlossinessTexture"))
+      warn_once("specular-glossiness texture", element,
+                "KHR_materials_pbrSpecularGlossiness's specularGlossinessTexture is not mapped; its factors are");
+    const double kF0OfIor15 = 0.04;
+    const Json base = Json::array({diffuse[0], diffuse[1], diffuse[2]});
+    const Json f0 = Json::array({specular[0] / kF0OfIor15, specular[1] / kF0OfIor15, specular[2] / kF0OfIor15});
+    return {{"type", "principled"},   {"base_color", texture_or(diffuse_texture, base, "sRGB", element)},
+            {"metallic", 0},          {"roughness", 1 - glossiness},
+            {"ior", 1.5},             {"specular_color", f0}};
   }
 
   // A glTF texture reference as a glint image texture scaled by the factor (the factor alone when
@@ -312,7 +353,8 @@ class Translator {
       return v;
     };
     const Vec2 offset = pair("offset", 0), scale = pair("scale", 1);
-    const double rotation = t.Has("rotation") && t.Get("rotation").IsNumber() ? t.Get("rotation").GetNumberAsDouble() : 0;
+    const bool rotated = t.Has("rotation") && t.Get("rotation").IsNumber();
+    const double rotation = rotated ? t.Get("rotation").GetNumberAsDouble() : 0;
     if (t.Has("texCoord")) warn_once("texcoord", element, "only TEXCOORD_0 is read; other texture coordinates use it");
     if (!(scale.x != 0 && scale.y != 0 && std::isfinite(scale.x + scale.y + offset.x + offset.y + rotation)))
       fail(element, "a KHR_texture_transform with a zero or non-finite value");
@@ -378,7 +420,8 @@ class Translator {
   std::string name_;
   bool camera_found_ = false, orthographic_seen_ = false;
   std::string camera_label_;
-  Json film_ = {{"spp", kDefaultSpp}}, camera_, materials_ = Json::object(), shapes_ = Json::array(), lights_ = Json::array();
+  Json film_ = {{"spp", kDefaultSpp}}, camera_;
+  Json materials_ = Json::object(), shapes_ = Json::array(), lights_ = Json::array();
   std::map<int, std::string> material_keys_;
   std::vector<std::pair<std::string, std::string>> material_labels_;
   std::vector<std::string> shape_labels_, light_labels_;
