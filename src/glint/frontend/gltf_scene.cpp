@@ -101,6 +101,7 @@ class Translator {
     const auto& node = model_.nodes[size_t(index)];
     const std::string node_label = label("node", size_t(index), node.name);
     if (depth > 256) fail(node_label, "the node hierarchy is deeper than 256 (a cycle?)");
+    if (!matters(index, depth)) return;
     const Mat4 world = parent * gltf_local_matrix(node);  // the parent's frame holds the child's
     if (node.camera >= 0) camera(node.camera, world, node_label);
     if (node.mesh >= 0) mesh(node.mesh, world, node_label);
@@ -161,6 +162,24 @@ class Translator {
     warnings.push_back(name_ + ": warning: it has no camera; framed from the front (+Z), 20 degrees above its "
                                "bounds' centre");
   }
+
+  // Whether the subtree under a node holds a mesh, camera or light, or what visit() reports (a
+  // missing node, a cycle, a path deeper than 256): a graph multiplying empty nodes costs nothing.
+  bool matters(int index, int depth) {
+    if (index < 0 || size_t(index) >= model_.nodes.size() || depth > 256) return true;
+    if (matters_.empty()) matters_.assign(model_.nodes.size(), kUnknown);
+    signed char& m = matters_[size_t(index)];
+    if (m == kOnPath) return true;
+    if (m != kUnknown) return m;
+    m = kOnPath;
+    const auto& node = model_.nodes[size_t(index)];
+    bool found = node.mesh >= 0 || node.camera >= 0 || node.extensions.count("KHR_lights_punctual");
+    for (int child : node.children) found = matters(child, depth + 1) || found;
+    m = found;
+    return found;
+  }
+  static constexpr signed char kUnknown = -1, kOnPath = 2;
+  std::vector<signed char> matters_;
 
   // glTF cameras look down their local -Z with +Y up (glTF 2.0, 3.10.1).
   void camera(int index, const Mat4& world, const std::string& node_label) {

@@ -122,9 +122,28 @@ struct GltfReader {
     return m;
   }
 
+  // Whether the subtree under a node places a mesh, or holds what visit() reports (a missing
+  // node, a cycle, a path deeper than 256): visit() skips the others, so a graph that multiplies
+  // empty nodes costs nothing. Memoised per node.
+  bool matters(int index, int depth) const {
+    if (index < 0 || size_t(index) >= model.nodes.size() || depth > 256) return true;
+    if (memo.empty()) memo.assign(model.nodes.size(), kUnknown);
+    signed char& m = memo[size_t(index)];
+    if (m == kOnPath) return true;
+    if (m != kUnknown) return m;
+    m = kOnPath;
+    bool found = model.nodes[size_t(index)].mesh >= 0;
+    for (int child : model.nodes[size_t(index)].children) found = matters(child, depth + 1) || found;
+    m = found;
+    return found;
+  }
+  static constexpr signed char kUnknown = -1, kOnPath = 2;
+  mutable std::vector<signed char> memo{};
+
   void visit(int index, const Transform& parent, MeshData& out, int depth) const {
     if (index < 0 || size_t(index) >= model.nodes.size()) fail("node " + std::to_string(index) + " does not exist");
     if (depth > 256) fail("the node hierarchy is deeper than 256 (a cycle?)");
+    if (!matters(index, depth)) return;
     const auto& node = model.nodes[index];
     const Transform t = parent * Transform(gltf_local_matrix(node));
     if (node.mesh >= 0) {
