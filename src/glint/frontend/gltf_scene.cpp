@@ -59,6 +59,10 @@ class Translator {
       fail("", "the node graph places more than " + std::to_string(kMaxGltfPlacements) +
                    " nodes (nodes shared by many parents multiply)");
     check_extensions();
+    // Subtrees without a mesh, camera or light are skipped (visit() still reports faults).
+    holds_something_ = gltf_subtrees_holding(model_, [](const tinygltf::Node& n) {
+      return n.mesh >= 0 || n.camera >= 0 || n.extensions.count("KHR_lights_punctual") > 0;
+    });
     for (int n : roots) visit(n, Mat4(1.0), 0);
     if (!camera_found_) frame_bounds();
     if (lights_.empty()) {
@@ -101,7 +105,7 @@ class Translator {
     const auto& node = model_.nodes[size_t(index)];
     const std::string node_label = label("node", size_t(index), node.name);
     if (depth > 256) fail(node_label, "the node hierarchy is deeper than 256 (a cycle?)");
-    if (!matters(index, depth)) return;
+    if (!holds_something_[size_t(index)]) return;
     const Mat4 world = parent * gltf_local_matrix(node);  // the parent's frame holds the child's
     if (node.camera >= 0) camera(node.camera, world, node_label);
     if (node.mesh >= 0) mesh(node.mesh, world, node_label);
@@ -162,24 +166,6 @@ class Translator {
     warnings.push_back(name_ + ": warning: it has no camera; framed from the front (+Z), 20 degrees above its "
                                "bounds' centre");
   }
-
-  // Whether the subtree under a node holds a mesh, camera or light, or what visit() reports (a
-  // missing node, a cycle, a path deeper than 256): a graph multiplying empty nodes costs nothing.
-  bool matters(int index, int depth) {
-    if (index < 0 || size_t(index) >= model_.nodes.size() || depth > 256) return true;
-    if (matters_.empty()) matters_.assign(model_.nodes.size(), kUnknown);
-    signed char& m = matters_[size_t(index)];
-    if (m == kOnPath) return true;
-    if (m != kUnknown) return m;
-    m = kOnPath;
-    const auto& node = model_.nodes[size_t(index)];
-    bool found = node.mesh >= 0 || node.camera >= 0 || node.extensions.count("KHR_lights_punctual");
-    for (int child : node.children) found = matters(child, depth + 1) || found;
-    m = found;
-    return found;
-  }
-  static constexpr signed char kUnknown = -1, kOnPath = 2;
-  std::vector<signed char> matters_;
 
   // glTF cameras look down their local -Z with +Y up (glTF 2.0, 3.10.1).
   void camera(int index, const Mat4& world, const std::string& node_label) {
@@ -446,6 +432,7 @@ class Translator {
   std::vector<std::string> shape_labels_, light_labels_;
   std::set<std::string> warned_;
   Bounds3 bounds_;
+  std::vector<bool> holds_something_;
 };
 
 GltfScene translate_parsed(const std::function<std::shared_ptr<const tinygltf::Model>()>& parse, const fs::path& path) {

@@ -5,6 +5,7 @@
 #include "glint/kits/geometry/mesh_data.h"
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,6 +32,12 @@ inline constexpr uint64_t kMaxGltfPlacements = uint64_t(1) << 20;
 // graph (each node once), and at most cap + 1. Missing nodes and paths deeper than 256 count
 // once: visiting the graph reports them.
 uint64_t gltf_node_placements(const tinygltf::Model& model, const std::vector<int>& roots, uint64_t cap);
+
+// For each node, whether the subtree under it holds a node for which `holds` is true, or what a
+// walk of it reports (a missing node, a cycle, a path deeper than 256): a walk may skip the others,
+// so that a graph multiplying empty nodes costs nothing. Linear in the graph.
+std::vector<bool> gltf_subtrees_holding(const tinygltf::Model& model,
+                                        const std::function<bool(const tinygltf::Node&)>& holds);
 
 // A node's local matrix: its "matrix", or translation * rotation * scale (glTF 2.0, 5.25).
 Mat4 gltf_local_matrix(const tinygltf::Node& node);

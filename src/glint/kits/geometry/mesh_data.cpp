@@ -122,28 +122,12 @@ struct GltfReader {
     return m;
   }
 
-  // Whether the subtree under a node places a mesh, or holds what visit() reports (a missing
-  // node, a cycle, a path deeper than 256): visit() skips the others, so a graph that multiplies
-  // empty nodes costs nothing. Memoised per node.
-  bool matters(int index, int depth) const {
-    if (index < 0 || size_t(index) >= model.nodes.size() || depth > 256) return true;
-    if (memo.empty()) memo.assign(model.nodes.size(), kUnknown);
-    signed char& m = memo[size_t(index)];
-    if (m == kOnPath) return true;
-    if (m != kUnknown) return m;
-    m = kOnPath;
-    bool found = model.nodes[size_t(index)].mesh >= 0;
-    for (int child : model.nodes[size_t(index)].children) found = matters(child, depth + 1) || found;
-    m = found;
-    return found;
-  }
-  static constexpr signed char kUnknown = -1, kOnPath = 2;
-  mutable std::vector<signed char> memo{};
+  std::vector<bool> holds_mesh{};  // per node: visit() skips the subtrees that place nothing
 
   void visit(int index, const Transform& parent, MeshData& out, int depth) const {
     if (index < 0 || size_t(index) >= model.nodes.size()) fail("node " + std::to_string(index) + " does not exist");
     if (depth > 256) fail("the node hierarchy is deeper than 256 (a cycle?)");
-    if (!matters(index, depth)) return;
+    if (!holds_mesh[size_t(index)]) return;
     const auto& node = model.nodes[index];
     const Transform t = parent * Transform(gltf_local_matrix(node));
     if (node.mesh >= 0) {
@@ -244,6 +228,7 @@ MeshData parse_gltf_meshes(const uint8_t* data, size_t size, const std::string& 
       if (gltf_node_placements(model, roots, kMaxGltfPlacements) > kMaxGltfPlacements)
         reader.fail("the node graph places more than " + std::to_string(kMaxGltfPlacements) +
                     " nodes (nodes shared by many parents multiply)");
+      reader.holds_mesh = gltf_subtrees_holding(model, [](const tinygltf::Node& n) { return n.mesh >= 0; });
       for (int n : roots) reader.visit(n, Transform(), out, 0);
     } else {
       for (const auto& mesh : model.meshes)
@@ -271,6 +256,26 @@ uint64_t placements_under(const tinygltf::Model& model, int node, int depth, uin
 }
 
 }  // namespace
+
+std::vector<bool> gltf_subtrees_holding(const tinygltf::Model& model,
+                                        const std::function<bool(const tinygltf::Node&)>& holds) {
+  enum : signed char { kUnknown, kNo, kYes, kOnPath };
+  std::vector<signed char> memo(model.nodes.size(), kUnknown);
+  const std::function<bool(int, int)> under = [&](int node, int depth) {
+    if (node < 0 || size_t(node) >= model.nodes.size() || depth > 256) return true;  // the walk reports it
+    signed char& m = memo[size_t(node)];
+    if (m == kOnPath) return true;  // a cycle
+    if (m != kUnknown) return m == kYes;
+    m = kOnPath;
+    bool found = holds(model.nodes[size_t(node)]);
+    for (int child : model.nodes[size_t(node)].children) found = under(child, depth + 1) || found;
+    m = found ? kYes : kNo;
+    return found;
+  };
+  std::vector<bool> out(model.nodes.size());
+  for (size_t i = 0; i < out.size(); ++i) out[i] = under(int(i), 0);
+  return out;
+}
 
 uint64_t gltf_node_placements(const tinygltf::Model& model, const std::vector<int>& roots, uint64_t cap) {
   std::vector<uint64_t> memo(model.nodes.size(), 0);
