@@ -19,6 +19,10 @@ if(NOT TARGET PkgConfig::OCIO)
   pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET GLOBAL OpenColorIO>=2.1)
 endif()
 
+# OpenEXR and libpng: the EXR and PNG files glint writes and reads without OpenImageIO.
+find_dependency(OpenEXR 3)
+find_dependency(PNG)
+
 if(NOT TARGET TinyGLTF::TinyGLTF)
   find_dependency(TinyGLTF)
 endif()

@@ -4,6 +4,7 @@ add_executable(glint_app main.cpp cli.cpp render_command.cpp info_command.cpp co
                render_plan.cpp version_command.cpp interrupt.cpp interrupted_render.cpp)
 set_target_properties(glint_app PROPERTIES OUTPUT_NAME glint INSTALL_RPATH "$ORIGIN/../lib")
 target_link_libraries(glint_app PRIVATE glint TBB::tbb)
+add_dependencies(glint_app glint_oiio)  # loaded at run time, not linked
 # --version names the commit it was configured at ("unknown" outside a git checkout) and the
 # library versions it was compiled against.
 execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse --short=12 HEAD OUTPUT_VARIABLE _revision

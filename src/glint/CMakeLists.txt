@@ -8,8 +8,8 @@ add_library(glint SHARED
   contract/differentials.cpp contract/document.cpp contract/files.cpp contract/material.cpp contract/params.cpp
   contract/plugin.cpp contract/ray.cpp contract/shape.cpp contract/suggestion.cpp
   # Rendering: scene, Embree acceleration, film and parts, the tile loop, image output, colour.
-  render/accel.cpp render/color.cpp render/film.cpp render/film_parts.cpp render/image_io.cpp
-  render/render.cpp render/scene.cpp render/signature.cpp
+  render/accel.cpp render/color.cpp render/exr_file.cpp render/film.cpp render/film_parts.cpp
+  render/image_io.cpp render/image_library.cpp render/png_file.cpp render/render.cpp render/scene.cpp render/signature.cpp
   # Kits for families of plugins.
   kits/shading/area_light.cpp kits/shading/photon_map.cpp kits/shading/photon_tracing.cpp
   kits/shading/whitted_shading.cpp
@@ -30,9 +30,18 @@ target_include_directories(glint PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:include>)
 target_link_libraries(glint
   PUBLIC glm::glm nlohmann_json::nlohmann_json
-  PRIVATE embree TBB::tbb PkgConfig::OIIO PkgConfig::OCIO TinyGLTF::TinyGLTF ${CMAKE_DL_LIBS})
+  PRIVATE embree TBB::tbb OpenEXR::OpenEXR PNG::PNG PkgConfig::OCIO TinyGLTF::TinyGLTF ${CMAKE_DL_LIBS})
 target_compile_options(glint PRIVATE -Wall -Wextra)
 set_target_properties(glint PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+
+# OpenImageIO, in a module of its own that libglint loads on first use (render/image_library.h):
+# a render that reads no image and writes EXR or PNG never binds OpenImageIO's many libraries.
+add_library(glint_oiio MODULE oiio/oiio_images.cpp oiio/oiio_textures.cpp)
+target_link_libraries(glint_oiio PRIVATE glint PkgConfig::OIIO)
+target_compile_options(glint_oiio PRIVATE -Wall -Wextra)
+set_target_properties(glint_oiio PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/glint
+                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON INSTALL_RPATH "$ORIGIN/..")
+install(TARGETS glint_oiio LIBRARY DESTINATION lib/glint)
 
 # Data the library finds beside itself: share/glint/ocio/config.ocio.
 set(GLINT_DATA_DIR ${CMAKE_BINARY_DIR}/share/glint)

@@ -155,9 +155,11 @@ std::vector<std::filesystem::path> plugin_search_path(const std::vector<std::str
     while (std::getline(s, dir, ':'))
       if (!dir.empty()) dirs.emplace_back(dir);
   }
-  dirs.push_back(library_directory() / "glint" / "plugins");
+  dirs.push_back(module_directory() / "plugins");
   return dirs;
 }
+
+std::filesystem::path module_directory() { return library_directory() / "glint"; }
 
 std::filesystem::path data_directory() { return library_directory().parent_path() / "share" / "glint"; }
 

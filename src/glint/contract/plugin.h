@@ -80,6 +80,8 @@ class Registry {
 // The folders plugins are loaded from: --plugin-path folders, then GLINT_PLUGIN_PATH (':'
 // separated), then the plugin folder beside libglint (lib/glint/plugins).
 std::vector<std::filesystem::path> plugin_search_path(const std::vector<std::string>& extra);
+// glint's own folder beside libglint (lib/glint): the plugins folder and the OpenImageIO module.
+std::filesystem::path module_directory();
 // Data shipped with glint (share/glint beside lib/), e.g. the OpenColorIO config.
 std::filesystem::path data_directory();
 

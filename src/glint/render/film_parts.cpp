@@ -1,13 +1,10 @@
 #include "glint/render/film_parts.h"
 
 #include "glint/contract/files.h"
-#include "glint/render/image_io.h"
-
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
-
+#include "glint/render/exr_file.h"
 
 #include <algorithm>
+#include <climits>
 #include <cstring>
 #include <stdexcept>
 
@@ -21,13 +18,14 @@ constexpr int kWords = 4;
 constexpr int kUintChannels = 2 * 3 * kWords + 2;  // rgb and albedo sums, count, first
 constexpr int kChannels = kUintChannels + 4;       // + Z, N.X, N.Y, N.Z
 
-std::vector<std::string> channel_names() {
-  std::vector<std::string> names;
+std::vector<ExrChannel> part_channels() {
+  std::vector<ExrChannel> channels;
   for (const char* prefix : {"sum", "albedo_sum"})
     for (const char* c : kSumNames)
-      for (int w = 0; w < kWords; ++w) names.push_back(std::string(prefix) + "." + c + "." + std::to_string(w));
-  names.insert(names.end(), {"count", "first", "Z", "N.X", "N.Y", "N.Z"});
-  return names;
+      for (int w = 0; w < kWords; ++w) channels.push_back({std::string(prefix) + "." + c + "." + std::to_string(w), true});
+  for (const char* name : {"count", "first"}) channels.push_back({name, true});
+  for (const char* name : {"Z", "N.X", "N.Y", "N.Z"}) channels.push_back({name, false});
+  return channels;
 }
 
 void put_words(uint32_t* out, __int128 v) {
@@ -71,23 +69,16 @@ void write_film_part(const FilmPart& part, const std::filesystem::path& path,
   const Film& film = part.film;
   const FilmRegion& r = film.region();
   const FilmSettings& s = film.settings();
-  OIIO::ImageSpec spec(r.width(), r.height(), kChannels, OIIO::TypeDesc::UINT32);
-  spec.x = r.x0;
-  spec.y = r.y0;
-  spec.full_width = s.width;
-  spec.full_height = s.height;
-  spec.channelnames = channel_names();
-  spec.channelformats.assign(kUintChannels, OIIO::TypeDesc::UINT32);
-  spec.channelformats.insert(spec.channelformats.end(), 4, OIIO::TypeDesc::FLOAT);
-  spec.attribute("compression", "zip");
-  for (const auto& [key, value] : metadata) spec.attribute(key, value);
-  spec.attribute("glint:scene_hash", part.scene_hash);
-  spec.attribute("glint:seed", std::to_string(part.seed));
-  spec.attribute("glint:label", part.label);
-  spec.attribute("glint:samples", std::to_string(r.sample_begin) + " " + std::to_string(r.sample_end));
-  spec.attribute("glint:film", std::to_string(s.spp) + " " + std::to_string(int(s.filter)) + " " +
-                                   std::to_string(s.aov_depth) + std::to_string(s.aov_normal) +
-                                   std::to_string(s.aov_albedo));
+  const ExrLayout layout{r.width(), r.height(), r.x0, r.y0, s.width, s.height, part_channels()};
+  Metadata attributes = metadata;
+  attributes.insert(attributes.end(),
+                    {{"glint:scene_hash", part.scene_hash},
+                     {"glint:seed", std::to_string(part.seed)},
+                     {"glint:label", part.label},
+                     {"glint:samples", std::to_string(r.sample_begin) + " " + std::to_string(r.sample_end)},
+                     {"glint:film", std::to_string(s.spp) + " " + std::to_string(int(s.filter)) + " " +
+                                        std::to_string(s.aov_depth) + std::to_string(s.aov_normal) +
+                                        std::to_string(s.aov_albedo)}});
   std::vector<uint32_t> data(size_t(r.width()) * r.height() * kChannels);
   for (int y = r.y0; y < r.y1; ++y)
     for (int x = r.x0; x < r.x1; ++x) {
@@ -101,64 +92,57 @@ void write_film_part(const FilmPart& part, const std::filesystem::path& path,
       std::memcpy(d + 27, p.normal, 12);
     }
   // Atomically, like every output: encoded in memory, then through an exclusive temporary.
-  std::vector<unsigned char> bytes;
-  OIIO::Filesystem::IOVecOutput memory(bytes);
-  auto out = OIIO::ImageOutput::create("exr");
-  if (!out || !out->set_ioproxy(&memory) || !out->open(path.string(), spec) ||
-      !out->write_image(OIIO::TypeDesc::UNKNOWN, data.data()) || !out->close())
-    throw std::runtime_error("cannot write " + path.string() + ": " + (out ? out->geterror() : OIIO::geterror()));
-  write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  write_file_atomically(path, encode_exr(layout, data.data(), attributes));
 }
 
 FilmPart read_film_part(const std::filesystem::path& path) {
-  auto in = OIIO::ImageInput::open(path.string());
-  if (!in) throw std::runtime_error(path.string() + ": cannot read: " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
-  const std::string hash = spec.get_string_attribute("glint:scene_hash");
-  // EXR keeps channels sorted by name: find each of ours by name.
-  const auto names = channel_names();
-  std::vector<int> at(kChannels, -1);
-  for (int c = 0; c < kChannels && spec.nchannels == kChannels; ++c)
-    for (int f = 0; f < spec.nchannels; ++f)
-      if (spec.channelnames[f] == names[c] && spec.channelformat(f).size() == 4) at[c] = f;
-  if (hash.empty() || std::find(at.begin(), at.end(), -1) != at.end())
-    throw std::runtime_error(path.string() + ": not a glint partial render (rendered with --tile or --spp-range)");
+  const ExrHeader header = read_exr_header(path);
+  const auto attribute = [&](const char* name) {
+    const auto it = header.strings.find(name);
+    return it == header.strings.end() ? std::string() : it->second;
+  };
+  const std::string hash = attribute("glint:scene_hash");
+  // Every channel of a part, each of its type (EXR keeps them sorted by name).
+  const std::vector<ExrChannel> wanted = part_channels();
+  bool ours = !hash.empty() && header.layout.channels.size() == wanted.size();
+  for (const ExrChannel& c : wanted)
+    ours = ours && std::any_of(header.layout.channels.begin(), header.layout.channels.end(),
+                               [&](const ExrChannel& f) { return f.name == c.name && f.uint == c.uint; });
+  if (!ours) throw std::runtime_error(path.string() + ": not a glint partial render (rendered with --tile or --spp-range)");
   const auto damaged = [&](const std::string& what) {
     throw std::runtime_error(path.string() + ": damaged part metadata (" + what + ")");
   };
+  const ExrLayout& l = header.layout;
   FilmSettings s;
-  s.width = spec.full_width;
-  s.height = spec.full_height;
+  s.width = l.full_width;
+  s.height = l.full_height;
   check_image_size(path, s.width, s.height, kChannels);
   int filter = 0, aovs = 0;
-  if (std::sscanf(spec.get_string_attribute("glint:film").c_str(), "%d %d %d", &s.spp, &filter, &aovs) != 3 ||
-      s.spp < 1 || filter < 0 || filter > int(PixelFilter::Gaussian) || aovs < 0 || aovs > 111)
+  if (std::sscanf(attribute("glint:film").c_str(), "%d %d %d", &s.spp, &filter, &aovs) != 3 || s.spp < 1 ||
+      filter < 0 || filter > int(PixelFilter::Gaussian) || aovs < 0 || aovs > 111)
     damaged("glint:film");
   s.filter = PixelFilter(filter);
   s.aov_depth = aovs / 100 % 10, s.aov_normal = aovs / 10 % 10, s.aov_albedo = aovs % 10;
-  FilmRegion r{spec.x, spec.y, spec.x + spec.width, spec.y + spec.height, 0, 0};
-  if (std::sscanf(spec.get_string_attribute("glint:samples").c_str(), "%d %d", &r.sample_begin, &r.sample_end) != 2 ||
+  FilmRegion r{l.x, l.y, int(std::min<int64_t>(int64_t(l.x) + l.width, INT32_MAX)),
+               int(std::min<int64_t>(int64_t(l.y) + l.height, INT32_MAX)), 0, 0};
+  if (std::sscanf(attribute("glint:samples").c_str(), "%d %d", &r.sample_begin, &r.sample_end) != 2 ||
       r.sample_begin < 0 || r.sample_begin >= r.sample_end || r.sample_end > s.spp)
     damaged("glint:samples");
   if (r.x0 < 0 || r.y0 < 0 || r.x0 >= r.x1 || r.y0 >= r.y1 || r.x1 > s.width || r.y1 > s.height)
     throw std::runtime_error(path.string() + ": its pixels (" + std::to_string(r.x0) + "," + std::to_string(r.y0) +
                              " to " + std::to_string(r.x1) + "," + std::to_string(r.y1) + ") lie outside its " +
                              std::to_string(s.width) + "x" + std::to_string(s.height) + " image");
-  const std::string seed_text = spec.get_string_attribute("glint:seed", "0");
+  const std::string seed_text = header.strings.count("glint:seed") ? attribute("glint:seed") : "0";
   char* seed_end = nullptr;
   const unsigned long long seed = std::strtoull(seed_text.c_str(), &seed_end, 10);
   if (seed_text.empty() || *seed_end || seed_text[0] == '-') damaged("glint:seed");
-  FilmPart part{hash, seed,
-                spec.get_string_attribute("glint:label"), Film(s, r)};
-  std::vector<uint32_t> data(size_t(spec.width) * spec.height * kChannels);
-  if (!in->read_image(0, 0, 0, kChannels, OIIO::TypeDesc::UNKNOWN, data.data()))
-    throw std::runtime_error(path.string() + ": cannot read: " + in->geterror());
+  FilmPart part{hash, seed, attribute("glint:label"), Film(s, r)};
+  const std::vector<uint32_t> data =
+      read_exr_pixels(path, ExrLayout{l.width, l.height, l.x, l.y, l.full_width, l.full_height, wanted});
   for (int y = r.y0; y < r.y1; ++y)
     for (int x = r.x0; x < r.x1; ++x) {
       PixelSum& p = part.film.sum(x, y);
-      const uint32_t* file = &data[(size_t(y - r.y0) * r.width() + (x - r.x0)) * kChannels];
-      uint32_t d[kChannels];
-      for (int c = 0; c < kChannels; ++c) d[c] = file[at[c]];
+      const uint32_t* d = &data[(size_t(y - r.y0) * r.width() + (x - r.x0)) * kChannels];
       for (int c = 0; c < 3; ++c) p.rgb[c] = get_words(d + c * kWords);
       for (int c = 0; c < 3; ++c) p.albedo[c] = get_words(d + (3 + c) * kWords);
       p.count = d[24];

@@ -2,9 +2,12 @@
 
 #include "glint/contract/files.h"
 #include "glint/render/color.h"
+#include "glint/render/exr_file.h"
+#include "glint/render/image_library.h"
+#include "glint/render/png_file.h"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace glint {
@@ -16,38 +19,29 @@ std::string lower_extension(const std::filesystem::path& p) {
   return e;
 }
 
-// Encodes in memory where the format's writer can (PNG, EXR, TIFF, JPEG...), so that every byte
-// reaches the disk through write_file_atomically's checked writes; other writers get an
-// exclusive temporary by name.
-void write_atomically(const std::filesystem::path& path, int width, int height,
-                      const std::vector<std::string>& names, OIIO::TypeDesc format, const void* data,
-                      OIIO::TypeDesc data_type, const Metadata& metadata = {}, bool scene_linear = false) {
-  auto out = OIIO::ImageOutput::create(path.string());
-  if (!out) throw std::runtime_error("cannot write " + path.string() + ": no image format for \"" + path.extension().string() + "\"");
-  OIIO::ImageSpec spec(width, height, int(names.size()), format);
-  spec.channelnames = names;
-  spec.attribute("Software", "glint");
-  for (const auto& [key, value] : metadata) spec.attribute(key, value);
-  if (format == OIIO::TypeDesc::FLOAT) spec.attribute("compression", "zip");
-  if (scene_linear) {  // the film's working space: linear, Rec.709 primaries, D65 white
-    const float rec709[8] = {0.64f, 0.33f, 0.30f, 0.60f, 0.15f, 0.06f, 0.3127f, 0.3290f};
-    spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), rec709);
-    spec.attribute("glint:colorspace", "lin_srgb");
+// EXR and PNG are written here; other formats through OpenImageIO.
+void write_pixels(const std::filesystem::path& path, int width, int height, const std::vector<std::string>& names,
+                  PixelType type, const void* pixels, const Metadata& metadata, bool scene_linear) {
+  Metadata tagged{{"Software", "glint"}};
+  tagged.insert(tagged.end(), metadata.begin(), metadata.end());
+  const std::string extension = lower_extension(path);
+  if (extension == ".exr" && type == PixelType::Float) {
+    ExrLayout layout{width, height, 0, 0, 0, 0, {}};
+    for (const auto& name : names) layout.channels.push_back({name, false});
+    if (scene_linear) tagged.emplace_back("glint:colorspace", "lin_srgb");
+    write_file_atomically(path, encode_exr(layout, pixels, tagged, scene_linear));
+  } else if (extension == ".png" && type == PixelType::UInt8 && names.size() <= 4) {
+    write_file_atomically(path, encode_png(width, height, int(names.size()), static_cast<const uint8_t*>(pixels), tagged));
+  } else {
+    image_library().write(path, width, height, names, type, pixels, metadata, scene_linear);
   }
-  const auto fail = [&](const std::string& why) { throw std::runtime_error("cannot write " + path.string() + ": " + why); };
-  if (out->supports("ioproxy")) {
-    std::vector<unsigned char> bytes;
-    OIIO::Filesystem::IOVecOutput memory(bytes);
-    if (!out->set_ioproxy(&memory) || !out->open(path.string(), spec) || !out->write_image(data_type, data) ||
-        !out->close())
-      fail(out->geterror());
-    write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
-    return;
-  }
-  TemporaryFile tmp(path);
-  if (!out->open(tmp.path().string(), spec) || !out->write_image(data_type, data) || !out->close())
-    fail(out->geterror());
-  tmp.commit();
+}
+
+std::vector<uint8_t> quantize(const std::vector<float>& values) {
+  std::vector<uint8_t> bytes(values.size());
+  for (size_t i = 0; i < values.size(); ++i)
+    bytes[i] = uint8_t(std::lround(std::clamp(std::isfinite(values[i]) ? values[i] : 0.f, 0.f, 1.f) * 255.f));
+  return bytes;
 }
 
 }  // namespace
@@ -82,29 +76,30 @@ void write_film(const Film& film, const std::filesystem::path& path, const Color
         for (int k = 0; k < 3; ++k) d[c++] = float(p.albedo[k]);
     }
   if (linear) {
-    write_atomically(path, w, h, names, OIIO::TypeDesc::FLOAT, data.data(), OIIO::TypeDesc::FLOAT, metadata, true);
+    write_pixels(path, w, h, names, PixelType::Float, data.data(), metadata, true);
     return;
   }
   colors.to_display(data, display, view);
-  std::vector<uint8_t> bytes(data.size());
-  for (size_t i = 0; i < data.size(); ++i)
-    bytes[i] = uint8_t(std::lround(std::clamp(std::isfinite(data[i]) ? data[i] : 0.f, 0.f, 1.f) * 255.f));
-  write_atomically(path, w, h, names, OIIO::TypeDesc::UINT8, bytes.data(), OIIO::TypeDesc::UINT8, metadata);
+  write_pixels(path, w, h, names, PixelType::UInt8, quantize(data).data(), metadata, false);
 }
 
 void write_image(const Image& image, const std::filesystem::path& path) {
-  write_atomically(path, image.width, image.height, image.channel_names,
-                   is_linear_format(path) ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8,
-                   image.pixels.data(), OIIO::TypeDesc::FLOAT);
+  if (is_linear_format(path))
+    write_pixels(path, image.width, image.height, image.channel_names, PixelType::Float, image.pixels.data(), {}, false);
+  else
+    write_pixels(path, image.width, image.height, image.channel_names, PixelType::UInt8, quantize(image.pixels).data(),
+                 {}, false);
 }
 
 void check_output_format(const std::string& extension) {
-  if (extension.empty() || extension.find_first_of("/.") != std::string::npos ||
-      !OIIO::ImageOutput::create("image." + extension)) {
-    OIIO::geterror();  // clear it
+  if (extension.empty() || extension.find_first_of("/.") != std::string::npos)
     throw std::runtime_error("cannot write images of format \"" + extension +
                              "\" (an extension such as exr, png, jpg, tif, hdr)");
-  }
+  std::string lower = extension;
+  for (auto& c : lower) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (lower == "exr" || lower == "png" || image_library().writes(extension)) return;
+  throw std::runtime_error("cannot write images of format \"" + extension +
+                           "\" (an extension such as exr, png, jpg, tif, hdr)");
 }
 
 void check_image_size(const std::filesystem::path& path, int64_t width, int64_t height, int64_t channels) {
@@ -118,33 +113,19 @@ void check_image_size(const std::filesystem::path& path, int64_t width, int64_t 
                              " Mpixels, " + std::to_string(kMaxImageSide) + " a side, 64 channels)");
 }
 
-Image read_image(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw std::runtime_error("cannot read " + path.string() + ": no such file");
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw std::runtime_error("cannot read " + path.string() + ": not a regular file");
-  auto in = OIIO::ImageInput::open(path.string());
-  if (!in) throw std::runtime_error("cannot read " + path.string() + ": " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
-  check_image_size(path, spec.width, spec.height, spec.nchannels);
-  Image image;
-  image.width = spec.width;
-  image.height = spec.height;
-  image.channels = spec.nchannels;
-  image.channel_names = spec.channelnames;
-  image.pixels.resize(size_t(spec.width) * spec.height * spec.nchannels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data()))
-    throw std::runtime_error("cannot read " + path.string() + ": " + in->geterror());
-  return image;
-}
+Image read_image(const std::filesystem::path& path) { return image_library().read(path); }
 
 std::string read_image_attribute(const std::filesystem::path& path, const std::string& name) {
-  auto in = OIIO::ImageInput::open(path.string());
-  if (!in) {
-    OIIO::geterror();  // clear it
-    return "";
+  const std::string extension = lower_extension(path);
+  if (extension == ".png") return read_png_text(path, name);
+  if (extension != ".exr") return image_library().attribute(path, name);
+  try {
+    const ExrHeader header = read_exr_header(path);
+    const auto it = header.strings.find(name);
+    return it == header.strings.end() ? "" : it->second;
+  } catch (const std::runtime_error&) {
+    return "";  // unreadable: as if the attribute were absent
   }
-  return in->spec().get_string_attribute(name);
 }
 
 }  // namespace glint

@@ -1,6 +1,7 @@
 // The one OpenImageIO TextureSystem every image lookup goes through (image textures, environment
 // maps): MIP-mapped, anisotropically filtered lookups from a shared tile cache with a memory
-// limit. Plugins reach OpenImageIO only through this header (libglint links it privately).
+// limit. Plugins reach OpenImageIO only through this header; OpenImageIO itself is loaded with
+// the first file opened (render/image_library.h).
 //
 // Colour: lookups return glint's scene-linear colour (lin_srgb). A file whose pixels are in
 // another space (by default: 8- and 16-bit integer images, read as sRGB) is converted once
@@ -10,6 +11,7 @@
 #pragma once
 
 #include "glint/math/math.h"
+#include "glint/render/image_library.h"
 
 #include <cstdint>
 #include <filesystem>
@@ -18,15 +20,13 @@
 
 namespace glint {
 
-enum class TextureWrap { Periodic, Clamp, Black, Mirror };
-
 // An opened image; owned by the TextureSystem and valid for the program's life.
 struct TextureFile {
   std::filesystem::path source;   // the file the scene named
   std::filesystem::path resolved; // the file looked up (the converted one, or source)
   std::string colorspace;         // what the source was read as: "sRGB", "linear", "raw" or an OCIO name
   int width = 0, height = 0, channels = 0;
-  void* handle = nullptr;  // OIIO::TextureSystem::TextureHandle
+  void* handle = nullptr;  // the TextureBackend's
 };
 
 // One lookup: texture coordinates (s right, t down the image, both in [0, 1] over it) and their
@@ -38,13 +38,6 @@ struct TextureLookup {
   bool filter = true;  // false: the nearest texel of the full-resolution image (no MIP levels)
 };
 
-struct TextureStats {
-  double memory_mb = 0;      // tile cache memory in use
-  double max_memory_mb = 0;  // its limit
-  int64_t bytes_read = 0;    // uncompressed pixel bytes read from files
-  int files = 0;             // distinct files opened
-  int tiles = 0;             // tiles read into the cache
-};
 
 class TextureSystem {
  public:
