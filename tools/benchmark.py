@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""glint's benchmark: glint beside POV-Ray 3.7 on the Whitted scene, and beside raw Embree on a mesh.
+"""glint's benchmark: glint beside POV-Ray 3.7 on the Whitted scene, and beside raw Embree on a mesh, and
+its start-up.
 
   python3 tools/benchmark.py [--threads N] [--quick] [--triangles N] [--json FILE]
 
@@ -10,6 +11,8 @@
 (b) a torus-knot mesh of about 1M triangles (tools/make_mesh.py, cached), rendered by glint
     (Whitted, max_depth 1, no reflection: one primary ray a pixel, one shadow ray a lit hit) beside
     build/bin/glint_embree_raycast, which casts the same rays with Embree alone.
+(c) start-up: glint rendering an empty 8x8 scene (both default outputs, EXR and PNG) beside
+    POV-Ray rendering an empty 8x8 scene: the fixed cost every render pays.
 
 For each run: the whole process's wall time, the render phase (glint's "render Y s", POV-Ray's
 Trace Time, the peer's ray-casting phase), rays/s where the ray count is known, and peak RSS
@@ -227,6 +230,17 @@ def povray_run(povray: str, pov: Path, outdir: Path, threads: int, width: int, h
     return result
 
 
+EMPTY_SCENE = {"camera": {"type": "pinhole", "position": [0, 0, 5], "look_at": [0, 0, 0]},
+               "film": {"width": 8, "height": 8}, "shapes": [], "lights": []}
+EMPTY_POV = "camera { location <0, 0, -5> look_at <0, 0, 0> }\n"
+
+
+def startup_glint_run(glint: Path, scene: Path, outdir: Path, threads: int) -> dict:
+    r = run_checked([str(glint), "render", str(scene), "-o", str(outdir), "--threads", str(threads)], "glint")
+    return {"wall_s": r["wall_s"], "cpu_s": r["cpu_s"], "other_cpu_s": r["other_cpu_s"], "load_s": None,
+            "render_s": None, "peak_rss_kib": r["peak_rss_kib"]}
+
+
 def peer_run(peer: Path, scene: Path, threads: int) -> dict:
     r = run_checked([str(peer), str(scene), "--threads", str(threads)], "glint_embree_raycast")
     j = json.loads(r["stdout"].strip().splitlines()[-1])
@@ -337,7 +351,7 @@ def main(argv: list[str] | None = None) -> int:
                     help="before each run, wait up to this long for the CPUs to be idle (a shared machine)")
     ap.add_argument("--retries", type=int, default=3,
                     help="run a timing again, up to this many times, when other processes disturbed it (default 3)")
-    ap.add_argument("--only", choices=["whitted", "mesh"], help="run one part only")
+    ap.add_argument("--only", choices=["whitted", "mesh", "startup"], help="run one part only")
     ap.add_argument("--json", type=Path, help="also write the results here as JSON")
     args = ap.parse_args(argv)
 
@@ -443,6 +457,28 @@ def main(argv: list[str] | None = None) -> int:
                 ratios.append({"what": f"{case}: glint/raw-Embree load+build",
                                "value": ratio(g["load_s"], p["load_s"])})
                 ratios.append({"what": f"{case}: glint/raw-Embree peak RSS",
+                               "value": ratio(g["peak_rss_kib"], p["peak_rss_kib"])})
+
+        # (c) Start-up: the whole process for an empty 8x8 scene.
+        if args.only in (None, "startup"):
+            case = "start-up (empty 8x8 scene)"
+            scene = tmp / "empty.json"
+            scene.write_text(json.dumps(EMPTY_SCENE))
+            pov = tmp / "pov" / "empty.pov"
+            pov.write_text(EMPTY_POV)
+            fns = [lambda: startup_glint_run(glint, scene, tmp / "glint-empty", threads)]
+            if args.povray:
+                fns.append(lambda: povray_run(args.povray, pov, tmp / "pov", threads, 8, 8, False, home))
+            results = interleaved(fns, repeat, warmup)
+            g = results[0]
+            rows.append(dict(g, case=case, renderer="glint", rays=None))
+            ratios.append({"what": f"{case}: glint wall ms", "value": 1000 * g["wall_s"], "target": "<= 50"})
+            ratios.append({"what": f"{case}: glint peak RSS MiB", "value": g["peak_rss_kib"] / 1024, "target": "<= 40"})
+            if len(results) > 1:
+                p = results[1]
+                rows.append(dict(p, case=case, renderer="POV-Ray -A"))
+                ratios.append({"what": f"{case}: glint/POV-Ray wall", "value": ratio(g["wall_s"], p["wall_s"])})
+                ratios.append({"what": f"{case}: glint/POV-Ray peak RSS",
                                "value": ratio(g["peak_rss_kib"], p["peak_rss_kib"])})
 
     for r in ratios:

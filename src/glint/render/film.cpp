@@ -59,16 +59,48 @@ FilmRegion Film::whole(const FilmSettings& s) { return {0, 0, s.width, s.height,
 Film::Film(const FilmSettings& settings) : Film(settings, whole(settings)) {}
 
 Film::Film(const FilmSettings& settings, const FilmRegion& region)
-    : settings_(settings), region_(region), pixels_(size_t(region.width()) * size_t(region.height())) {}
+    : settings_(settings), region_(region), color_(size_t(region.width()) * size_t(region.height())) {
+  if (settings.aov_depth || settings.aov_normal || settings.aov_albedo) aovs_.resize(color_.size());
+}
+
+PixelSum Film::sum(int x, int y) const {
+  const size_t i = index(x, y);
+  const ColorCell& c = color_[i];
+  PixelSum s{};
+  std::copy(c.rgb, c.rgb + 3, s.rgb);
+  s.count = c.count;
+  s.has_first = c.has_first;
+  if (!aovs_.empty()) {
+    const AovCell& a = aovs_[i];
+    std::copy(a.albedo, a.albedo + 3, s.albedo);
+    s.depth = a.depth;
+    std::copy(a.normal, a.normal + 3, s.normal);
+  }
+  return s;
+}
+
+void Film::set_sum(int x, int y, const PixelSum& s) {
+  const size_t i = index(x, y);
+  ColorCell& c = color_[i];
+  std::copy(s.rgb, s.rgb + 3, c.rgb);
+  c.count = s.count;
+  c.has_first = s.has_first;
+  if (!aovs_.empty()) {
+    AovCell& a = aovs_[i];
+    std::copy(s.albedo, s.albedo + 3, a.albedo);
+    a.depth = s.depth;
+    std::copy(s.normal, s.normal + 3, a.normal);
+  }
+}
 
 void Film::set(int x, int y, const PixelValue& v) {
-  PixelSum& s = sum(x, y);
-  s = PixelSum{};
+  PixelSum s{};
   s.add(v.rgb);
   s.add_albedo(v.albedo);
   s.has_first = true;
   s.depth = float(v.depth);
   for (int c = 0; c < 3; ++c) s.normal[c] = float(v.normal[c]);
+  set_sum(x, y, s);
 }
 
 void Film::report_nonfinite(int x, int y, uint64_t count) {

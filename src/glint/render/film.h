@@ -40,7 +40,8 @@ struct PixelValue {
 
 // One pixel's samples, summed in fixed point (32 fractional bits, 128-bit integers). Integer
 // addition is associative, so however a pixel's samples are split into passes or machines, the
-// parts' sums merge to exactly the bits one render gives.
+// parts' sums merge to exactly the bits one render gives. The film stores the colour and the AOVs
+// apart (Film::sum composes them), so that a render without AOVs keeps 64 bytes a pixel.
 struct PixelSum {
   static constexpr double kScale = 4294967296.0;  // 2^32
   static constexpr double kLimit = 1073741824.0;  // radiance per sample is clamped to 2^30
@@ -86,9 +87,10 @@ class Film {
   int width() const { return settings_.width; }
   int height() const { return settings_.height; }
 
-  // Pixels in image coordinates, inside the region's window.
-  PixelSum& sum(int x, int y) { return pixels_[index(x, y)]; }
-  const PixelSum& sum(int x, int y) const { return pixels_[index(x, y)]; }
+  // Pixels in image coordinates, inside the region's window. Without AOVs in the settings, the
+  // AOV fields read as zero and are not stored.
+  PixelSum sum(int x, int y) const;
+  void set_sum(int x, int y, const PixelSum& sum);
   PixelValue at(int x, int y) const { return sum(x, y).value(); }
   void set(int x, int y, const PixelValue& v);  // one sample of value v (tests, synthetic films)
 
@@ -103,9 +105,20 @@ class Film {
     std::mutex mutex;
     int first_x = -1, first_y = -1;
   };
+  struct ColorCell {  // 64 bytes
+    __int128 rgb[3];
+    uint32_t count;
+    bool has_first;
+  };
+  struct AovCell {  // 64 bytes
+    __int128 albedo[3];
+    float depth;
+    float normal[3];
+  };
   FilmSettings settings_;
   FilmRegion region_;
-  std::vector<PixelSum> pixels_;
+  std::vector<ColorCell> color_;
+  std::vector<AovCell> aovs_;  // empty unless the settings ask for an AOV
   std::unique_ptr<NonFiniteLog> log_ = std::make_unique<NonFiniteLog>();
 };
 

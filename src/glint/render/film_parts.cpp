@@ -82,7 +82,7 @@ void write_film_part(const FilmPart& part, const std::filesystem::path& path,
   std::vector<uint32_t> data(size_t(r.width()) * r.height() * kChannels);
   for (int y = r.y0; y < r.y1; ++y)
     for (int x = r.x0; x < r.x1; ++x) {
-      const PixelSum& p = film.sum(x, y);
+      const PixelSum p = film.sum(x, y);
       uint32_t* d = &data[(size_t(y - r.y0) * r.width() + (x - r.x0)) * kChannels];
       for (int c = 0; c < 3; ++c) put_words(d + c * kWords, p.rgb[c]);
       for (int c = 0; c < 3; ++c) put_words(d + (3 + c) * kWords, p.albedo[c]);
@@ -141,7 +141,7 @@ FilmPart read_film_part(const std::filesystem::path& path) {
       read_exr_pixels(path, ExrLayout{l.width, l.height, l.x, l.y, l.full_width, l.full_height, wanted});
   for (int y = r.y0; y < r.y1; ++y)
     for (int x = r.x0; x < r.x1; ++x) {
-      PixelSum& p = part.film.sum(x, y);
+      PixelSum p{};
       const uint32_t* d = &data[(size_t(y - r.y0) * r.width() + (x - r.x0)) * kChannels];
       for (int c = 0; c < 3; ++c) p.rgb[c] = get_words(d + c * kWords);
       for (int c = 0; c < 3; ++c) p.albedo[c] = get_words(d + (3 + c) * kWords);
@@ -149,6 +149,7 @@ FilmPart read_film_part(const std::filesystem::path& path) {
       p.has_first = d[25] != 0;
       std::memcpy(&p.depth, d + 26, 4);
       std::memcpy(p.normal, d + 27, 12);
+      part.film.set_sum(x, y, p);
     }
   return part;
 }
@@ -214,7 +215,11 @@ Film merge_film_parts(const std::vector<std::filesystem::path>& paths) {
   for (const FilmPart& p : parts) {  // in the order given; integer sums make the order immaterial
     const FilmRegion& r = p.film.region();
     for (int y = r.y0; y < r.y1; ++y)
-      for (int x = r.x0; x < r.x1; ++x) merged.sum(x, y).merge(p.film.sum(x, y));
+      for (int x = r.x0; x < r.x1; ++x) {
+        PixelSum sum = merged.sum(x, y);
+        sum.merge(p.film.sum(x, y));
+        merged.set_sum(x, y, sum);
+      }
   }
   return merged;
 }

@@ -71,7 +71,7 @@ void SamplingIntegrator::render(const Scene& scene, Film& film, const RenderOpti
             pixel.add(L);
             if (want_albedo) pixel.add_albedo(aov.albedo);
           }
-          film.sum(x, y) = pixel;
+          film.set_sum(x, y, pixel);
           if (bad) film.report_nonfinite(x, y, bad);
         }
       tiles[size_t(tile)] = 1;  // each tile's byte is written by the one thread that renders it
