@@ -20,10 +20,14 @@ void append(png_structp png, png_bytep data, png_size_t n) {
 
 void flush(png_structp) {}
 
+// Quiet: the caller turns a failure into its own message (or into "no such chunk").
+[[noreturn]] void fail_quietly(png_structp png, png_const_charp) { png_longjmp(png, 1); }
+void ignore_warning(png_structp, png_const_charp) {}
+
 // Writes into `out`; false when libpng fails (out of memory).
 bool encode(std::string* out, int width, int height, int channels, const uint8_t* pixels, png_text* text,
             int text_count, png_bytep* rows) {
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, fail_quietly, ignore_warning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!info || setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
@@ -44,7 +48,7 @@ bool encode(std::string* out, int width, int height, int channels, const uint8_t
 
 // Copies the chunk's text into `value` (a buffer the caller owns); false when unreadable.
 bool find_text(std::FILE* file, const char* key, std::string* value) {
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, fail_quietly, ignore_warning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!info || setjmp(png_jmpbuf(png))) {
     png_destroy_read_struct(&png, &info, nullptr);
