@@ -91,21 +91,26 @@ TEST(Principled, IsReciprocal) {
   }
 }
 
-TEST(Principled, SamplesMatchPdf) {
-  const std::vector<std::pair<double, double>> cases = {{1, 0.3}, {0, 0.5}, {0.5, 0.15}, {0, 1.0}};
-  for (const auto& [metallic, roughness] : cases) {
-    auto scene = material_scene(R"("m": )" + principled(metallic, roughness, R"(, "base_color": [0.8, 0.6, 0.3])"));
-    const Material& m = only_material(scene);
-    for (double incidence : {0.0, 45.0, 80.0}) {
-      const Hit hit = hit_seen_from(direction_at(incidence, 40));
-      const Vec3 mirror = Vec3(-hit.wo.x, -hit.wo.y, hit.wo.z);
-      char what[96];
-      std::snprintf(what, sizeof what, "principled metallic %.1f roughness %.2f, incidence %.0f", metallic, roughness,
-                    incidence);
-      expect_lobe_matches_pdf(m, hit, mirror, what);
-    }
+// One test per (metallic, roughness), so that ctest spreads the 24 million samples over cores.
+class PrincipledSampling : public ::testing::TestWithParam<std::pair<double, double>> {};
+
+TEST_P(PrincipledSampling, SamplesMatchPdf) {
+  const auto [metallic, roughness] = GetParam();
+  auto scene = material_scene(R"("m": )" + principled(metallic, roughness, R"(, "base_color": [0.8, 0.6, 0.3])"));
+  const Material& m = only_material(scene);
+  for (double incidence : {0.0, 45.0, 80.0}) {
+    const Hit hit = hit_seen_from(direction_at(incidence, 40));
+    const Vec3 mirror = Vec3(-hit.wo.x, -hit.wo.y, hit.wo.z);
+    char what[96];
+    std::snprintf(what, sizeof what, "principled metallic %.1f roughness %.2f, incidence %.0f", metallic, roughness,
+                  incidence);
+    expect_lobe_matches_pdf(m, hit, mirror, what);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(MetallicRoughness, PrincipledSampling,
+                         ::testing::Values(std::pair{1.0, 0.3}, std::pair{0.0, 0.5}, std::pair{0.5, 0.15},
+                                           std::pair{0.0, 1.0}));
 
 TEST(Principled, SmoothCoatingIsADeltaBranchOverTheBase) {
   auto scene = material_scene(R"("m": )" + principled(0, 0, R"(, "base_color": 1)"));

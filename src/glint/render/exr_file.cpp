@@ -8,10 +8,13 @@
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfThreading.h>
+#include <tbb/global_control.h>
 
 #include <algorithm>
 #include <climits>
 #include <cstring>
+#include <mutex>
 #include <stdexcept>
 
 namespace glint {
@@ -34,6 +37,18 @@ class MemoryStream : public Imf::OStream {
   std::string bytes_;
   size_t position_ = 0;
 };
+
+// OpenEXR compresses and decompresses blocks of lines on a thread pool of its own: as many
+// threads as glint may use (--threads), set once. The bytes do not depend on the count.
+int exr_threads() {
+  static std::once_flag once;
+  static int threads = 1;
+  std::call_once(once, [] {
+    threads = int(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
+    Imf::setGlobalThreadCount(threads);
+  });
+  return threads;
+}
 
 Imath::Box2i data_window(const ExrLayout& l) { return {{l.x, l.y}, {l.x + l.width - 1, l.y + l.height - 1}}; }
 
@@ -67,7 +82,7 @@ std::string encode_exr(const ExrLayout& layout, const void* pixels, const Metada
                                                        {0.3127f, 0.3290f}));
   MemoryStream memory;
   {
-    Imf::OutputFile file(memory, header);
+    Imf::OutputFile file(memory, header, exr_threads());
     file.setFrameBuffer(frame_buffer(layout, static_cast<const char*>(pixels)));
     file.writePixels(layout.height);
   }
@@ -104,7 +119,7 @@ std::vector<uint32_t> read_exr_pixels(const std::filesystem::path& path, const E
   std::vector<uint32_t> words(size_t(layout.width) * layout.height * layout.channels.size());
   bool same_window = true;
   try {
-    Imf::InputFile file(path.c_str());
+    Imf::InputFile file(path.c_str(), exr_threads());
     same_window = file.header().dataWindow() == data_window(layout);
     if (same_window) {
       file.setFrameBuffer(frame_buffer(layout, reinterpret_cast<const char*>(words.data())));
