@@ -4,6 +4,8 @@
 
 #include "glint/math/sampling.h"
 
+#include <bit>
+
 namespace glint::test {
 namespace {
 
@@ -68,6 +70,38 @@ TEST(Acne, GrazingLightOnASphere) {
   // Lights almost tangent to the surface are where fixed epsilons fail first.
   EXPECT_EQ(self_shadowed_fraction(R"({"type": "sphere", "radius": 1})", Vec3(0), 1, Vec3(1000, 0, 0), Vec3(0, 0, 10)),
             0.0);
+}
+
+}  // namespace
+}  // namespace glint::test
+
+namespace glint::test {
+namespace {
+
+// The offset origin is p plus the error bound along the normal, rounded one step further away
+// with std::nextafter, for every sign and for zero coordinates.
+TEST(Acne, OffsetOriginStepsAwayLikeNextafter) {
+  Pcg32 rng(5);
+  const double values[] = {0.0, -0.0, 1.0, -1.0, 1e-310, -3e5, 7.25};
+  for (int i = 0; i < 20000; ++i) {
+    Vec3 p, err, n, d;
+    for (int a = 0; a < 3; ++a) {
+      p[a] = i % 3 == 0 ? values[rng.next_u32() % 7] : (rng.next_double() - 0.5) * std::pow(10.0, int(rng.next_u32() % 12) - 6);
+      err[a] = i % 5 == 0 ? 0.0 : std::abs(p[a]) * 1e-15;
+      n[a] = rng.next_double() - 0.5;
+      d[a] = rng.next_double() - 0.5;
+    }
+    n = glm::normalize(n);
+    Vec3 offset = glm::dot(glm::abs(n), err) * n;
+    if (glm::dot(d, n) < 0) offset = -offset;
+    const Vec3 got = offset_ray_origin(p, err, n, d);
+    for (int a = 0; a < 3; ++a) {
+      const double sum = p[a] + offset[a];
+      const double want = offset[a] > 0 ? std::nextafter(sum, kInfinity)
+                          : offset[a] < 0 ? std::nextafter(sum, -kInfinity) : sum;
+      ASSERT_EQ(std::bit_cast<uint64_t>(got[a]), std::bit_cast<uint64_t>(want)) << p[a] << " " << offset[a];
+    }
+  }
 }
 
 }  // namespace

@@ -1,6 +1,23 @@
 #include "glint/contract/ray.h"
 
+#include <bit>
+#include <cstdint>
+#include <limits>
+
 namespace glint {
+namespace {
+
+// std::nextafter(x, +inf) and (x, -inf), inline: the libm call was 1.5 % of a Whitted render.
+double next_up(double x) {
+  if (!(x < kInfinity)) return x;  // +inf and NaN
+  if (x == 0) return std::numeric_limits<double>::denorm_min();
+  const auto bits = std::bit_cast<uint64_t>(x);
+  return std::bit_cast<double>(x > 0 ? bits + 1 : bits - 1);
+}
+
+double next_down(double x) { return -next_up(-x); }
+
+}  // namespace
 
 Vec3 offset_ray_origin(const Vec3& p, const Vec3& p_error, const Vec3& ng, const Vec3& d) {
   const double distance = glm::dot(glm::abs(ng), p_error);
@@ -9,8 +26,8 @@ Vec3 offset_ray_origin(const Vec3& p, const Vec3& p_error, const Vec3& ng, const
   Vec3 o = p + offset;
   // Round away from p so the rounding of the sum cannot undo the offset.
   for (int i = 0; i < 3; ++i) {
-    if (offset[i] > 0) o[i] = std::nextafter(o[i], kInfinity);
-    else if (offset[i] < 0) o[i] = std::nextafter(o[i], -kInfinity);
+    if (offset[i] > 0) o[i] = next_up(o[i]);
+    else if (offset[i] < 0) o[i] = next_down(o[i]);
   }
   return o;
 }
