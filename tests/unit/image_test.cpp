@@ -2,6 +2,7 @@
 #include "test_util.h"
 
 #include "glint/render/color.h"
+#include "glint/render/film_parts.h"
 #include "glint/render/image_io.h"
 
 #include <unistd.h>
@@ -32,6 +33,74 @@ Film test_film() {
       f.set(x, y, v);
     }
   return f;
+}
+
+// The film stores sums in 96 bits: the largest a pixel can reach (kMaxSpp samples of 2^62, of
+// either sign) and the smallest steps come back exactly, with and without the AOV store.
+TEST(Image, FilmSumsKeepEveryBitAPixelCanReach) {
+  const __int128 extreme = static_cast<__int128>(PixelSum::kMaxSpp) << 62;
+  const __int128 values[] = {0, 1, -1, extreme, -extreme, extreme - 12345, (static_cast<__int128>(1) << 64) + 7};
+  for (bool aovs : {false, true}) {
+    FilmSettings s;
+    s.width = 7;
+    s.height = 1;
+    s.aov_albedo = aovs;
+    Film film(s);
+    for (int x = 0; x < 7; ++x) {
+      PixelSum p{};
+      for (int c = 0; c < 3; ++c) p.rgb[c] = p.albedo[c] = (c == 1 ? -1 : 1) * values[x];
+      p.count = uint32_t(PixelSum::kMaxSpp);
+      p.has_first = x % 2;
+      film.set_sum(x, 0, p);
+    }
+    for (int x = 0; x < 7; ++x) {
+      const PixelSum p = film.sum(x, 0);
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_TRUE(p.rgb[c] == (c == 1 ? -1 : 1) * values[x]) << x << " " << c;
+        EXPECT_TRUE(p.albedo[c] == (aovs ? (c == 1 ? -1 : 1) * values[x] : 0)) << x << " " << c;
+      }
+      EXPECT_EQ(p.count, uint32_t(PixelSum::kMaxSpp));
+      EXPECT_EQ(p.has_first, bool(x % 2));
+    }
+  }
+}
+
+// A farm part round-trips bit for bit, and one whose sums exceed what its samples can add to
+// (a damaged or forged file) is refused before it reaches a merge.
+TEST(Image, FilmPartsRoundTripAndImpossibleSumsAreRefused) {
+  FilmSettings s;
+  s.width = 4;
+  s.height = 3;
+  s.spp = 8;
+  const FilmRegion region{1, 1, 3, 3, 2, 6};
+  FilmPart part{"hash", 99, "samples 2-5", Film(s, region)};
+  for (int y = 1; y < 3; ++y)
+    for (int x = 1; x < 3; ++x) {
+      PixelSum p{};
+      for (int k = 0; k < 4; ++k) p.add(Color(0.1 * x, -2.5, 1e6 * y));
+      part.film.set_sum(x, y, p);
+    }
+  const auto path = temp_dir() / "part.exr";
+  write_film_part(part, path);
+  const FilmPart back = read_film_part(path);
+  EXPECT_EQ(back.scene_hash, "hash");
+  EXPECT_EQ(back.seed, 99u);
+  EXPECT_EQ(back.film.region(), region);
+  for (int y = 1; y < 3; ++y)
+    for (int x = 1; x < 3; ++x)
+      for (int c = 0; c < 3; ++c) EXPECT_TRUE(back.film.sum(x, y).rgb[c] == part.film.sum(x, y).rgb[c]);
+
+  PixelSum forged = part.film.sum(2, 2);
+  forged.rgb[0] = static_cast<__int128>(forged.count) << 63;  // more than count samples of 2^62
+  part.film.set_sum(2, 2, forged);
+  write_film_part(part, path);
+  try {
+    read_film_part(path);
+    FAIL() << "a part with impossible sums was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("pixel (2, 2) holds sums its samples cannot add to"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Image, ExrKeepsLinearValuesAndAovChannels) {

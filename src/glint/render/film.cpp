@@ -63,16 +63,27 @@ Film::Film(const FilmSettings& settings, const FilmRegion& region)
   if (settings.aov_depth || settings.aov_normal || settings.aov_albedo) aovs_.resize(color_.size());
 }
 
+Film::Sum96 Film::pack(__int128 v) {
+  const auto u = static_cast<unsigned __int128>(v);
+  return {{uint32_t(u), uint32_t(u >> 32), uint32_t(u >> 64)}};
+}
+
+__int128 Film::unpack(const Sum96& s) {
+  const auto u = static_cast<unsigned __int128>(s.words[0]) | static_cast<unsigned __int128>(s.words[1]) << 32 |
+                 static_cast<unsigned __int128>(s.words[2]) << 64;
+  return static_cast<__int128>(u << 32) >> 32;  // sign-extended from bit 95
+}
+
 PixelSum Film::sum(int x, int y) const {
   const size_t i = index(x, y);
   const ColorCell& c = color_[i];
   PixelSum s{};
-  std::copy(c.rgb, c.rgb + 3, s.rgb);
+  for (int k = 0; k < 3; ++k) s.rgb[k] = unpack(c.rgb[k]);
   s.count = c.count;
   s.has_first = c.has_first;
   if (!aovs_.empty()) {
     const AovCell& a = aovs_[i];
-    std::copy(a.albedo, a.albedo + 3, s.albedo);
+    for (int k = 0; k < 3; ++k) s.albedo[k] = unpack(a.albedo[k]);
     s.depth = a.depth;
     std::copy(a.normal, a.normal + 3, s.normal);
   }
@@ -82,12 +93,12 @@ PixelSum Film::sum(int x, int y) const {
 void Film::set_sum(int x, int y, const PixelSum& s) {
   const size_t i = index(x, y);
   ColorCell& c = color_[i];
-  std::copy(s.rgb, s.rgb + 3, c.rgb);
+  for (int k = 0; k < 3; ++k) c.rgb[k] = pack(s.rgb[k]);
   c.count = s.count;
   c.has_first = s.has_first;
   if (!aovs_.empty()) {
     AovCell& a = aovs_[i];
-    std::copy(s.albedo, s.albedo + 3, a.albedo);
+    for (int k = 0; k < 3; ++k) a.albedo[k] = pack(s.albedo[k]);
     a.depth = s.depth;
     std::copy(s.normal, s.normal + 3, a.normal);
   }

@@ -41,10 +41,11 @@ struct PixelValue {
 // One pixel's samples, summed in fixed point (32 fractional bits, 128-bit integers). Integer
 // addition is associative, so however a pixel's samples are split into passes or machines, the
 // parts' sums merge to exactly the bits one render gives. The film stores the colour and the AOVs
-// apart (Film::sum composes them), so that a render without AOVs keeps 64 bytes a pixel.
+// apart (Film::sum composes them), so that a render without AOVs keeps 44 bytes a pixel.
 struct PixelSum {
   static constexpr double kScale = 4294967296.0;  // 2^32
   static constexpr double kLimit = 1073741824.0;  // radiance per sample is clamped to 2^30
+  static constexpr int kMaxSpp = 1 << 20;         // samples a pixel may sum
 
   __int128 rgb[3];
   __int128 albedo[3];
@@ -105,16 +106,22 @@ class Film {
     std::mutex mutex;
     int first_x = -1, first_y = -1;
   };
-  struct ColorCell {  // 64 bytes
-    __int128 rgb[3];
+  // Stored sums keep 96 bits: |sum| <= spp 2^62 <= 2^82 (kMaxSpp samples of at most 2^62 each).
+  struct Sum96 {
+    uint32_t words[3];
+  };
+  struct ColorCell {  // 44 bytes
+    Sum96 rgb[3];
     uint32_t count;
     bool has_first;
   };
-  struct AovCell {  // 64 bytes
-    __int128 albedo[3];
+  struct AovCell {  // 52 bytes
+    Sum96 albedo[3];
     float depth;
     float normal[3];
   };
+  static Sum96 pack(__int128 v);
+  static __int128 unpack(const Sum96& s);
   FilmSettings settings_;
   FilmRegion region_;
   std::vector<ColorCell> color_;

@@ -39,6 +39,15 @@ __int128 get_words(const uint32_t* in) {
   return static_cast<__int128>(u);
 }
 
+// What `samples` samples of at most 2^62 each (PixelSum::to_fixed) can add to.
+bool sums_possible(const PixelSum& p, int samples) {
+  if (p.count > uint32_t(samples)) return false;
+  const __int128 bound = static_cast<__int128>(p.count) << 62;
+  for (int c = 0; c < 3; ++c)
+    if (p.rgb[c] > bound || p.rgb[c] < -bound || p.albedo[c] > bound || p.albedo[c] < -bound) return false;
+  return true;
+}
+
 std::string region_text(const FilmRegion& r) {
   return "pixels (" + std::to_string(r.x0) + ", " + std::to_string(r.y0) + ") - (" + std::to_string(r.x1) + ", " +
          std::to_string(r.y1) + "), samples " + std::to_string(r.sample_begin) + "-" + std::to_string(r.sample_end - 1);
@@ -118,7 +127,7 @@ FilmPart read_film_part(const std::filesystem::path& path) {
   s.height = l.full_height;
   check_image_size(path, s.width, s.height, kChannels);
   int filter = 0, aovs = 0;
-  if (std::sscanf(attribute("glint:film").c_str(), "%d %d %d", &s.spp, &filter, &aovs) != 3 || s.spp < 1 ||
+  if (std::sscanf(attribute("glint:film").c_str(), "%d %d %d", &s.spp, &filter, &aovs) != 3 || s.spp < 1 || s.spp > PixelSum::kMaxSpp ||
       filter < 0 || filter > int(PixelFilter::Gaussian) || aovs < 0 || aovs > 111)
     damaged("glint:film");
   s.filter = PixelFilter(filter);
@@ -149,6 +158,8 @@ FilmPart read_film_part(const std::filesystem::path& path) {
       p.has_first = d[25] != 0;
       std::memcpy(&p.depth, d + 26, 4);
       std::memcpy(p.normal, d + 27, 12);
+      if (!sums_possible(p, r.sample_end - r.sample_begin))
+        damaged("pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") holds sums its samples cannot add to");
       part.film.set_sum(x, y, p);
     }
   return part;
