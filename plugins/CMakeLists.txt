@@ -1,6 +1,7 @@
 # One shared library per plugin, each linked against libglint only.
 glint_add_plugin(camera_pinhole cameras/pinhole.cpp)
 glint_add_plugin(camera_thin_lens cameras/thin_lens.cpp)
+glint_add_plugin(camera_orthographic cameras/orthographic.cpp)
 glint_add_plugin(shape_sphere shapes/sphere.cpp)
 glint_add_plugin(shape_quadric shapes/quadric.cpp)
 glint_add_plugin(shape_mesh shapes/mesh.cpp)

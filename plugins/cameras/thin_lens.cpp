@@ -14,15 +14,16 @@ class ThinLensCamera final : public Camera {
       : frame_(p),
         aperture_radius_(p.get_float("aperture_radius")),
         focus_distance_(p.has("focus_distance") ? p.get_float("focus_distance")
-                                                : glm::length(p.get_vec3("look_at") - p.get_vec3("position"))) {
+                                                : glm::dot(p.get_vec3("look_at") - frame_.position, frame_.axis)) {
     lens_u_ = glm::normalize(frame_.right);
     lens_v_ = glm::normalize(frame_.up);
   }
 
   Ray generate_ray(const CameraSample& s) const override {
-    // The pinhole ray meets the plane of focus (perpendicular to the view axis) at `focus`.
-    const Vec3 d = frame_.direction(s.film);  // its component along forward is 1
-    const Vec3 focus = frame_.position + focus_distance_ * d;
+    // The pinhole ray meets the plane of focus (parallel to the image plane) at `focus`.
+    const double to_focus = focus_distance_ / frame_.plane_distance;
+    const Vec3 d = frame_.direction(s.film);
+    const Vec3 focus = frame_.position + to_focus * d;
     const Vec2 disk = aperture_radius_ * sample_uniform_disk(s.lens);
     Ray ray;
     ray.origin = frame_.position + disk.x * lens_u_ + disk.y * lens_v_;
@@ -30,8 +31,8 @@ class ThinLensCamera final : public Camera {
     ray.time = s.time;
     ray.has_differentials = true;
     ray.rx_origin = ray.ry_origin = ray.origin;
-    ray.rx_direction = glm::normalize(focus + focus_distance_ * frame_.pixel_dx - ray.origin);
-    ray.ry_direction = glm::normalize(focus + focus_distance_ * frame_.pixel_dy - ray.origin);
+    ray.rx_direction = glm::normalize(focus + to_focus * frame_.pixel_dx - ray.origin);
+    ray.ry_direction = glm::normalize(focus + to_focus * frame_.pixel_dy - ray.origin);
     return ray;
   }
   bool has_lens() const override { return aperture_radius_ > 0; }
@@ -48,7 +49,7 @@ std::vector<ParamSpec> thin_lens_params() {
   auto params = CameraFrame::params();
   params.push_back({"aperture_radius", ParamType::Float, 0.05, "Lens radius in scene units", Range::non_negative()});
   params.push_back({"focus_distance", ParamType::Float, Default::none(),
-                    "Distance to the plane in focus (default: to look_at)", Range::positive()});
+                    "Distance to the plane in focus, along the image plane's normal (default: to look_at)", Range::positive()});
   return params;
 }
 

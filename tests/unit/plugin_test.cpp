@@ -7,7 +7,7 @@ namespace {
 const std::string kDir = GLINT_TEST_PLUGIN_DIR;
 
 TEST(Plugins, EveryBuiltInPluginIsFound) {
-  for (const char* name : {"pinhole", "thin_lens"}) EXPECT_NE(plugins().find(PluginKind::Camera, name), nullptr);
+  for (const char* name : {"pinhole", "thin_lens", "orthographic"}) EXPECT_NE(plugins().find(PluginKind::Camera, name), nullptr);
   for (const char* name : {"sphere", "quadric", "mesh"}) EXPECT_NE(plugins().find(PluginKind::Shape, name), nullptr);
   for (const char* name : {"phong", "mirror", "glass"}) EXPECT_NE(plugins().find(PluginKind::Material, name), nullptr);
   for (const char* name : {"point", "directional"}) EXPECT_NE(plugins().find(PluginKind::Light, name), nullptr);

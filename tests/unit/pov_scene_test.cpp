@@ -54,8 +54,28 @@ TEST(PovScene, AngleAndLookAt) {
   expect_vec(c["up"], 0, 1, 0);
   EXPECT_NEAR(c["fov"].get<double>(), degrees(2 * std::atan(0.75)), 1e-9);
   EXPECT_NEAR(c["aspect"].get<double>(), 4.0 / 3.0, 1e-12);
-  EXPECT_NE(refusal("camera { orthographic }").find("the orthographic camera is not supported yet"), std::string::npos);
-  EXPECT_NE(refusal("camera { right -1.33*x }").find("mirror-image camera"), std::string::npos);
+}
+
+TEST(PovScene, OrthographicObliqueAndMirroredCameras) {
+  // Orthographic with right and up: a view of |right| by |up|, rays along the view direction.
+  Json c = scene("camera { orthographic location <0, 0, -10> right 8*x up 6*y look_at 0 }")["camera"];
+  EXPECT_EQ(c["type"], "orthographic");
+  expect_vec(c["position"], 0, 0, 10);
+  expect_vec(c["look_at"], 0, 0, 9);
+  expect_vec(c["image_right"], 8, 0, 0);
+  expect_vec(c["image_up"], 0, 6, 0);
+  // Without them (or with angle): what the perspective camera sees on the plane through look_at.
+  c = scene("camera { orthographic location <0, 0, -10> look_at 0 angle 90 }")["camera"];
+  expect_vec(c["image_right"], 20, 0, 0);
+  expect_vec(c["image_up"], 0, 20 / 1.33, 0);
+  // A mirror image (right against the left-handed convention) and a sheared frame keep their vectors.
+  c = scene("camera { right -1.33*x }")["camera"];
+  EXPECT_EQ(c["type"], "pinhole");
+  expect_vec(c["image_right"], -1.33, 0, 0);
+  expect_vec(c["image_up"], 0, 1, 0);
+  c = scene("camera { up <0, 1, 0.5> }")["camera"];
+  expect_vec(c["image_up"], 0, 1, -0.5);
+  EXPECT_NE(refusal("camera { right x up 2*x }").find("right and up are parallel"), std::string::npos);
 }
 
 TEST(PovScene, GeometryIsMirroredInZ) {

@@ -110,8 +110,10 @@ Camera Parser::camera_block() {
       c.look_at = vector_expr();
     } else if (w == "right") {
       c.right = vector_expr();
+      c.right_or_up_given = true;
     } else if (w == "up") {
       c.up = vector_expr();
+      c.right_or_up_given = true;
     } else if (w == "direction") {
       c.direction = vector_expr();
     } else if (w == "sky") {

@@ -139,7 +139,7 @@ class Writer {
   // ---- camera (docs/povray_model.md section 1)
   Json camera() {
     const pov::Camera c = scene_.camera.value_or(pov::Camera{});
-    if (c.kind == "orthographic") throw Unsupported(c.where, "the orthographic camera is not supported yet");
+    const bool orthographic = c.kind == "orthographic";
     Vec3 d = c.direction, r = c.right, u = c.up;
     if (c.angle) {
       if (!(*c.angle > 0 && *c.angle < 180)) throw SceneError(c.where, "camera angle must be in (0, 180)");
@@ -156,26 +156,43 @@ class Writer {
       u = glm::normalize(glm::cross(dh, glm::normalize(side))) * glm::length(u);
       d = dh * glm::length(d);
     }
+    // Section 1: an orthographic camera sees |right| by |up|, or, without them or with an angle,
+    // what the perspective camera sees on the plane through look_at.
+    if (orthographic && (!c.right_or_up_given || c.angle)) {
+      if (!c.look_at)
+        throw Unsupported(c.where, "an orthographic camera sized by its angle or direction without look_at is not "
+                                   "supported yet");
+      const double scale = glm::length(*c.look_at - c.location) / glm::length(d);
+      r *= scale;
+      u *= scale;
+    }
     const Vec3 loc = pov::apply_point(c.transform, c.location);
     d = pov::apply_vector(c.transform, d);
     r = pov::apply_vector(c.transform, r);
     u = pov::apply_vector(c.transform, u);
     if (glm::length(d) == 0 || glm::length(r) == 0 || glm::length(u) == 0)
       throw SceneError(c.where, "the camera's direction, right and up must not be zero");
+    if (glm::length(glm::cross(r, u)) < 1e-12 * glm::length(r) * glm::length(u))
+      throw SceneError(c.where, "the camera's right and up are parallel");
+    if (std::abs(glm::dot(glm::cross(r, u), d)) < 1e-9 * glm::length(r) * glm::length(u) * glm::length(d))
+      throw SceneError(c.where, "the camera's direction lies in the plane of its right and up");
     const double tol = 1e-6;
-    if (std::abs(glm::dot(glm::normalize(d), glm::normalize(r))) > tol ||
-        std::abs(glm::dot(glm::normalize(d), glm::normalize(u))) > tol ||
-        std::abs(glm::dot(glm::normalize(r), glm::normalize(u))) > tol)
-      throw Unsupported(c.where, "a camera whose direction, right and up are not perpendicular is not supported yet");
-    if (glm::dot(glm::cross(u, d), r) < 0)
-      throw Unsupported(c.where, "a mirror-image camera (right against the left-handed convention) is not supported yet");
-    Json j = {{"type", "pinhole"},
-              {"position", vec(mirror(loc))},
-              {"look_at", vec(mirror(loc + d))},
-              {"up", vec(mirror(u))},
-              {"fov", 2 * std::atan(glm::length(u) / (2 * glm::length(d))) * 180 / kPi},
-              {"aspect", glm::length(r) / glm::length(u)}};
+    const bool square = std::abs(glm::dot(glm::normalize(d), glm::normalize(r))) <= tol &&
+                        std::abs(glm::dot(glm::normalize(d), glm::normalize(u))) <= tol &&
+                        std::abs(glm::dot(glm::normalize(r), glm::normalize(u))) <= tol;
+    Json j = {{"type", orthographic ? "orthographic" : "pinhole"}, {"position", vec(mirror(loc))},
+              {"look_at", vec(mirror(loc + d))}};
+    if (square && !orthographic && glm::dot(glm::cross(u, d), r) > 0) {
+      j["up"] = vec(mirror(u));
+      j["fov"] = 2 * std::atan(glm::length(u) / (2 * glm::length(d))) * 180 / kPi;
+      j["aspect"] = glm::length(r) / glm::length(u);
+    } else {
+      // Oblique or mirror-image frames, and every orthographic view, go as the vectors themselves.
+      j["image_right"] = vec(mirror(r));
+      j["image_up"] = vec(mirror(u));
+    }
     if (c.aperture > 0) {
+      if (orthographic) throw Unsupported(c.where, "focal blur with an orthographic camera is not supported yet");
       j["type"] = "thin_lens";
       j["aperture_radius"] = c.aperture / 4;  // section 1: the lens radius is aperture/4
       j["focus_distance"] = c.focal_point ? glm::length(pov::apply_point(c.transform, *c.focal_point) - loc)

@@ -117,6 +117,7 @@ struct Camera {
   Vec3 location{0, 0, 0}, direction{0, 0, 1}, up{0, 1, 0}, right{1.33, 0, 0}, sky{0, 1, 0};
   std::optional<Vec3> look_at;
   std::optional<double> angle;
+  bool right_or_up_given = false;  // an orthographic camera's view is then their size
   double aperture = 0;
   std::optional<Vec3> focal_point;
   Mat4 transform{1.0};
