@@ -128,6 +128,10 @@ TEST(PovDirectives, Arrays) {
                    8.0);
   EXPECT_EQ(error_of("#declare A = array[3] { 1, 2, 3 };\nsphere { 0, A[3] }"),
             "test.pov:2: index 3 is outside \"A\" (size 3)");
+  // A local array returned as a macro's last word outlives the macro's scope.
+  EXPECT_DOUBLE_EQ(probe("#macro M(N) #local A = array[N][2] #local A[1][0] = 7; A #end #declare V = M(3) "
+                         "#declare Probe = dimension_size(V, 1) + V[1][0];"),
+                   10.0);
 }
 
 TEST(PovDirectives, IncludesRunInOrderAndDeclarationsWaitForUse) {

@@ -395,7 +395,8 @@ Value Parser::primary() {
   if (found) return b;
 
   next();
-  const Value& v = identifier_value(t);
+  // A copy: the peek() below may end a macro body and with it the scope v lives in.
+  const Value v = identifier_value(t);
   if (v.type != Value::Type::Array || !peek().is("[")) return v;
   // An array element: A[i] or A[i][j]...
   const Array& a = *v.array;

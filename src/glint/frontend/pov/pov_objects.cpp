@@ -45,6 +45,12 @@ std::shared_ptr<const Object> Parser::object_item() {
       o = std::make_shared<Object>(*object_item());
     } else if (const auto v = base_value(Value::Type::Object)) {
       o = std::make_shared<Object>(*v->object);
+    } else if (const auto l = base_value(Value::Type::Light)) {
+      // A light source used as an object: moved by the object's transformations.
+      o = std::make_shared<Object>();
+      o->type = "union";
+      o->where = here_of(t);
+      o->lights.push_back(l->light);
     } else if (t.kind == TokenKind::Identifier) {
       const Value& v = identifier_value(t);
       fail_at(t, "\"" + t.text + "\" is a " + type_name(v.type) + ", not an object");

@@ -150,8 +150,13 @@ class Writer {
       const Vec3 view = *c.look_at - c.location;
       if (glm::length(view) == 0) throw SceneError(c.where, "the camera's look_at is its location");
       const Vec3 dh = glm::normalize(view);
-      const Vec3 side = glm::cross(c.sky, dh);
-      if (glm::length(side) < 1e-12) throw SceneError(c.where, "the camera looks along its sky vector");
+      Vec3 side = glm::cross(c.sky, dh);
+      if (glm::length(side) < 1e-12) {
+        // Looking along the sky, POV-Ray keeps the right vector's direction (section 1).
+        side = h * (r - glm::dot(r, dh) * dh);
+        if (glm::length(side) < 1e-12 * glm::length(r))
+          throw SceneError(c.where, "the camera looks along both its sky and its right vector");
+      }
       r = glm::normalize(side) * glm::length(r) * h;
       u = glm::normalize(glm::cross(dh, glm::normalize(side))) * glm::length(u);
       d = dh * glm::length(d);

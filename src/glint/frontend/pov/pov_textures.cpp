@@ -68,6 +68,8 @@ std::shared_ptr<const Texture> Parser::texture_block() {
       finish_block(t->finish);
     } else if (k.is_word("normal")) {
       normal_block();
+    } else if (k.is_word("uv_mapping")) {
+      unsupported("uv_mapping");
     } else if (k.is_word("checker") || k.is_word("tiles") || k.is_word("material_map") || k.is_word("texture_map") ||
                later_patterns().count(k.text)) {
       unsupported("texture patterns (texture { " + k.text + " ... })");
@@ -90,6 +92,7 @@ std::shared_ptr<const Pigment> Parser::pigment_block() {
 }
 
 void Parser::pigment_body(Pigment& p) {
+  if (peek().is_word("uv_mapping")) unsupported("uv_mapping");
   const Token first = peek();
   if (first.kind == TokenKind::Identifier && !is_color_start(first)) {
     const std::string& w = first.text;
@@ -258,7 +261,7 @@ void Parser::finish_block(Finish& f) {
     } else if (w == "reflection") {
       if (accept("{")) {
         const Vec3 a = color3();
-        if (accept(",")) {
+        if (accept(",") || is_color_start(peek())) {  // the comma may be left out
           f.reflection_min = a;
           f.reflection_max = color3();
         } else {
