@@ -60,6 +60,20 @@ TEST(Bump, StepFollowsTheFootprint) {
   EXPECT_LT(glm::length(bump_normal(hit, height, 1.0) - want), 1e-12);
 }
 
+TEST(Bump, AGivenStepInSceneUnitsOverridesTheFootprint) {
+  // A step of 0.05 scene units on a surface where one unit of u is 2 scene units: du = 0.025,
+  // whatever the footprint says.
+  const double a = 0.05, k = 12;
+  const SineHeight height(a, k);
+  Hit hit = plane_hit(Vec2(0.4, 0));
+  hit.dpdu = hit.dpdu_object = Vec3(2, 0, 0);
+  hit.dudx = 0.3;
+  hit.dvdy = 0.3;
+  const double du = 0.025, slope = a * k * std::cos(k * 0.4) * std::sin(k * du) / (k * du) / 2;
+  const Vec3 want = glm::normalize(Vec3(-slope, 1, 0));
+  EXPECT_LT(glm::length(bump_normal(hit, height, 1.0, 0.05) - want), 1e-12);
+}
+
 TEST(Bump, NeverFacesAwayFromTheViewer) {
   std::mt19937 rng(2);
   std::normal_distribution<double> g;

@@ -135,6 +135,34 @@ TEST(PovScene, FinishesMapToPhong) {
   EXPECT_EQ(plain["ambient"], 0.2);
 }
 
+TEST(PovScene, NormalPatternsBecomeBumps) {
+  // A value pattern's slope tilts the normal by 2/15 of the amount per unit of pattern gradient,
+  // in pattern space: glint's height is in scene units, so the strength and the difference step
+  // (accuracy / sqrt 3 along each axis) carry the pattern's scale in the world (section 6).
+  const Json root = scene("sphere { 0, 1 pigment { rgb 1 } normal { gradient x 0.6 scale 0.25 } scale 2 }\n"
+                          "plane { y, 0 normal { bumps 0.4 accuracy 0.01 } }\n"
+                          "#declare N = normal { checker 0.3 }\n"
+                          "box { 0, 1 normal { N scale 3 } }");
+  auto material = [&](int i) { return root["materials"][root["shapes"][i]["material"].get<std::string>()]; };
+  const Json gradient = material(0);
+  EXPECT_EQ(gradient["bump"]["type"], "gradient");
+  EXPECT_NEAR(gradient["bump_strength"].get<double>(), 2.0 / 15 * 0.6 * 0.5, 1e-12);
+  EXPECT_NEAR(gradient["bump_step"].get<double>(), 0.02 / std::sqrt(3.0) * 0.5, 1e-12);
+  const Json bumps = material(1);
+  EXPECT_EQ(bumps["bump"]["type"], "noise");  // bumps: a noise height, its slope spread as POV-Ray's
+  EXPECT_NEAR(bumps["bump_step"].get<double>(), 0.01 / std::sqrt(3.0), 1e-12);
+  const Json checker = material(2);
+  EXPECT_EQ(checker["bump"]["type"], "checker");
+  EXPECT_EQ(checker["bump"]["color1"], 0.0);
+  EXPECT_EQ(checker["bump"]["color2"], 1.0);
+  EXPECT_NEAR(checker["bump_strength"].get<double>(), 2.0 / 15 * 0.3 * 3, 1e-12);
+  EXPECT_NE(refusal("sphere { 0, 1 normal { ripples 0.5 } }").find("the normal pattern ripples is not supported yet"),
+            std::string::npos);
+  EXPECT_NE(refusal("sphere { 0, 1 normal { bozo 0.5 slope_map { [0 <0, 1>] [1 <1, 0>] } } }")
+                .find("slope_map in a normal bozo is not supported yet"),
+            std::string::npos);
+}
+
 TEST(PovScene, CheckerKeepsPovRaysParity) {
   const Json root = scene("plane { y, 0 pigment { checker rgb 1, rgb 0 scale 2 } }");
   const Json& c = root["materials"]["m0"]["color"];

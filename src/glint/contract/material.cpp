@@ -9,6 +9,9 @@ std::vector<ParamSpec> Material::base_params() {
   return {
       {"bump", ParamType::Texture, Default::none(), "Height field (a scalar texture) that perturbs the shading normal (Blinn)"},
       {"bump_strength", ParamType::Float, 1.0, "Multiplies the bump height"},
+      {"bump_step", ParamType::Float, Default::none(),
+       "Distance in scene units over which the bump's slope is differenced (default: half the pixel's footprint)",
+       Range::positive()},
       {"normal_map", ParamType::Texture, Default::none(),
        "Tangent-space normal map: rgb = (n + 1) / 2 in the frame of dp/du and the normal"},
   };
@@ -20,6 +23,7 @@ void Material::apply_base_params(const Params& p) {
   if (p.has("bump")) perturbation->bump = p.get_texture("bump");
   if (p.has("normal_map")) perturbation->normal_map = p.get_texture("normal_map");
   perturbation->bump_strength = p.get_float("bump_strength");
+  if (p.has("bump_step")) perturbation->bump_step = p.get_float("bump_step");
   set_normal_perturbation(std::move(perturbation));
 }
 

@@ -51,6 +51,7 @@ const char* type_name(Value::Type t) {
     case Value::Type::Texture: return "texture";
     case Value::Type::Pigment: return "pigment";
     case Value::Type::Finish: return "finish";
+    case Value::Type::Normal: return "normal";
     case Value::Type::Interior: return "interior";
     case Value::Type::Material: return "material";
     case Value::Type::Light: return "light_source";
@@ -730,7 +731,7 @@ void Parser::default_directive() {
       expect("{");
       finish_block(t->finish);
     } else if (k.is_word("normal")) {
-      normal_block();
+      t->normal = normal_block();
     } else {
       fail_at(k, "#default takes texture, pigment, finish or normal, not " + k.describe());
     }
@@ -770,7 +771,12 @@ Value Parser::parse_rvalue() {
       v.finish = f;
       return v;
     }
-    if (w == "normal") unsupported("normal patterns (normal { ... })");
+    if (w == "normal") {
+      next();
+      v.type = Value::Type::Normal;
+      v.normal = normal_block();
+      return v;
+    }
     if (w == "interior") {
       next();
       v.type = Value::Type::Interior;

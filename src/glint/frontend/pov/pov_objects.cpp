@@ -487,7 +487,7 @@ void Parser::object_modifiers(Object& o) {
         expect("{");
         finish_block(tex->finish);
       }
-      if (w == "normal") normal_block();
+      if (w == "normal") tex->normal = normal_block();
       if (!o.texture) attach_texture(o, tex);
       else o.texture = tex;
     } else if (w == "interior") {

@@ -212,7 +212,8 @@ class Parser {
   void pigment_body(Pigment& p);
   std::shared_ptr<const ColorMap> color_map_block();
   void finish_block(Finish& f);
-  void normal_block();
+  std::shared_ptr<const Normal> normal_block();  // null for an empty block
+  bool wave_modifier(Pigment& p, const Token& k);
   Interior interior_block();
   void material_block(Object& o);
   void attach_texture(Object& o, std::shared_ptr<const Texture> t);

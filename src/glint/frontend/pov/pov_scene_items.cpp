@@ -131,7 +131,7 @@ Camera Parser::camera_block() {
     } else if (w == "confidence" || w == "variance") {
       float_expr();
     } else if (w == "normal") {
-      normal_block();
+      if (normal_block()) unsupported("a camera's normal pattern");
     } else {
       fail_at(k, "expected a camera item or '}', found " + k.describe());
     }

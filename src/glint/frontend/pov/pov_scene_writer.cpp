@@ -40,6 +40,10 @@ using pov::Object;
 using pov::Unsupported;
 
 constexpr double kUnboundedQuadric = 1e7;  // half the side of an unclipped quadric's box
+// glint's bump strength per unit of a bumps normal's amount: the noise height's slope then spreads
+// as POV-Ray's bumps tilt the normal (the standard deviation of the diffuse shading of a plane lit
+// at 45 degrees, measured on both renderers; docs/povray_model.md section 6).
+constexpr double kBumpsSlope = 0.82;
 
 Vec3 mirror(const Vec3& v) { return {v.x, v.y, -v.z}; }
 Mat4 mirror(const Mat4& m) {
@@ -266,6 +270,14 @@ class Writer {
   Json shape(const Object& o, const Mat4& transform, const pov::Texture* tex, const Mat4& tex_space,
              const std::optional<pov::Interior>& interior, const std::string& pointer, bool top) {
     locate(pointer, o.where);
+    // Where this shape sits in the world, for its material's normal pattern.
+    const Mat4 outer = to_world_;
+    to_world_ = top ? transform : outer * transform;
+    struct Restore {
+      Mat4& m;
+      Mat4 saved;
+      ~Restore() { m = saved; }
+    } restore{to_world_, outer};
     try {
       Transform{transform};  // glint's own test of a usable matrix
     } catch (const std::invalid_argument&) {
@@ -424,6 +436,40 @@ class Writer {
     return t;
   }
 
+  // A normal pattern as glint's bump: a height texture and its strength (docs/povray_model.md
+  // section 6). POV-Ray tilts the normal in pattern space by k = 2/15 of the amount per unit of the
+  // pattern value's gradient there, whatever the pattern's scale; glint's height is in scene
+  // units, so its strength is k times the pattern's scale in the world (for a scale that differs
+  // by axis, its geometric mean). bumps is a noise height whose slope spreads as POV-Ray's does.
+  struct Bump {
+    Json height;
+    double strength, step;
+  };
+  std::optional<Bump> normal_bump(const pov::Normal& n, const Mat4& space) {
+    const double scale = std::cbrt(std::abs(glm::determinant(Mat3(to_world_ * space * n.pattern.transform))));
+    if (!(scale > 0) || !std::isfinite(scale))
+      throw Unsupported(n.where, "a normal pattern scaled to nothing is not supported yet");
+    pov::Pigment values = n.pattern;
+    double k = 2.0 / 15.0;
+    if (values.pattern == "checker") {
+      auto level = [](double v) {
+        auto e = std::make_shared<pov::Pigment>();
+        e->color = {v, v, v, 0, 0};
+        return e;
+      };
+      values.entries = {level(0), level(1)};
+    } else {
+      if (values.pattern == "bumps") {
+        values.pattern = "bozo";
+        k = kBumpsSlope;
+      }
+      values.color_map = std::make_shared<pov::ColorMap>(
+          pov::ColorMap{{0.0, pov::Color5{0, 0, 0, 0, 0}}, {1.0, pov::Color5{1, 1, 1, 0, 0}}});
+    }
+    // POV-Ray's four samples lie accuracy from the point, each accuracy/sqrt(3) along an axis.
+    return Bump{pigment(&values, space, n.where), k * n.amount * scale, n.accuracy / std::sqrt(3.0) * scale};
+  }
+
   std::string material(const pov::Texture* t, const Mat4& space, std::optional<pov::Interior> interior,
                        const SourceLocation& where) {
     static const pov::Texture plain;
@@ -431,7 +477,7 @@ class Writer {
     pov::Finish f = tex.finish;
     const SourceLocation at = t && !tex.where.file.empty() ? tex.where : where;
     if (f.where.file.empty()) f.where = at;  // the default finish: blame the object
-    if (tex.normal) throw Unsupported(*tex.normal, "normal patterns are not supported yet");
+    const std::optional<Bump> bump = tex.normal ? normal_bump(*tex.normal, space * tex.transform) : std::nullopt;
     if (f.metallic != 0) throw Unsupported(f.where, "finish metallic is not supported yet");
     if (f.emission != Vec3(0)) throw Unsupported(f.where, "finish emission is not supported yet");
     if (f.reflection_exponent != 1) throw Unsupported(f.where, "reflection exponent is not supported yet");
@@ -485,6 +531,11 @@ class Writer {
         m["absorption"] = rgb((Vec3(1) - interior->fade_color) / interior->fade_distance);
       }
     }
+    if (bump) {
+      m["bump"] = bump->height;
+      m["bump_strength"] = bump->strength;
+      m["bump_step"] = bump->step;
+    }
     const std::string key = m.dump();
     auto it = material_names_.find(key);
     if (it != material_names_.end()) return it->second;
@@ -498,6 +549,7 @@ class Writer {
   const pov::ParsedScene& scene_;
   int width_, height_;
   bool lenient_;
+  Mat4 to_world_{1.0};  // the shape being written, object space to the world
   Json lights_, shapes_, materials_;
   std::map<std::string, std::string> material_names_;
   bool no_shadow_ = false;  // inside a top-level union marked no_shadow

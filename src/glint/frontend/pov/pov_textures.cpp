@@ -67,7 +67,11 @@ std::shared_ptr<const Texture> Parser::texture_block() {
       expect("{");
       finish_block(t->finish);
     } else if (k.is_word("normal")) {
-      normal_block();
+      if (auto n = normal_block()) {
+        auto moved = std::make_shared<Normal>(*n);  // like the pigment: not moved by earlier transforms
+        moved->pattern.transform = glm::inverse(t->transform) * moved->pattern.transform;
+        t->normal = moved;
+      }
     } else if (k.is_word("uv_mapping")) {
       unsupported("uv_mapping");
     } else if (k.is_word("checker") || k.is_word("tiles") || k.is_word("material_map") || k.is_word("texture_map") ||
@@ -164,21 +168,7 @@ void Parser::pigment_body(Pigment& p) {
     const bool noise = is_mapped_pattern(p.pattern);
     if (k.is_word("quick_color") || k.is_word("quick_colour")) {
       color_expr();
-    } else if (noise && k.is_word("turbulence")) {
-      const Vec3 t = vector_expr();
-      if (t.x != t.y || t.y != t.z) unsupported("turbulence that differs by axis (turbulence <x, y, z>)");
-      p.wave.turbulence = t.x;
-    } else if (noise && k.is_word("octaves")) {
-      const double n = float_expr();
-      if (!(n >= 1 && n <= 10)) fail_at(k, "octaves must be 1 to 10");
-      p.wave.octaves = int(n);
-    } else if (noise && (k.is_word("omega") || k.is_word("lambda") || k.is_word("frequency") || k.is_word("phase"))) {
-      const double x = float_expr();
-      (k.is_word("omega") ? p.wave.omega : k.is_word("lambda") ? p.wave.lambda
-                                          : k.is_word("frequency") ? p.wave.frequency : p.wave.phase) = x;
-    } else if (noise && (k.is_word("ramp_wave") || k.is_word("triangle_wave") || k.is_word("sine_wave") ||
-                         k.is_word("scallop_wave") || k.is_word("cubic_wave"))) {
-      p.wave.wave = k.text.substr(0, k.text.size() - 5);
+    } else if (noise && wave_modifier(p, k)) {
     } else if (noise && (k.is_word("color_map") || k.is_word("colour_map"))) {
       p.color_map = color_map_block();
     } else if (k.is_word("turbulence") || k.is_word("warp") || k.is_word("octaves") || k.is_word("omega") ||
@@ -304,12 +294,102 @@ void Parser::finish_block(Finish& f) {
   }
 }
 
-// At '{' after `normal`. glint has no POV-Ray normal pattern yet; an empty block is fine.
-void Parser::normal_block() {
-  const SourceLocation where = here();
+// After a mapped pattern's modifier word k: turbulence, octaves, omega, lambda, frequency, phase
+// and the wave shapes. False (nothing read) for any other word.
+bool Parser::wave_modifier(Pigment& p, const Token& k) {
+  if (k.is_word("turbulence")) {
+    const Vec3 t = vector_expr();
+    if (t.x != t.y || t.y != t.z) unsupported("turbulence that differs by axis (turbulence <x, y, z>)");
+    p.wave.turbulence = t.x;
+  } else if (k.is_word("octaves")) {
+    const double n = float_expr();
+    if (!(n >= 1 && n <= 10)) fail_at(k, "octaves must be 1 to 10");
+    p.wave.octaves = int(n);
+  } else if (k.is_word("omega") || k.is_word("lambda") || k.is_word("frequency") || k.is_word("phase")) {
+    const double x = float_expr();
+    (k.is_word("omega") ? p.wave.omega : k.is_word("lambda") ? p.wave.lambda
+                                        : k.is_word("frequency") ? p.wave.frequency : p.wave.phase) = x;
+  } else if (k.is_word("ramp_wave") || k.is_word("triangle_wave") || k.is_word("sine_wave") ||
+             k.is_word("scallop_wave") || k.is_word("cubic_wave")) {
+    p.wave.wave = k.text.substr(0, k.text.size() - 5);
+  } else {
+    return false;
+  }
+  return true;
+}
+
+// At '{' after `normal`: `normal { [Id] [PATTERN [amount]] [modifiers] }`, starting from the
+// identifier's normal or else the default texture's (docs/povray_model.md section 6). The
+// patterns are the value patterns glint has (their slope perturbs the normal) and bumps (a noise
+// height). Null for a block that leaves the surface's own normal.
+std::shared_ptr<const Normal> Parser::normal_block() {
   expect("{");
-  if (accept("}")) return;
-  drop_block_or_refuse(where, "normal patterns (normal { ... })");
+  auto n = std::make_shared<Normal>();
+  n->where = here();
+  bool given = false;
+  if (const auto v = base_value(Value::Type::Normal)) {
+    *n = *v->normal;
+    given = true;
+  } else if (const auto& d = default_texture()->normal) {
+    *n = *d;
+    given = true;
+  }
+  const Token first = peek();
+  const std::string& w = first.text;
+  if (first.kind == TokenKind::Identifier && (is_mapped_pattern(w) || w == "checker" || w == "bumps")) {
+    next();
+    n->pattern = Pigment{};
+    n->pattern.pattern = w == "spotted" ? "bozo" : w;
+    n->pattern.where = here_of(first);
+    n->where = here_of(first);
+    if (w == "gradient") {
+      const Token at = peek();
+      n->pattern.gradient = vector_expr();
+      if (n->pattern.gradient == Vec3(0)) fail_at(at, "gradient needs a direction, not <0, 0, 0>");
+      accept(",");
+    }
+    if (w == "checker" && peek().is_word("normal")) unsupported("a checker of normals (normal { checker normal {...} })");
+    n->amount = starts_float(peek()) ? float_expr() : 0.5;
+    given = true;
+  } else if (first.kind == TokenKind::Identifier && (later_patterns().count(w) || w == "bump_map" || w == "ripples" ||
+                                                     w == "waves" || w == "dents" || w == "wrinkles" || w == "facets" ||
+                                                     w == "average")) {
+    unsupported("the normal pattern " + w);
+  }
+  for (;;) {
+    const Token k = peek();
+    if (k.is("}")) break;
+    Mat4 m(1.0);
+    if (transform_modifier(m)) {
+      n->pattern.transform = m * n->pattern.transform;
+      continue;
+    }
+    next();
+    const bool waves = is_mapped_pattern(n->pattern.pattern);
+    if (k.is_word("bump_size")) {
+      n->amount = float_expr();
+    } else if (k.is_word("accuracy")) {
+      n->accuracy = float_expr();
+      if (!(n->accuracy > 0)) fail_at(k, "accuracy must be above 0");
+    } else if (k.is_word("no_bump_scale")) {
+      if (starts_float(peek()) ? float_expr() != 0 : true) unsupported("no_bump_scale");
+    } else if (waves && wave_modifier(n->pattern, k)) {
+    } else if (n->pattern.pattern == "bumps" && (k.is_word("ramp_wave") || k.is_word("triangle_wave") ||
+                                                 k.is_word("sine_wave") || k.is_word("scallop_wave") ||
+                                                 k.is_word("cubic_wave"))) {
+      // bumps perturbs the normal with its own function, which takes no wave shape (POV-Ray
+      // ignores one).
+    } else if (k.is_word("slope_map") || k.is_word("normal_map") || k.is_word("warp") || k.is_word("turbulence") ||
+               k.is_word("noise_generator") || k.is_word("octaves") || k.is_word("omega") || k.is_word("lambda") ||
+               k.is_word("frequency") || k.is_word("phase") || k.is_word("poly_wave")) {
+      unsupported(k.text + " in a normal" + (n->pattern.pattern.empty() ? "" : " " + n->pattern.pattern));
+    } else {
+      fail_at(k, "expected a normal pattern or modifier or '}', found " + k.describe());
+    }
+  }
+  expect("}");
+  if (!given) return nullptr;
+  return n;
 }
 
 Interior Parser::interior_block() {

@@ -69,10 +69,18 @@ struct Interior {
   SourceLocation where;
 };
 
+// normal { PATTERN amount ... }: the pattern (its values, placement and wave) and the depth.
+struct Normal {
+  Pigment pattern;
+  double amount = 0.5;
+  double accuracy = 0.02;  // the pattern-space distance POV-Ray differences the pattern over
+  SourceLocation where;
+};
+
 struct Texture {
   std::shared_ptr<const Pigment> pigment;  // null: black
   Finish finish;
-  std::optional<SourceLocation> normal;    // a normal pattern was given (glint maps none yet)
+  std::shared_ptr<const Normal> normal;    // null: the surface's own normal
   Mat4 transform{1.0};                     // applied after the pigment's own
   SourceLocation where;
 };
@@ -129,7 +137,7 @@ struct Array;
 // One value of the language.
 struct Value {
   enum class Type {
-    Float, Vector, Color, String, Array, Object, Texture, Pigment, Finish, Interior, Material, Light, Camera,
+    Float, Vector, Color, String, Array, Object, Texture, Pigment, Finish, Normal, Interior, Material, Light, Camera,
     Transform, ColorMap, SkySphere,
     Unsupported,  // declared from a feature glint does not translate: an error only where it is used
   };
@@ -143,6 +151,7 @@ struct Value {
   std::shared_ptr<const Texture> texture;
   std::shared_ptr<const Pigment> pigment;
   std::shared_ptr<const Finish> finish;
+  std::shared_ptr<const Normal> normal;
   std::shared_ptr<const Interior> interior;
   std::shared_ptr<const Material> material;
   std::shared_ptr<const Light> light;

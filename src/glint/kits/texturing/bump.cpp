@@ -25,8 +25,13 @@ double bump_step(double dx, double dy) {
 
 }  // namespace
 
-Vec3 bump_normal(const Hit& hit, const Texture& height, double strength) {
-  const double du = bump_step(hit.dudx, hit.dudy), dv = bump_step(hit.dvdx, hit.dvdy);
+Vec3 bump_normal(const Hit& hit, const Texture& height, double strength, double step) {
+  double du = bump_step(hit.dudx, hit.dudy), dv = bump_step(hit.dvdx, hit.dvdy);
+  if (step > 0) {
+    const double lu = glm::length(hit.dpdu), lv = glm::length(hit.dpdv);
+    if (lu > 0) du = step / lu;
+    if (lv > 0) dv = step / lv;
+  }
   const double h = height.evaluate(hit).x;
   const double hu = (height_at(hit, height, du, 0) - height_at(hit, height, -du, 0)) / (2 * du);
   const double hv = (height_at(hit, height, 0, dv) - height_at(hit, height, 0, -dv)) / (2 * dv);
@@ -70,7 +75,8 @@ void perturb_shading_normal(Hit& hit) {
   const NormalPerturbation* perturbation = hit.material ? hit.material->normal_perturbation() : nullptr;
   if (!perturbation) return;
   if (perturbation->normal_map) hit.ns = normal_map_normal(hit, *perturbation->normal_map);
-  if (perturbation->bump) hit.ns = bump_normal(hit, *perturbation->bump, perturbation->bump_strength);
+  if (perturbation->bump)
+    hit.ns = bump_normal(hit, *perturbation->bump, perturbation->bump_strength, perturbation->bump_step);
   hit.ns = keep_facing_viewer(hit.ns, hit.ng, hit.wo);
 }
 

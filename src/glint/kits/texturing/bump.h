@@ -13,15 +13,17 @@ namespace glint {
 struct NormalPerturbation {
   std::shared_ptr<const Texture> bump;  // height along the normal (channel 0), in scene units
   double bump_strength = 1;             // multiplies the height
+  double bump_step = 0;                 // difference step in scene units; 0: half the pixel footprint
   std::shared_ptr<const Texture> normal_map;  // tangent-space normal, rgb = (n + 1) / 2
 };
 
 // The shading normal of the displaced surface p + s h(u, v) n (Blinn): with h_u, h_v central
 // differences of h over a step the size of the pixel's footprint in uv (or a small fixed step
-// without differentials), dp'/du = dp/du + s h_u n + s h dn/du, likewise v, and
+// without differentials; or `step` scene units when given), dp'/du = dp/du + s h_u n + s h dn/du,
+// likewise v, and
 // n' = dp'/du x dp'/dv on the side of n. Object-space textures see the step through
 // dpdu_object/dpdv_object.
-Vec3 bump_normal(const Hit& hit, const Texture& height, double strength);
+Vec3 bump_normal(const Hit& hit, const Texture& height, double strength, double step = 0);
 // The normal a tangent-space normal map gives: the tangent from dp/du made orthogonal to the
 // shading normal, the bitangent completing a frame of the surface's handedness.
 Vec3 normal_map_normal(const Hit& hit, const Texture& map);
