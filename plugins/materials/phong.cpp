@@ -3,16 +3,30 @@
 // (docs/povray_model.md section 3). eval() returns POV-Ray's terms divided by pi, since a light's
 // irradiance is pi times its colour: a white surface with diffuse 1 facing a light of colour c
 // has radiance c, as in POV-Ray.
+//
+// A partly clear pigment lets `transmit` (POV-Ray's C·filter + transmit) through unbent, and its
+// ambient and diffuse terms are scaled by `opacity` (1 − filter − transmit); highlights are not.
+// A layered texture is a chain of these: the layer `under` this one shows through `transmit`
+// (its light terms and what passes it), while the reflections of all layers add up unscaled, as
+// POV-Ray renders them (section 3, "Layered textures").
 #include "glint/contract/plugin.h"
 #include "glint/math/optics.h"
 
 namespace glint {
 namespace {
 
+bool is_zero(const Texture& t) {
+  const auto* c = dynamic_cast<const ConstantTexture*>(&t);
+  return c && max_component(c->color()) == 0;
+}
+
 class Phong final : public Material {
  public:
   explicit Phong(const Params& p)
       : color_(p.get_texture("color")),
+        transmit_(p.get_texture("transmit")),
+        opacity_(p.get_texture("opacity")),
+        under_(p.has("under") ? p.get_material("under") : nullptr),
         ambient_(p.get_color("ambient")),
         diffuse_(p.get_float("diffuse")),
         brilliance_(p.get_float("brilliance")),
@@ -20,21 +34,75 @@ class Phong final : public Material {
         phong_size_(p.get_float("phong_size")),
         specular_(p.get_float("specular")),
         roughness_(p.get_float("roughness")),
-        reflection_(p.get_color("reflection")) {}
+        reflection_(p.get_color("reflection")),
+        clear_(!is_zero(*transmit_)) {
+    if (under_ && !clear_) p.fail("under", "cannot show through a layer whose transmit is 0");
+  }
 
   unsigned lobes() const override {
     unsigned l = kLobeDiffuse | kLobeReflection;
     if (phong_ > 0 || specular_ > 0) l |= kLobeGlossy;
     if (max_component(reflection_) > 0) l |= kLobeSpecular;
+    if (clear_ && (!under_ || under_->lobes() & kLobeTransmission)) l |= kLobeSpecular | kLobeTransmission;
+    if (under_) l |= under_->lobes() & ~kLobeTransmission;
     return l;
   }
 
   Color eval(const Hit& hit, const Vec3& wo, const Vec3& wi, unsigned lobes) const override {
+    Color result = own_eval(hit, wo, wi, lobes);
+    if (under_) result += transmit_->evaluate(hit) * under_->eval(hit, wo, wi, lobes);
+    return result;
+  }
+
+  int specular_branches(const Hit& hit, const Vec3& wo, SpecularBranch* out) const override {
+    Color reflected = reflection_, through = clear_ ? transmit_->evaluate(hit) : Color(0.0);
+    if (under_) {
+      // The layers share the hit's shading normal, so their mirror directions are one.
+      SpecularBranch below[2];
+      Color passes(0.0);
+      for (int i = 0, n = under_->specular_branches(hit, wo, below); i < n; ++i) {
+        if (below[i].lobe & kLobeTransmission) passes += below[i].weight;
+        else reflected += below[i].weight;
+      }
+      through *= passes;
+    }
+    int n = 0;
+    if (max_component(reflected) > 0) {
+      const Vec3 facing = glm::dot(hit.ns, wo) < 0 ? -hit.ns : hit.ns;
+      out[n].direction = reflect(-wo, facing);
+      out[n].weight = reflected;
+      out[n].lobe = kLobeSpecular | kLobeReflection;
+      ++n;
+    }
+    if (max_component(through) > 0) {
+      out[n].direction = -wo;
+      out[n].weight = through;
+      out[n].lobe = kLobeSpecular | kLobeTransmission;
+      ++n;
+    }
+    return n;
+  }
+
+  Color ambient(const Hit& hit) const override {
+    Color a = color_->evaluate(hit) * ambient_ * opacity_->evaluate(hit).x;
+    if (under_) a += transmit_->evaluate(hit) * under_->ambient(hit);
+    return a;
+  }
+  Color shadow_filter(const Hit& hit) const override {
+    if (!clear_) return Color(0.0);
+    const Color t = transmit_->evaluate(hit);
+    return under_ ? t * under_->shadow_filter(hit) : t;
+  }
+  Color albedo(const Hit& hit) const override { return color_->evaluate(hit); }
+
+ private:
+  Color own_eval(const Hit& hit, const Vec3& wo, const Vec3& wi, unsigned lobes) const {
     const Vec3 n = glm::dot(hit.ns, wo) < 0 ? -hit.ns : hit.ns;
     const double cos_i = glm::dot(n, wi);
     if (cos_i < 1e-10) return Color(0.0);
     const Color c = color_->evaluate(hit);
-    Color result = c * diffuse_ * (brilliance_ == 1 ? cos_i : std::pow(cos_i, brilliance_));
+    const double opacity = clear_ ? opacity_->evaluate(hit).x : 1.0;
+    Color result = c * (diffuse_ * opacity) * (brilliance_ == 1 ? cos_i : std::pow(cos_i, brilliance_));
     if (!(lobes & kLobeGlossy)) return result / kPi;
     if (phong_ > 0) {
       const double cr = glm::dot(reflect(-wo, n), wi);
@@ -49,23 +117,12 @@ class Phong final : public Material {
     return result / kPi;
   }
 
-  int specular_branches(const Hit& hit, const Vec3& wo, SpecularBranch* out) const override {
-    if (max_component(reflection_) <= 0) return 0;
-    const Vec3 n = glm::dot(hit.ns, wo) < 0 ? -hit.ns : hit.ns;
-    out[0].direction = reflect(-wo, n);
-    out[0].weight = reflection_;
-    out[0].lobe = kLobeSpecular | kLobeReflection;
-    return 1;
-  }
-
-  Color ambient(const Hit& hit) const override { return color_->evaluate(hit) * ambient_; }
-  Color albedo(const Hit& hit) const override { return color_->evaluate(hit); }
-
- private:
-  std::shared_ptr<const Texture> color_;
+  std::shared_ptr<const Texture> color_, transmit_, opacity_;
+  std::shared_ptr<const Material> under_;
   Color ambient_;
   double diffuse_, brilliance_, phong_, phong_size_, specular_, roughness_;
   Color reflection_;
+  bool clear_;  // transmit is not a constant 0
 };
 
 }  // namespace
@@ -87,6 +144,13 @@ GLINT_PLUGIN(registry) {
                  {"specular", ParamType::Float, 0.0, "Blinn highlight strength", Range::non_negative()},
                  {"roughness", ParamType::Float, 0.05, "Blinn roughness (exponent 1/roughness)", Range::positive()},
                  {"reflection", ParamType::Color, 0.0, "Mirror reflection colour", Range::closed(0, 1)},
+                 {"transmit", ParamType::Texture, 0.0,
+                  "Light let through unbent (POV-Ray's colour times filter, plus transmit)", Range::closed(0, 1)},
+                 {"opacity", ParamType::Texture, 1.0,
+                  "Scales the ambient and diffuse terms of a clear surface (1 - filter - transmit)",
+                  Range::closed(0, 1)},
+                 {"under", ParamType::Material, Default::none(),
+                  "The layer beneath (POV-Ray's layered textures): seen through transmit"},
              }},
       [](const Params& p) { return std::make_unique<Phong>(p); });
 }

@@ -163,6 +163,33 @@ TEST(PovScene, NormalPatternsBecomeBumps) {
             std::string::npos);
 }
 
+TEST(PovScene, ClearPigmentsAndLayeredTextures) {
+  // A partly clear pigment lets C filter + transmit through unbent; its opacity 1 - f - t scales
+  // ambient and diffuse. Layers are phong materials, each `under` the one above it.
+  const Json root = scene("box { 0, 1 pigment { rgbft <1, 0.5, 0, 0.3, 0.4> } }\n"
+                          "#declare T = texture { pigment { rgb <1, 0, 0> } } texture { pigment { rgbt <0, 1, 0, 0.5> } }\n"
+                          "sphere { 0, 1 texture { T } }\n"
+                          "plane { y, 0 texture { pigment { rgb 1 } } texture { pigment { rgbf 1 } normal { bumps 0.5 } } }");
+  auto material = [&](int i) { return root["materials"][root["shapes"][i]["material"].get<std::string>()]; };
+  const Json clear = material(0);
+  EXPECT_EQ(clear["type"], "phong");
+  expect_vec(clear["transmit"], 0.7, 0.55, 0.4);
+  EXPECT_NEAR(clear["opacity"].get<double>(), 0.3, 1e-12);
+  const Json layered = material(1);
+  expect_vec(layered["color"], 0, 1, 0);
+  EXPECT_EQ(layered["transmit"], 0.5);
+  expect_vec(layered["under"]["color"], 1, 0, 0);
+  EXPECT_FALSE(layered["under"].contains("under"));
+  // The one normal pattern of a layered texture goes on the top, where glint applies it.
+  const Json bumped = material(2);
+  EXPECT_EQ(bumped["bump"]["type"], "noise");
+  EXPECT_FALSE(bumped["under"].contains("bump"));
+  EXPECT_NE(refusal("#declare T = texture { pigment { rgb 1 } } texture { pigment { rgbt 1 } }\n"
+                    "sphere { 0, 1 texture { T pigment { rgb 0 } } }")
+                .find("changing a layered texture's pigment"),
+            std::string::npos);
+}
+
 TEST(PovScene, CheckerKeepsPovRaysParity) {
   const Json root = scene("plane { y, 0 pigment { checker rgb 1, rgb 0 scale 2 } }");
   const Json& c = root["materials"]["m0"]["color"];

@@ -49,6 +49,40 @@ TEST(Render, ShadowsThroughGlassAreFilteredLikePovRay) {
   EXPECT_NEAR(through.z / direct.z, 0.0625, 1e-8);
 }
 
+TEST(Render, ClearAndLayeredPhongAddUpAsPovRaysLayers) {
+  // POV-Ray 3.7, measured: a floor with a red layer (ambient 0.2, diffuse 0.5) under a green one
+  // of filter 0.3 and transmit 0.4 (ambient 0.1, diffuse 0.7), lit from overhead, is
+  // (0.28, 0.24, 0): the top's terms times its opacity 0.3, plus the red layer's seen through
+  // T = C filter + transmit = (0.4, 0.7, 0.4).
+  const std::string layered = R"({"film": {"width": 8, "height": 8},
+    "camera": {"type": "pinhole", "position": [0, 5, 0.0001], "look_at": [0, 0, 0], "fov": 2},
+    "ambient_light": 1,
+    "materials": {"floor": {"type": "phong", "color": [0, 1, 0], "ambient": 0.1, "diffuse": 0.7,
+                            "transmit": [0.4, 0.7, 0.4], "opacity": 0.3,
+                            "under": {"type": "phong", "color": [1, 0, 0], "ambient": 0.2, "diffuse": 0.5}}},
+    "shapes": [{"type": "plane", "material": "floor"}],
+    "lights": [{"type": "point", "position": [0, 1000, 0], "color": 1}]})";
+  const Color got = render_film(*scene_from_json(layered)).at(4, 4).rgb;
+  EXPECT_NEAR(got.x, 0.28, 1e-4);
+  EXPECT_NEAR(got.y, 0.24, 1e-4);
+  EXPECT_NEAR(got.z, 0.0, 1e-9);
+  // The layers' reflections add up, not seen through the layers above (POV-Ray: 0.5 under 0.3 in
+  // a layer of transmit 0.5 reflects 0.8 of the background); an opaque bottom lets nothing through.
+  const std::string mirrors = R"({"film": {"width": 8, "height": 8},
+    "camera": {"type": "pinhole", "position": [0, 5, 0.0001], "look_at": [0, 0, 0], "fov": 2},
+    "background": [0.2, 0.4, 0.8],
+    "materials": {"floor": {"type": "phong", "color": 1, "ambient": 0, "diffuse": 0, "reflection": 0.3,
+                            "transmit": 0.5, "opacity": 0.5,
+                            "under": {"type": "phong", "color": 0, "ambient": 0, "diffuse": 0, "reflection": 0.5}}},
+    "shapes": [{"type": "plane", "material": "floor"}]})";
+  const Color r = render_film(*scene_from_json(mirrors)).at(4, 4).rgb;
+  EXPECT_NEAR(r.x, 0.16, 1e-6);
+  EXPECT_NEAR(r.z, 0.64, 1e-6);
+  EXPECT_NE(scene_error(R"({"camera": {"type": "pinhole"}, "materials": {"m": {"type": "phong", "under": {"type": "phong"}}}})")
+                .find("transmit"),
+            std::string::npos);
+}
+
 TEST(Render, MaxDepthReturnsBlackLikePovRay) {
   // Looking into a mirror sphere: depth 1 shows no reflection at all (only the primary ray).
   const std::string scene_text = R"({"film": {"width": 4, "height": 4},

@@ -753,7 +753,17 @@ Value Parser::parse_rvalue() {
       next();
       v.type = Value::Type::Texture;
       v.texture = texture_block();
-      if (raw_peek().is_word("texture")) unsupported("layered textures (texture { } texture { })");
+      if (raw_peek().is_word("texture")) {
+        // Layered: each further texture lies on top of the ones before it.
+        auto layered = std::make_shared<Texture>();
+        layered->where = v.texture->where;
+        add_layer(*layered, v.texture);
+        while (raw_peek().is_word("texture")) {
+          next();
+          add_layer(*layered, texture_block());
+        }
+        v.texture = layered;
+      }
       return v;
     }
     if (w == "pigment") {

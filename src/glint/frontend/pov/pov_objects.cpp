@@ -476,11 +476,21 @@ void Parser::object_modifiers(Object& o) {
     const std::string& w = t.text;
     if (w == "texture") {
       next();
-      if (++textures > 1) unsupported("layered textures (several texture { } on one object)");
-      attach_texture(o, texture_block());
+      auto t = texture_block();
+      if (++textures > 1) {
+        // A second texture on the object lies on top of the first (a layered texture).
+        auto layered = std::make_shared<Texture>();
+        layered->where = o.texture->where;
+        add_layer(*layered, o.texture);
+        add_layer(*layered, t);
+        o.texture = layered;
+      } else {
+        attach_texture(o, t);
+      }
     } else if (w == "pigment" || w == "finish" || w == "normal") {
       // Parts of the object's own texture.
       next();
+      if (o.texture && !o.texture->layers.empty()) unsupported("changing a layered texture's " + w);
       auto tex = std::make_shared<Texture>(o.texture ? *o.texture : *default_texture());
       if (w == "pigment") tex->pigment = pigment_block();
       if (w == "finish") {

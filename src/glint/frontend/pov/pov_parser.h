@@ -217,6 +217,7 @@ class Parser {
   Interior interior_block();
   void material_block(Object& o);
   void attach_texture(Object& o, std::shared_ptr<const Texture> t);
+  static void add_layer(Texture& layered, std::shared_ptr<const Texture> t);  // on top; flattens
   std::shared_ptr<const Texture> default_texture() const;
 
   // ---- pov_scene_items.cpp

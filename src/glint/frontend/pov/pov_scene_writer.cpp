@@ -364,24 +364,49 @@ class Writer {
       throw Unsupported(where, "negative colours (light taken away) are not supported yet");
   }
 
-  Json pigment(const pov::Pigment* p, const Mat4& space, const SourceLocation& where) {
+  // What of a pigment's colour (r g b filter transmit) a glint texture carries: the colour C, the
+  // light it lets through unbent T = C·filter + transmit, or its opacity 1 − filter − transmit.
+  enum class Channel { Colour, Transmit, Opacity };
+  static Vec3 channel(const pov::Color5& c, Channel ch) {
+    const Vec3 rgb(c[0], c[1], c[2]);
+    switch (ch) {
+      case Channel::Colour: return rgb;
+      case Channel::Transmit: return rgb * c[3] + Vec3(c[4]);
+      case Channel::Opacity: return Vec3(1 - c[3] - c[4]);
+    }
+    return rgb;
+  }
+  // Whether any colour of the pigment lets light through.
+  static bool is_clear(const pov::Pigment* p) {
+    if (!p) return false;
+    if (p->color[3] != 0 || p->color[4] != 0) return true;
+    for (const auto& e : p->entries)
+      if (is_clear(e.get())) return true;
+    if (p->color_map)
+      for (const auto& [at, c] : *p->color_map)
+        if (c[3] != 0 || c[4] != 0) return true;
+    return false;
+  }
+
+  Json pigment(const pov::Pigment* p, const Mat4& space, const SourceLocation& where,
+               Channel ch = Channel::Colour) {
     if (p) check_colour(Vec3(p->color[0], p->color[1], p->color[2]), p->where.file.empty() ? where : p->where);
     for (const auto& e : p ? p->entries : std::vector<std::shared_ptr<const pov::Pigment>>{})
       check_colour(Vec3(e->color[0], e->color[1], e->color[2]), p->where);
-    if (!p || p->pattern.empty()) return rgb(p ? p->color : pov::Color5{0, 0, 0, 0, 0});
+    if (!p || p->pattern.empty()) return rgb(channel(p ? p->color : pov::Color5{0, 0, 0, 0, 0}, ch));
     const Mat4 to_object = space * p->transform;
-    if (p->pattern != "checker") return noise_pattern(*p, to_object);
+    if (p->pattern != "checker") return noise_pattern(*p, to_object, ch);
     const double size = uniform_scale(to_object);
     if (size == 0)
       throw Unsupported(p->where, "a checker moved, turned or stretched relative to its object is not supported yet "
                                   "(only a uniform scale is)");
     for (const auto& e : p->entries)
-      if (!e->pattern.empty() || e->color[3] != 0 || e->color[4] != 0)
-        throw Unsupported(p->where, "a checker of patterns or clear colours is not supported yet");
+      if (!e->pattern.empty()) throw Unsupported(p->where, "a checker of patterns is not supported yet");
     // POV-Ray counts floor(a), a = z + 1e-10, where glint sees -z. Shifted by one cell less 2e-10,
     // glint counts floor(1 - a) = -floor(a): the same parity, on the cell walls (z whole) too.
-    return {{"type", "checker"}, {"color1", rgb(p->entries[0]->color)}, {"color2", rgb(p->entries[1]->color)},
-            {"size", size}, {"offset", Json::array({0.0, 0.0, 1 - 2e-10})}};
+    return {{"type", "checker"}, {"color1", rgb(channel(p->entries[0]->color, ch))},
+            {"color2", rgb(channel(p->entries[1]->color, ch))}, {"size", size},
+            {"offset", Json::array({0.0, 0.0, 1 - 2e-10})}};
   }
 
   // A colour map cut to [0, 1], where pattern values lie (POV-Ray scenes have stops beyond):
@@ -411,16 +436,17 @@ class Writer {
   // defined as POV-Ray defines them (its noise is glint's own: the noise patterns match in
   // distribution, not point by point; gradient without turbulence matches exactly). glint
   // evaluates them at T^-1 of its object point, which is POV-Ray's mirrored: T = S to_object.
-  static Json noise_pattern(const pov::Pigment& p, const Mat4& to_object) {
+  static Json noise_pattern(const pov::Pigment& p, const Mat4& to_object, Channel ch) {
     if (!p.color_map) throw Unsupported(p.where, "a " + p.pattern + " pigment without a color_map is not supported yet");
     const bool turbulent = p.pattern == "wood" || p.pattern == "marble" || p.pattern == "gradient";
     if (!turbulent && p.wave.turbulence != 0)
       throw Unsupported(p.where, "turbulence on " + p.pattern + " is not supported yet");
     Json map = Json::array();
+    // The map interpolates C·filter + transmit between stops linearly, where POV-Ray interpolates
+    // C and filter and multiplies: the same at the stops and wherever filter or C is constant.
     for (const auto& [at, c] : clipped(*p.color_map)) {
-      if (c[3] != 0 || c[4] != 0) throw Unsupported(p.where, "clear colours in a color_map are not supported yet");
       check_colour(Vec3(c[0], c[1], c[2]), p.where);
-      map.push_back(Json::array({at, rgb(c)}));
+      map.push_back(Json::array({at, rgb(channel(c, ch))}));
     }
     Json t = {{"type", p.pattern == "bozo" ? "noise" : p.pattern}, {"color_map", map},
               {"frequency", p.wave.frequency}, {"phase", p.wave.phase},
@@ -470,12 +496,43 @@ class Writer {
     return Bump{pigment(&values, space, n.where), k * n.amount * scale, n.accuracy / std::sqrt(3.0) * scale};
   }
 
+  // The glint material of a texture: one layer's, or a layered texture's chain of phong layers
+  // (each `under` the next), the one normal pattern they may have on the top.
   std::string material(const pov::Texture* t, const Mat4& space, std::optional<pov::Interior> interior,
                        const SourceLocation& where) {
-    static const pov::Texture plain;
-    const pov::Texture& tex = t ? *t : plain;
+    Json m;
+    if (t && !t->layers.empty()) {
+      Json bump;
+      for (const auto& layer : t->layers) {
+        Json j = layer_material(*layer, space * t->transform, interior, where);
+        if (j.contains("bump")) {
+          if (!bump.is_null()) throw Unsupported(layer->where, "several layers with normal patterns are not supported yet");
+          for (const char* k : {"bump", "bump_strength", "bump_step"}) bump[k] = j[k], j.erase(k);
+        }
+        if (j["type"] != "phong") throw Unsupported(layer->where, "a glass or mirror layer in a layered texture is not supported yet");
+        // An opaque layer hides the ones below it.
+        if (!m.is_null() && j.contains("transmit")) j["under"] = m;
+        m = j;
+      }
+      for (auto it = bump.begin(); it != bump.end(); ++it) m[it.key()] = it.value();
+    } else {
+      m = layer_material(t ? *t : pov::Texture{}, space, interior, where);
+    }
+    const SourceLocation at = t && !t->where.file.empty() ? t->where : where;
+    const std::string key = m.dump();
+    auto it = material_names_.find(key);
+    if (it != material_names_.end()) return it->second;
+    const std::string name = "m" + std::to_string(material_names_.size());
+    material_names_[key] = name;
+    materials_[name] = m;
+    locate("/materials/" + name, at);
+    return name;
+  }
+
+  Json layer_material(const pov::Texture& tex, const Mat4& space, std::optional<pov::Interior> interior,
+                      const SourceLocation& where) {
     pov::Finish f = tex.finish;
-    const SourceLocation at = t && !tex.where.file.empty() ? tex.where : where;
+    const SourceLocation at = !tex.where.file.empty() ? tex.where : where;
     if (f.where.file.empty()) f.where = at;  // the default finish: blame the object
     const std::optional<Bump> bump = tex.normal ? normal_bump(*tex.normal, space * tex.transform) : std::nullopt;
     if (f.metallic != 0) throw Unsupported(f.where, "finish metallic is not supported yet");
@@ -494,56 +551,59 @@ class Writer {
     const pov::Pigment* pg = tex.pigment.get();
     const pov::Color5 c = pg && pg->pattern.empty() ? pg->color : pov::Color5{0, 0, 0, 0, 0};
     const Mat4 pattern_space = space * tex.transform;
+    const bool clear = is_clear(pg);
+    const bool bends = interior && interior->ior != 1;
     Json m;
-    if (c[3] == 0 && c[4] == 0) {
-      if (f.fresnel) {
-        if (f.diffuse != 0 || f.ambient != Vec3(0) || f.phong != 0 || f.specular != 0 || f.reflection_min != Vec3(0))
-          throw Unsupported(f.where, "fresnel reflection on a surface that is not a pure mirror is not supported yet");
-        m = {{"type", "mirror"}, {"tint", rgb(f.reflection_max)}, {"fresnel", true},
-             {"ior", interior ? interior->ior : 1.0}};
-      } else {
-        m = {{"type", "phong"},
-             {"color", pigment(pg, pattern_space, at)},
-             {"ambient", rgb(f.ambient)},
-             {"diffuse", f.diffuse},
-             {"brilliance", f.brilliance},
-             {"phong", f.phong},
-             {"phong_size", f.phong_size},
-             {"specular", f.specular},
-             {"roughness", f.roughness},
-             {"reflection", rgb(f.reflection_max)}};
+    if (!clear && f.fresnel) {
+      if (f.diffuse != 0 || f.ambient != Vec3(0) || f.phong != 0 || f.specular != 0 || f.reflection_min != Vec3(0))
+        throw Unsupported(f.where, "fresnel reflection on a surface that is not a pure mirror is not supported yet");
+      m = {{"type", "mirror"}, {"tint", rgb(f.reflection_max)}, {"fresnel", true},
+           {"ior", interior ? interior->ior : 1.0}};
+    } else if (!clear || !bends) {
+      // Opaque, or clear without refraction: light passes a clear part unbent (section 3). With
+      // no change of index Fresnel's reflectance is 0, so reflection { min, max fresnel } is min.
+      const Vec3 reflection = f.fresnel ? f.reflection_min : f.reflection_max;
+      if (f.conserve_energy && clear && reflection != Vec3(0))
+        throw Unsupported(f.where, "conserve_energy on a clear reflecting surface without refraction is not supported yet");
+      m = {{"type", "phong"},
+           {"color", pigment(pg, pattern_space, at)},
+           {"ambient", rgb(f.ambient)},
+           {"diffuse", f.diffuse},
+           {"brilliance", f.brilliance},
+           {"phong", f.phong},
+           {"phong_size", f.phong_size},
+           {"specular", f.specular},
+           {"roughness", f.roughness},
+           {"reflection", rgb(reflection)}};
+      if (clear) {
+        m["transmit"] = pigment(pg, pattern_space, at, Channel::Transmit);
+        m["opacity"] = pigment(pg, pattern_space, at, Channel::Opacity);
       }
     } else {
+      if (!pg->pattern.empty()) throw Unsupported(pg->where, "a patterned clear pigment on a refracting object is not supported yet");
       if (std::abs(1 - c[3] - c[4]) > 1e-9)
         throw Unsupported(pg->where.file.empty() ? at : pg->where,
-                          "a partly clear pigment (filter + transmit below 1) is not supported yet");
+                          "a partly clear pigment (filter + transmit below 1) on a refracting object is not supported yet");
       if (f.phong != 0 || f.specular != 0)
         throw Unsupported(f.where, "highlights (phong, specular) on a clear surface are not supported yet");
       if (!(f.fresnel && f.reflection_min == Vec3(0) && f.reflection_max == Vec3(1) && f.conserve_energy))
         throw Unsupported(f.where, "a clear surface other than glass (reflection { 0, 1 fresnel on } "
                                    "conserve_energy) is not supported yet");
       const Vec3 tint = Vec3(c[0], c[1], c[2]) * c[3] + Vec3(c[4]);
-      m = {{"type", "glass"}, {"ior", interior ? interior->ior : 1.0}, {"tint", rgb(tint)}};
-      if (interior && interior->fade_distance != 0) {
-        if (interior->fade_power < 1000)
-          throw Unsupported(interior->where, "interior fade_power below 1000 is not supported yet (glint's "
-                                             "absorption is exponential)");
-        m["absorption"] = rgb((Vec3(1) - interior->fade_color) / interior->fade_distance);
-      }
+      m = {{"type", "glass"}, {"ior", interior->ior}, {"tint", rgb(tint)}};
+    }
+    if (interior && interior->fade_distance != 0 && m["type"] == "glass") {
+      if (interior->fade_power < 1000)
+        throw Unsupported(interior->where, "interior fade_power below 1000 is not supported yet (glint's "
+                                           "absorption is exponential)");
+      m["absorption"] = rgb((Vec3(1) - interior->fade_color) / interior->fade_distance);
     }
     if (bump) {
       m["bump"] = bump->height;
       m["bump_strength"] = bump->strength;
       m["bump_step"] = bump->step;
     }
-    const std::string key = m.dump();
-    auto it = material_names_.find(key);
-    if (it != material_names_.end()) return it->second;
-    const std::string name = "m" + std::to_string(material_names_.size());
-    material_names_[key] = name;
-    materials_[name] = m;
-    locate("/materials/" + name, at);
-    return name;
+    return m;
   }
 
   const pov::ParsedScene& scene_;

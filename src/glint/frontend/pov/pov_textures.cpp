@@ -46,6 +46,7 @@ std::shared_ptr<const Texture> Parser::texture_block() {
   auto t = std::make_shared<Texture>(*default_texture());
   t->where = here();
   if (const auto v = base_value(Value::Type::Texture)) *t = *v->texture;
+  const bool layered = !t->layers.empty();
   const Token first = peek();
   if (first.kind == TokenKind::Identifier && (later_patterns().count(first.text) || is_mapped_pattern(first.text)))
     unsupported("texture patterns (texture { " + first.text + " ... })");
@@ -58,6 +59,8 @@ std::shared_ptr<const Texture> Parser::texture_block() {
       continue;
     }
     next();
+    if (layered && (k.is_word("pigment") || k.is_word("finish") || k.is_word("normal")))
+      unsupported("changing a layered texture's " + k.text);
     if (k.is_word("pigment")) {
       // A pigment given after transforms of the texture is not moved by them.
       auto p = std::make_shared<Pigment>(*pigment_block());
@@ -447,6 +450,18 @@ void Parser::material_block(Object& o) {
     }
   }
   expect("}");
+}
+
+void Parser::add_layer(Texture& layered, std::shared_ptr<const Texture> t) {
+  if (t->layers.empty()) {
+    layered.layers.push_back(std::move(t));
+    return;
+  }
+  for (const auto& layer : t->layers) {
+    auto moved = std::make_shared<Texture>(*layer);
+    moved->transform = t->transform * moved->transform;
+    layered.layers.push_back(moved);
+  }
 }
 
 void Parser::attach_texture(Object& o, std::shared_ptr<const Texture> t) {

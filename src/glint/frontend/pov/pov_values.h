@@ -82,6 +82,9 @@ struct Texture {
   Finish finish;
   std::shared_ptr<const Normal> normal;    // null: the surface's own normal
   Mat4 transform{1.0};                     // applied after the pigment's own
+  // A layered texture (texture { } texture { }...): its layers from the bottom up, each seen
+  // through `transform`; the fields above are then unused.
+  std::vector<std::shared_ptr<const Texture>> layers;
   SourceLocation where;
 };
 
