@@ -294,8 +294,9 @@ TEST(PovScene, GlassAndItsLimits) {
   EXPECT_EQ(g["ior"], 1.5);
   expect_vec(g["tint"], 0.9, 1, 0.9);
   expect_vec(g["absorption"], 0.25, 0, 0);
-  EXPECT_EQ(refusal("sphere { 0, 1\n pigment { rgbf <1, 1, 1, 0.5> } }"),
-            "test.pov:2: a partly clear pigment (filter + transmit below 1) is not supported yet");
+  EXPECT_EQ(refusal("sphere { 0, 1\n pigment { rgbf <1, 1, 1, 0.5> } interior { ior 1.3 } }"),
+            "test.pov:2: a partly clear pigment (filter + transmit below 1) on a refracting object is not supported "
+            "yet");
 }
 
 TEST(PovScene, Lights) {
