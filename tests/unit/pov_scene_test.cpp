@@ -190,6 +190,29 @@ TEST(PovScene, ClearPigmentsAndLayeredTextures) {
             std::string::npos);
 }
 
+TEST(PovScene, PolynomialsKeepPovRaysOrderMirrored) {
+  // A cubic x^3 + 2 z + 3 (terms 1, 19 and 20 of 20); the mirror z -> -z turns the sign of the
+  // terms odd in z. polynomial { } names its terms; poly { } gives its order first.
+  const Json root = scene("cubic { <1, 0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0, 2, 3> }\n"
+                          "polynomial { 4, xyz(4, 0, 0): 1, xyz(0, 1, 1): -5 }\n"
+                          "poly { 2, <1, 0, 0, 0, 1, 0, 0, 1, 0, -1> sturm }");
+  const Json& shapes = root["shapes"];
+  EXPECT_EQ(shapes[0]["type"], "polynomial");
+  EXPECT_EQ(shapes[0]["degree"], 3);
+  const Json& c = shapes[0]["coefficients"];
+  ASSERT_EQ(c.size(), 20u);
+  EXPECT_EQ(c[0], 1.0);
+  EXPECT_EQ(c[18], -2.0);  // z
+  EXPECT_EQ(c[19], 3.0);
+  const Json& q = shapes[1]["coefficients"];
+  ASSERT_EQ(q.size(), 35u);
+  EXPECT_EQ(q[0], 1.0);
+  EXPECT_EQ(q[28], 5.0);  // yz, odd in z
+  EXPECT_EQ(shapes[2]["degree"], 2);
+  EXPECT_NE(refusal("quartic { <1, 2, 3> }").find("takes 35 coefficients, not 3"), std::string::npos);
+  EXPECT_NE(refusal("poly { 9, <1> }").find("a poly of order above 8 is not supported yet"), std::string::npos);
+}
+
 TEST(PovScene, CheckerKeepsPovRaysParity) {
   const Json root = scene("plane { y, 0 pigment { checker rgb 1, rgb 0 scale 2 } }");
   const Json& c = root["materials"]["m0"]["color"];

@@ -267,7 +267,7 @@ bool Parser::vector_follows() const {
   return false;
 }
 
-Value Parser::vector_literal() {
+std::vector<double> Parser::number_list() {
   expect("<");
   ++no_greater_;
   std::vector<double> c;
@@ -278,6 +278,11 @@ Value Parser::vector_literal() {
   }
   --no_greater_;
   expect(">");
+  return c;
+}
+
+Value Parser::vector_literal() {
+  std::vector<double> c = number_list();
   if (c.size() < 2 || c.size() > 5) fail("a vector has 2 to 5 components, not " + std::to_string(c.size()));
   return Value::vector(std::move(c));
 }

@@ -14,15 +14,15 @@ Json json_vec(const Vec3& v) { return Json::array({v.x, v.y, v.z}); }
 
 const std::set<std::string>& translated_shapes() {
   static const std::set<std::string> s = {"sphere", "box", "cylinder", "cone", "plane", "torus", "disc", "polygon",
-                                          "triangle", "smooth_triangle", "mesh", "mesh2", "quadric",
+                                          "triangle", "smooth_triangle", "mesh", "mesh2", "quadric", "quartic",
+                                          "cubic", "poly", "polynomial",
                                           "bicubic_patch", "union", "merge", "intersection", "difference", "object"};
   return s;
 }
 
 const std::set<std::string>& later_shapes() {
   static const std::set<std::string> s = {"blob", "height_field", "isosurface", "julia_fractal", "lathe", "lemon",
-                                          "ovus", "parametric", "prism", "quartic", "poly", "polynomial", "cubic",
-                                          "sor", "sphere_sweep", "superellipsoid", "text", "light_group"};
+                                          "ovus", "parametric", "prism", "sor", "sphere_sweep", "superellipsoid", "text", "light_group"};
   return s;
 }
 
@@ -141,6 +141,8 @@ std::shared_ptr<Object> Parser::shape(const std::string& k) {
     p["coefficients"] = c;
   } else if (k == "bicubic_patch") {
     bicubic_patch_body(*o);
+  } else if (k == "quartic" || k == "cubic" || k == "poly" || k == "polynomial") {
+    polynomial_body(*o, k);
   } else {
     fail("\"" + k + "\" is not an object");
   }
@@ -555,9 +557,58 @@ void Parser::object_modifiers(Object& o) {
   }
 }
 
+// After `quartic {`, `cubic {`, `poly {` or `polynomial {`: the coefficients in POV-Ray's order
+// (x's power from the degree down, then y's, then z's), or polynomial's xyz(i, j, k): value terms.
+void Parser::polynomial_body(Object& o, const std::string& keyword) {
+  o.type = "polynomial";
+  int degree = keyword == "quartic" ? 4 : keyword == "cubic" ? 3 : 0;
+  if (degree == 0) {
+    const Token at = peek();
+    const double d = float_expr();
+    if (d != std::floor(d) || d < 2 || d > 35) fail_at(at, "a " + keyword + "'s order must be a whole number 2 to 35");
+    if (d > 8) unsupported("a " + keyword + " of order above 8");
+    degree = int(d);
+    accept(",");
+  }
+  const size_t n = size_t((degree + 1) * (degree + 2) * (degree + 3) / 6);
+  std::vector<double> c(n, 0.0);
+  if (keyword == "polynomial") {
+    while (accept_word("xyz")) {
+      expect("(");
+      int e[3];
+      for (int a = 0; a < 3; ++a) {
+        if (a > 0) comma();
+        const Token at = peek();
+        const double v = float_expr();
+        if (v != std::floor(v) || v < 0) fail_at(at, "a power in xyz( ) must be a whole number 0 or more");
+        e[a] = int(v);
+      }
+      expect(")");
+      if (e[0] + e[1] + e[2] > degree) fail("xyz(" + std::to_string(e[0]) + ", " + std::to_string(e[1]) + ", " +
+                                            std::to_string(e[2]) + ") is of a higher order than the polynomial's");
+      expect(":");
+      // The term's place in POV-Ray's order.
+      size_t index = 0;
+      for (int i = degree; i >= 0; --i)
+        for (int j = degree - i; j >= 0; --j)
+          for (int k = degree - i - j; k >= 0; --k, ++index)
+            if (i == e[0] && j == e[1] && k == e[2]) c[index] = float_expr();
+      accept(",");
+    }
+  } else {
+    const Token at = peek();
+    c = number_list();
+    if (c.size() != n)
+      fail_at(at, "a " + keyword + " of order " + std::to_string(degree) + " takes " + std::to_string(n) +
+                      " coefficients, not " + std::to_string(c.size()));
+  }
+  o.params["degree"] = degree;
+  o.params["coefficients"] = c;
+}
+
 void Parser::clipped_by(Object& o) {
   expect("{");
-  if (o.type != "quadric") unsupported("clipped_by (except a box around a quadric)");
+  if (o.type != "quadric" && o.type != "polynomial") unsupported("clipped_by (except a box around a quadric)");
   const Token t = peek();
   if (!t.is_word("box")) unsupported("clipped_by with anything but a box");
   auto b = object_item();

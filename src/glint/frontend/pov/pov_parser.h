@@ -179,6 +179,7 @@ class Parser {
   Value postfix(Value v);
   Value primary();
   Value vector_literal();
+  std::vector<double> number_list();  // <a, b, c, ...> of any length
   bool vector_follows() const;
   Value color_literal(bool bare_float_is_rgb);
   double float_expr_additive();
@@ -199,6 +200,7 @@ class Parser {
   void mesh2_body(Object& o);
   bool peek_after_comma_is_vector();
   void bicubic_patch_body(Object& o);
+  void polynomial_body(Object& o, const std::string& keyword);
   void object_modifiers(Object& o);
   void clipped_by(Object& o);
   bool transform_modifier(Mat4& m);

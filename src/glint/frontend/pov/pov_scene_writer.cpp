@@ -319,9 +319,19 @@ class Writer {
           j[k] = it.value();
         }
       }
-    } else if (o.type == "quadric") {
+    } else if (o.type == "quadric" || o.type == "polynomial") {
       Json k = p["coefficients"];
-      for (int i : {4, 5, 8}) k[size_t(i)] = -k[size_t(i)].get<double>();  // the terms odd in z
+      if (o.type == "quadric") {
+        for (int i : {4, 5, 8}) k[size_t(i)] = -k[size_t(i)].get<double>();  // the terms odd in z
+      } else {
+        j["degree"] = p["degree"];
+        const int degree = p["degree"].get<int>();
+        size_t index = 0;  // POV-Ray's order; the terms odd in z change sign
+        for (int a = degree; a >= 0; --a)
+          for (int b = degree - a; b >= 0; --b)
+            for (int c = degree - a - b; c >= 0; --c, ++index)
+              if (c % 2) k[index] = -k[index].get<double>();
+      }
       j["coefficients"] = k;
       // glint's quadrics are clipped to a box; POV-Ray's unclipped one gets a box far beyond
       // any scene (the roots are solved in double, so its size costs no precision near the camera).
