@@ -17,6 +17,9 @@ glint_add_plugin(shape_polygon shapes/polygon.cpp)
 glint_add_plugin(shape_bezier_patch shapes/bezier_patch.cpp shapes/bezier_tessellation.cpp)
 glint_add_plugin(shape_subdiv shapes/subdiv.cpp)
 target_link_libraries(shape_subdiv PRIVATE OpenSubdiv::osdCPU)  # the one plugin that needs it
+find_package(Freetype REQUIRED)  # Debian's libfreetype-dev: the text shape's fonts
+glint_add_plugin(shape_text shapes/text.cpp shapes/polygon_triangulation.cpp)
+target_link_libraries(shape_text PRIVATE Freetype::Freetype)
 glint_add_plugin(shape_instance shapes/instance.cpp)
 glint_add_plugin(material_phong materials/phong.cpp)
 glint_add_plugin(material_mirror materials/mirror.cpp)

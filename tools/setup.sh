@@ -8,7 +8,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 packages=(
   build-essential cmake ninja-build pkg-config
   libembree-dev libopenimageio-dev libopencolorio-dev libopenexr-dev libpng-dev libtbb-dev libglm-dev
-  libtinygltf-dev nlohmann-json3-dev libstb-dev libosd-dev libgtest-dev
+  libtinygltf-dev nlohmann-json3-dev libstb-dev libosd-dev libgtest-dev libfreetype-dev
   povray povray-examples  # POV-Ray 3.7 and its bundled scenes (the corpus glint reads)
   clang libclang-rt-14-dev  # the sanitizer build and the libFuzzer targets
 )

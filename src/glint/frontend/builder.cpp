@@ -374,7 +374,7 @@ std::vector<std::filesystem::path> scene_read_roots(const std::filesystem::path&
   }
   if (is_pov_path(file)) {
     roots.insert(roots.end(), options.pov.include_dirs.begin(), options.pov.include_dirs.end());
-    for (const auto& dir : standard_pov_include_dirs()) roots.push_back(dir);
+    for (const auto& dir : standard_pov_read_roots()) roots.push_back(dir);
   }
   return roots;
 }

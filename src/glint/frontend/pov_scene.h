@@ -27,6 +27,9 @@ bool is_pov_path(const std::filesystem::path& path);
 // POV-Ray's standard include folders on this machine (GLINT_POV_INCLUDE first, then the usual
 // install places), those that exist.
 std::vector<std::filesystem::path> standard_pov_include_dirs();
+// What a .pov scene may read besides its own folder: the standard include folders and the
+// folders their links point into.
+std::vector<std::filesystem::path> standard_pov_read_roots();
 
 struct PovScene {
   std::shared_ptr<Document> document;  // a glint scene; its values are located at .pov lines

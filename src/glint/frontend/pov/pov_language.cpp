@@ -499,20 +499,25 @@ void Parser::skip_rvalue() {
   }
 }
 
-void Parser::include(const std::string& name, const SourceLocation& where) {
-  std::filesystem::path found;
-  bool standard = false;
+// A file a scene names: beside the scene, beside the file naming it, or in an include folder.
+std::filesystem::path Parser::find_file(const std::string& name, bool* standard) const {
   std::vector<std::filesystem::path> dirs = {scene_dir_, frames_.back().dir};
   const size_t own = dirs.size();
   dirs.insert(dirs.end(), options_.include_dirs.begin(), options_.include_dirs.end());
-  for (size_t i = 0; i < dirs.size() && found.empty(); ++i) {
+  for (size_t i = 0; i < dirs.size(); ++i) {
     const std::filesystem::path p = std::filesystem::path(name).is_absolute() ? std::filesystem::path(name) : dirs[i] / name;
     std::error_code ec;
     if (std::filesystem::exists(p, ec) && !std::filesystem::is_directory(p, ec)) {  // a FIFO is found, then refused
-      found = p;
-      standard = i >= own;
+      if (standard) *standard = i >= own;
+      return p;
     }
   }
+  return {};
+}
+
+void Parser::include(const std::string& name, const SourceLocation& where) {
+  bool standard = false;
+  const std::filesystem::path found = find_file(name, &standard);
   if (found.empty())
     throw SceneError(where, "cannot find include file \"" + name + "\" beside the scene or in the include "
                                 "folders (--pov-include adds one)");

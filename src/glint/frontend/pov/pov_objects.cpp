@@ -2,6 +2,7 @@
 // (docs/povray_import.md, "Objects").
 #include "glint/frontend/pov/pov_parser.h"
 #include "glint/frontend/pov/pov_transforms.h"
+#include "glint/contract/files.h"
 
 #include <cmath>
 #include <set>
@@ -15,14 +16,14 @@ Json json_vec(const Vec3& v) { return Json::array({v.x, v.y, v.z}); }
 const std::set<std::string>& translated_shapes() {
   static const std::set<std::string> s = {"sphere", "box", "cylinder", "cone", "plane", "torus", "disc", "polygon",
                                           "triangle", "smooth_triangle", "mesh", "mesh2", "quadric", "quartic",
-                                          "cubic", "poly", "polynomial",
+                                          "cubic", "poly", "polynomial", "text",
                                           "bicubic_patch", "union", "merge", "intersection", "difference", "object"};
   return s;
 }
 
 const std::set<std::string>& later_shapes() {
   static const std::set<std::string> s = {"blob", "height_field", "isosurface", "julia_fractal", "lathe", "lemon",
-                                          "ovus", "parametric", "prism", "sor", "sphere_sweep", "superellipsoid", "text", "light_group"};
+                                          "ovus", "parametric", "prism", "sor", "sphere_sweep", "superellipsoid", "light_group"};
   return s;
 }
 
@@ -143,6 +144,8 @@ std::shared_ptr<Object> Parser::shape(const std::string& k) {
     bicubic_patch_body(*o);
   } else if (k == "quartic" || k == "cubic" || k == "poly" || k == "polynomial") {
     polynomial_body(*o, k);
+  } else if (k == "text") {
+    text_body(*o);
   } else {
     fail("\"" + k + "\" is not an object");
   }
@@ -604,6 +607,35 @@ void Parser::polynomial_body(Object& o, const std::string& keyword) {
   }
   o.params["degree"] = degree;
   o.params["coefficients"] = c;
+}
+
+// After `text {`: ttf "FONT" "STRING" thickness, <offset>, or `internal N` for one of the four
+// fonts POV-Ray 3.7 carries (the same files its include folder holds).
+void Parser::text_body(Object& o) {
+  o.type = "text";
+  std::string font;
+  const Token at = peek();
+  if (accept_word("internal")) {
+    static const char* const kInternal[] = {"povlogo.ttf", "timrom.ttf", "cyrvetic.ttf", "crystal.ttf"};
+    const double n = float_expr();
+    font = kInternal[n >= 0 && n < 4 ? int(n) : 0];  // out of range: font 0, as documented
+  } else {
+    if (!accept_word("ttf")) fail_at(at, "expected ttf \"FONT\" or internal N in the text, found " + at.describe());
+    font = string_expr();
+  }
+  comma();
+  const std::filesystem::path found = find_file(font);
+  if (found.empty())
+    fail_at(at, "cannot find the font \"" + font + "\" beside the scene or in the include folders");
+  if (const std::string problem = read_scope_problem(found); !problem.empty())
+    fail_at(at, "cannot read the font \"" + font + "\": " + problem);
+  scene_.inputs.push_back(found);
+  o.params["font"] = std::filesystem::absolute(found).string();
+  o.params["text"] = string_expr();
+  comma();
+  o.params["thickness"] = float_expr();
+  comma();
+  o.params["offset"] = json_vec(vector_expr());
 }
 
 void Parser::clipped_by(Object& o) {

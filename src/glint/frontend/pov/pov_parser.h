@@ -201,6 +201,8 @@ class Parser {
   bool peek_after_comma_is_vector();
   void bicubic_patch_body(Object& o);
   void polynomial_body(Object& o, const std::string& keyword);
+  void text_body(Object& o);
+  std::filesystem::path find_file(const std::string& name, bool* standard = nullptr) const;
   void object_modifiers(Object& o);
   void clipped_by(Object& o);
   bool transform_modifier(Mat4& m);

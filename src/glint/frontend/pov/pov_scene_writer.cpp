@@ -34,6 +34,20 @@ std::vector<fs::path> standard_pov_include_dirs() {
   return out;
 }
 
+std::vector<fs::path> standard_pov_read_roots() {
+  std::vector<fs::path> roots = standard_pov_include_dirs();
+  // Debian links the include folder's fonts to /usr/share/fonts: the folders of its links' targets.
+  for (size_t i = 0, n = roots.size(); i < n; ++i) {
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(roots[i], ec)) {
+      if (!entry.is_symlink(ec)) continue;
+      const fs::path target = fs::weakly_canonical(entry.path(), ec).parent_path();
+      if (!ec && std::find(roots.begin(), roots.end(), target) == roots.end()) roots.push_back(target);
+    }
+  }
+  return roots;
+}
+
 namespace {
 
 using pov::Object;
@@ -319,6 +333,9 @@ class Writer {
           j[k] = it.value();
         }
       }
+    } else if (o.type == "text") {
+      for (const char* k : {"font", "text", "thickness"}) j[k] = p[k];
+      j["offset"] = vec(mirror(vec_of(p["offset"])));  // glint's text is extruded toward -z: the mirror
     } else if (o.type == "quadric" || o.type == "polynomial") {
       Json k = p["coefficients"];
       if (o.type == "quadric") {
