@@ -62,6 +62,17 @@ void bridge_hole(std::vector<uint32_t>& loop, const std::vector<uint32_t>& hole,
       }
     }
   }
+  // A vertex an earlier bridge doubled appears twice: join at the copy whose corner opens toward M.
+  const Vec2 v = pts[loop[vi]];
+  for (size_t i = 0; i < loop.size(); ++i) {
+    if (pts[loop[i]] != v) continue;
+    const Vec2 prev = pts[loop[(i + loop.size() - 1) % loop.size()]], next = pts[loop[(i + 1) % loop.size()]];
+    const bool left_in = cross(prev, v, m) >= 0, right_in = cross(v, next, m) >= 0;
+    if (cross(prev, v, next) > 0 ? left_in && right_in : left_in || right_in) {
+      vi = i;
+      break;
+    }
+  }
   std::vector<uint32_t> joined(loop.begin(), loop.begin() + long(vi) + 1);
   for (size_t k = 0; k <= hole.size(); ++k) joined.push_back(hole[(mi + k) % hole.size()]);
   joined.push_back(loop[vi]);

@@ -24,6 +24,10 @@ target_sources(glint_tests PRIVATE bezier_patch_test.cpp ${PROJECT_SOURCE_DIR}/p
 add_dependencies(glint_tests shape_bezier_patch)
 target_compile_definitions(glint_tests PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# Ear clipping (the text shape's caps) directly, and the text shape.
+target_sources(glint_tests PRIVATE text_test.cpp ${PROJECT_SOURCE_DIR}/plugins/shapes/polygon_triangulation.cpp)
+add_dependencies(glint_tests shape_text)
+
 # Caustic photon mapping: the photon map, the light pass and the light_tracer integrator.
 target_sources(glint_tests PRIVATE photon_map_test.cpp light_tracer_test.cpp)
 add_dependencies(glint_tests integrator_light_tracer)

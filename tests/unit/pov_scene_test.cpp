@@ -213,6 +213,19 @@ TEST(PovScene, PolynomialsKeepPovRaysOrderMirrored) {
   EXPECT_NE(refusal("poly { 9, <1> }").find("a poly of order above 8 is not supported yet"), std::string::npos);
 }
 
+TEST(PovScene, TextFindsItsFontLikeAnInclude) {
+  if (standard_pov_include_dirs().empty()) GTEST_SKIP() << "POV-Ray's include folder is not installed";
+  const Json t = scene("text { ttf \"timrom.ttf\", \"Hi\", 0.2, <0.1, 0, 0.3> }\ntext { internal 1 \"x\" 1, 0 }")["shapes"];
+  EXPECT_EQ(t[0]["type"], "text");
+  EXPECT_EQ(std::filesystem::path(t[0]["font"].get<std::string>()).filename(), "timrom.ttf");
+  EXPECT_TRUE(std::filesystem::path(t[0]["font"].get<std::string>()).is_absolute());
+  EXPECT_EQ(t[0]["text"], "Hi");
+  EXPECT_EQ(t[0]["thickness"], 0.2);
+  expect_vec(t[0]["offset"], 0.1, 0, -0.3);  // mirrored, as glint's text is extruded toward -z
+  EXPECT_EQ(std::filesystem::path(t[1]["font"].get<std::string>()).filename(), "timrom.ttf");  // internal 1
+  EXPECT_NE(refusal("text { ttf \"no_such_font.ttf\" \"a\" 1, 0 }").find("cannot find the font"), std::string::npos);
+}
+
 TEST(PovScene, CheckerKeepsPovRaysParity) {
   const Json root = scene("plane { y, 0 pigment { checker rgb 1, rgb 0 scale 2 } }");
   const Json& c = root["materials"]["m0"]["color"];
