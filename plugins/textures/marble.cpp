@@ -7,7 +7,10 @@ namespace {
 
 class Marble final : public SolidPattern {
  public:
-  explicit Marble(const Params& p) : SolidPattern(p), octaves_(get_octaves(p)), turbulence_(p.get_float("turbulence")) {}
+  explicit Marble(const Params& p)
+      : SolidPattern(p),
+        octaves_(get_octaves(p)),
+        turbulence_(p.get_float("turbulence") * p.get_vec3("turbulence_axes").x) {}
 
  private:
   double value(const Vec3& q) const override {
@@ -26,6 +29,8 @@ GLINT_PLUGIN(registry) {
   const std::vector<ParamSpec> own = {
       {"turbulence", ParamType::Float, 0.0, "How far turbulence displaces the pattern (POV-Ray's turbulence)",
        Range::non_negative()},
+      {"turbulence_axes", ParamType::Vec3, Default::vec(1, 1, 1),
+       "Multiplies turbulence per axis (POV-Ray's turbulence <x, y, z>; marble takes only x's)"},
   };
   registry.add<Texture>(Schema{"texture", "marble", "POV-Ray's marble: bands along x bent by turbulence.",
                                solid_pattern_params(own, "triangle", 1.0, true)},

@@ -4,6 +4,7 @@
 
 #include "glint/math/color_map.h"
 #include "glint/math/noise.h"
+#include "glint/math/sampling.h"
 
 #include <cmath>
 #include <random>
@@ -154,6 +155,24 @@ TEST(SolidTexture, PatternsFollowPovRaysDefinitions) {
   const Color c = turbulent->evaluate(hit);
   EXPECT_NEAR(c.x + c.z, 1.0, 1e-12);  // on the map's segment
   EXPECT_EQ(c.y, 0.0);
+}
+
+TEST(SolidTexture, TurbulenceByAxisMovesOnlyAlongItsAxes) {
+  // POV-Ray's turbulence <x, y, z>: P + DTurb(P) scaled per axis. A gradient along x with
+  // turbulence only in y and z never moves; along y it does, by exactly DTurb's y times the amount
+  // (the values stay inside the colour map's [0, 1]).
+  const Octaves octaves{6, 0.5, 2.0};
+  const auto across = make_texture(R"({"type": "gradient", "direction": [1, 0, 0], "wave": "ramp", "frequency": 0,
+                                       "turbulence": 0.1, "turbulence_axes": [0, 1, 0.5]})");
+  const auto along = make_texture(R"({"type": "gradient", "direction": [0, 1, 0], "wave": "ramp", "frequency": 0,
+                                      "turbulence": 0.1, "turbulence_axes": [0, 1, 0.5]})");
+  Pcg32 rng(4);
+  for (int i = 0; i < 100; ++i) {
+    Hit hit;
+    hit.p_object = Vec3(0.3) + 0.4 * Vec3(rng.next_double(), rng.next_double(), rng.next_double());
+    EXPECT_NEAR(across->evaluate(hit).x, hit.p_object.x, 1e-12);
+    EXPECT_NEAR(along->evaluate(hit).x, hit.p_object.y + 0.1 * pov_vector_turbulence(hit.p_object, octaves).y, 1e-12);
+  }
 }
 
 }  // namespace

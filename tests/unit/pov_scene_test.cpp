@@ -317,8 +317,13 @@ TEST(PovScene, NoisePatternsKeepTheirMapWaveAndPlace) {
   EXPECT_EQ(old[3][0], 1.0);
   expect_vec(old[3][1], 1, 0, 0);
   EXPECT_NE(refusal("plane { y, 0 pigment { bozo turbulence <0.1, 0.2, 0.1> color_map { [0 rgb 0] } } }")
-                .find("differs by axis"),
+                .find("turbulence on bozo"),
             std::string::npos);
+  // Turbulence by axis: its largest component, and each axis's share.
+  const Json wood = scene("plane { y, 0 pigment { wood turbulence <0.1, 0.5, 1> color_map { [0 rgb 0] [1 rgb 1] } } }")
+                        ["materials"]["m0"]["color"];
+  EXPECT_EQ(wood["turbulence"], 1.0);
+  expect_vec(wood["turbulence_axes"], 0.1, 0.5, 1);
 }
 
 TEST(PovScene, GlassAndItsLimits) {

@@ -466,7 +466,7 @@ class Writer {
   static Json noise_pattern(const pov::Pigment& p, const Mat4& to_object, Channel ch) {
     if (!p.color_map) throw Unsupported(p.where, "a " + p.pattern + " pigment without a color_map is not supported yet");
     const bool turbulent = p.pattern == "wood" || p.pattern == "marble" || p.pattern == "gradient";
-    if (!turbulent && p.wave.turbulence != 0)
+    if (!turbulent && p.wave.turbulence != Vec3(0))
       throw Unsupported(p.where, "turbulence on " + p.pattern + " is not supported yet");
     Json map = Json::array();
     // The map interpolates C·filter + transmit between stops linearly, where POV-Ray interpolates
@@ -481,7 +481,11 @@ class Writer {
     if (!p.wave.wave.empty()) t["wave"] = p.wave.wave;
     if (p.pattern == "gradient") t["direction"] = Json::array({p.gradient.x, p.gradient.y, p.gradient.z});
     if (turbulent) {
-      t["turbulence"] = p.wave.turbulence;
+      // A turbulence that differs by axis: its largest component, and each axis's share of it.
+      const Vec3 turb = glm::abs(p.wave.turbulence);
+      const double most = std::max({turb.x, turb.y, turb.z});
+      t["turbulence"] = most;
+      if (most > 0 && (turb.x != turb.y || turb.y != turb.z)) t["turbulence_axes"] = vec(turb / most);
       t["octaves"] = p.wave.octaves;
       t["omega"] = p.wave.omega;
       t["lambda"] = p.wave.lambda;

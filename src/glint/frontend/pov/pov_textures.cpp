@@ -301,9 +301,7 @@ void Parser::finish_block(Finish& f) {
 // and the wave shapes. False (nothing read) for any other word.
 bool Parser::wave_modifier(Pigment& p, const Token& k) {
   if (k.is_word("turbulence")) {
-    const Vec3 t = vector_expr();
-    if (t.x != t.y || t.y != t.z) unsupported("turbulence that differs by axis (turbulence <x, y, z>)");
-    p.wave.turbulence = t.x;
+    p.wave.turbulence = vector_expr();
   } else if (k.is_word("octaves")) {
     const double n = float_expr();
     if (!(n >= 1 && n <= 10)) fail_at(k, "octaves must be 1 to 10");

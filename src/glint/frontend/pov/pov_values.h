@@ -24,7 +24,7 @@ using ColorMap = std::vector<std::pair<double, Color5>>;
 
 // The value pipeline of a noise pattern (wood, marble, granite, bozo) after POV-Ray's defaults.
 struct PatternWave {
-  double turbulence = 0;
+  Vec3 turbulence{0.0};  // per axis (turbulence <x, y, z>)
   int octaves = 6;
   double omega = 0.5, lambda = 2, frequency = 1, phase = 0;
   std::string wave;  // "" for the pattern's default
