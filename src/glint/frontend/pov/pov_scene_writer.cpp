@@ -79,8 +79,10 @@ Json rgb(const Vec3& c) {
 Json matrix_steps(const Mat4& m) {
   if (m == Mat4(1.0)) return Json::array();
   Json rows = Json::array();
-  for (int r = 0; r < 4; ++r)
+  for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 4; ++c) rows.push_back(m[c][r]);
+  // POV-Ray's transforms are affine: a last row off by rounding in products is (0, 0, 0, 1).
+  for (const double v : {0.0, 0.0, 0.0, 1.0}) rows.push_back(v);
   return Json::array({Json{{"matrix", rows}}});
 }
 

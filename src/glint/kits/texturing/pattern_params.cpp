@@ -45,8 +45,8 @@ ColorPipeline get_color_pipeline(const Params& p) {
 std::vector<ParamSpec> octave_params() {
   return {
       {"octaves", ParamType::Int, 6, "Noise octaves summed", Range::closed(1, 10)},
-      {"omega", ParamType::Float, 0.5, "Amplitude ratio of successive octaves", Range::positive()},
-      {"lambda", ParamType::Float, 2.0, "Frequency ratio of successive octaves", Range::positive()},
+      {"omega", ParamType::Float, 0.5, "Amplitude ratio of successive octaves", Range::non_negative()},
+      {"lambda", ParamType::Float, 2.0, "Frequency ratio of successive octaves", Range::non_negative()},
   };
 }
 
