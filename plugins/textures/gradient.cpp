@@ -11,9 +11,7 @@ namespace {
 class Gradient final : public SolidPattern {
  public:
   explicit Gradient(const Params& p)
-      : SolidPattern(p),
-        octaves_(get_octaves(p)),
-        turbulence_(p.get_float("turbulence") * p.get_vec3("turbulence_axes")) {
+      : SolidPattern(p), warp_(get_turbulence_warp(p)) {
     const Vec3 d = p.get_vec3("direction");
     if (glm::length(d) == 0) p.fail("direction", "must not be the zero vector");
     direction_ = glm::normalize(d);
@@ -21,13 +19,11 @@ class Gradient final : public SolidPattern {
 
  private:
   double value(const Vec3& q) const override {
-    const Vec3 moved = turbulence_ != Vec3(0) ? q + turbulence_ * pov_vector_turbulence(q, octaves_) : q;
-    return glm::dot(moved, direction_);
+    return glm::dot(warp_(q), direction_);
   }
 
   Vec3 direction_;
-  Octaves octaves_;
-  Vec3 turbulence_;  // per axis
+  TurbulenceWarp warp_;
 };
 
 }  // namespace
@@ -35,13 +31,11 @@ class Gradient final : public SolidPattern {
 
 GLINT_PLUGIN(registry) {
   using namespace glint;
-  const std::vector<ParamSpec> own = {
+  std::vector<ParamSpec> own = {
       {"direction", ParamType::Vec3, Default::vec(1, 0, 0), "The direction the colours blend along (its length is ignored)"},
-      {"turbulence", ParamType::Float, 0.0, "How far turbulence moves the point first (POV-Ray's turbulence)",
-       Range::non_negative()},
-      {"turbulence_axes", ParamType::Vec3, Default::vec(1, 1, 1),
-       "Multiplies turbulence per axis (POV-Ray's turbulence <x, y, z>)"},
   };
+  for (const ParamSpec& s : turbulence_warp_params("How far turbulence moves the point first (POV-Ray's turbulence)"))
+    own.push_back(s);
   registry.add<Texture>(Schema{"texture", "gradient",
                                "POV-Ray's gradient: the colour map along a direction, repeating every unit.",
                                solid_pattern_params(own, "ramp", 1.0, true)},

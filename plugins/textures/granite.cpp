@@ -7,14 +7,17 @@ namespace {
 
 class Granite final : public SolidPattern {
  public:
-  explicit Granite(const Params& p) : SolidPattern(p) {}
+  explicit Granite(const Params& p) : SolidPattern(p), warp_(get_turbulence_warp(p)) {}
 
  private:
   double value(const Vec3& q) const override {
+    const Vec3 w = warp_(q);
     double v = 0, f = 1;
-    for (int i = 0; i < 6; ++i, f *= 2) v += std::min(0.5, std::abs(1 - 2 * pov_noise(4 * f * q))) / f;
+    for (int i = 0; i < 6; ++i, f *= 2) v += std::min(0.5, std::abs(1 - 2 * pov_noise(4 * f * w))) / f;
     return v;
   }
+
+  TurbulenceWarp warp_;
 };
 
 }  // namespace
@@ -23,6 +26,8 @@ class Granite final : public SolidPattern {
 GLINT_PLUGIN(registry) {
   using namespace glint;
   registry.add<Texture>(Schema{"texture", "granite", "POV-Ray's granite: six octaves of absolute noise.",
-                               solid_pattern_params({}, "ramp", 1.0, false)},
+                               solid_pattern_params(turbulence_warp_params(
+                                   "How far turbulence moves the point first (POV-Ray's turbulence on granite)"),
+                                                    "ramp", 1.0, true)},
                         [](const Params& p) { return std::make_unique<Granite>(p); });
 }

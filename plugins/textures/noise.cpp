@@ -7,12 +7,14 @@ namespace {
 
 class NoiseTexture final : public SolidPattern {
  public:
-  explicit NoiseTexture(const Params& p) : SolidPattern(p) {}
+  explicit NoiseTexture(const Params& p) : SolidPattern(p), warp_(get_turbulence_warp(p)) {}
 
  private:
   double value(const Vec3& q) const override {
-    return pov_noise(q);
+    return pov_noise(warp_(q));
   }
+
+  TurbulenceWarp warp_;
 };
 
 }  // namespace
@@ -21,6 +23,8 @@ class NoiseTexture final : public SolidPattern {
 GLINT_PLUGIN(registry) {
   using namespace glint;
   registry.add<Texture>(Schema{"texture", "noise", "Improved Perlin noise in object space, mapped to [0, 1] (POV-Ray's bozo).",
-                               solid_pattern_params({}, "ramp", 1.0, false)},
+                               solid_pattern_params(turbulence_warp_params(
+                                   "How far turbulence moves the point first (POV-Ray's turbulence on bozo)"),
+                                                    "ramp", 1.0, true)},
                         [](const Params& p) { return std::make_unique<NoiseTexture>(p); });
 }

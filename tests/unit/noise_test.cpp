@@ -173,6 +173,12 @@ TEST(SolidTexture, TurbulenceByAxisMovesOnlyAlongItsAxes) {
     EXPECT_NEAR(across->evaluate(hit).x, hit.p_object.x, 1e-12);
     EXPECT_NEAR(along->evaluate(hit).x, hit.p_object.y + 0.1 * pov_vector_turbulence(hit.p_object, octaves).y, 1e-12);
   }
+  // The same warp moves the point bozo (glint's noise) reads.
+  const auto bozo = make_texture(R"({"type": "noise", "turbulence": 0.4, "octaves": 3})");
+  Hit hit;
+  hit.p_object = Vec3(0.2, 1.7, -0.6);
+  const Vec3 moved = hit.p_object + 0.4 * pov_vector_turbulence(hit.p_object, Octaves{3, 0.5, 2.0});
+  EXPECT_NEAR(bozo->evaluate(hit).x, pov_noise(moved), 1e-12);
 }
 
 }  // namespace

@@ -293,8 +293,10 @@ TEST(PovScene, NoisePatternsKeepTheirMapWaveAndPlace) {
             "test.pov:2: texture patterns (texture { gradient ... }) is not supported yet");
   EXPECT_EQ(refusal("plane { y, 0\n pigment { gradient 0 color_map { [0 rgb 0] } } }"),
             "test.pov:2: gradient needs a direction, not <0, 0, 0>");
-  EXPECT_EQ(refusal("plane { y, 0\n pigment { granite turbulence 0.2 color_map { [0 rgb 0] [1 rgb 1] } } }"),
-            "test.pov:2: turbulence on granite is not supported yet");
+  // Turbulence warps the point of any noise pattern.
+  EXPECT_EQ(scene("plane { y, 0\n pigment { granite turbulence 0.2 color_map { [0 rgb 0] [1 rgb 1] } } }")["materials"]
+                 ["m0"]["color"]["turbulence"],
+            0.2);
   EXPECT_EQ(refusal("plane { y, 0\n pigment { marble } }"),
             "test.pov:2: a marble pigment without a color_map is not supported yet");
   const Json steps = scene("plane { y, 0 pigment { bozo color_map { [0.5, rgb 0] [0.2 rgb 1] } } }")["materials"]["m0"]
@@ -316,9 +318,10 @@ TEST(PovScene, NoisePatternsKeepTheirMapWaveAndPlace) {
   EXPECT_EQ(old[1][1], 1.0);
   EXPECT_EQ(old[3][0], 1.0);
   expect_vec(old[3][1], 1, 0, 0);
-  EXPECT_NE(refusal("plane { y, 0 pigment { bozo turbulence <0.1, 0.2, 0.1> color_map { [0 rgb 0] } } }")
-                .find("turbulence on bozo"),
-            std::string::npos);
+  const Json bozo = scene("plane { y, 0 pigment { bozo turbulence <0.1, 0.2, 0.1> color_map { [0 rgb 0] } } }")
+                        ["materials"]["m0"]["color"];
+  EXPECT_EQ(bozo["turbulence"], 0.2);
+  expect_vec(bozo["turbulence_axes"], 0.5, 1, 0.5);
   // Turbulence by axis: its largest component, and each axis's share.
   const Json wood = scene("plane { y, 0 pigment { wood turbulence <0.1, 0.5, 1> color_map { [0 rgb 0] [1 rgb 1] } } }")
                         ["materials"]["m0"]["color"];

@@ -467,9 +467,8 @@ class Writer {
   // evaluates them at T^-1 of its object point, which is POV-Ray's mirrored: T = S to_object.
   static Json noise_pattern(const pov::Pigment& p, const Mat4& to_object, Channel ch) {
     if (!p.color_map) throw Unsupported(p.where, "a " + p.pattern + " pigment without a color_map is not supported yet");
-    const bool turbulent = p.pattern == "wood" || p.pattern == "marble" || p.pattern == "gradient";
-    if (!turbulent && p.wave.turbulence != Vec3(0))
-      throw Unsupported(p.where, "turbulence on " + p.pattern + " is not supported yet");
+    const bool turbulent = p.wave.turbulence != Vec3(0) || p.pattern == "wood" || p.pattern == "marble" ||
+                           p.pattern == "gradient";
     Json map = Json::array();
     // The map interpolates C·filter + transmit between stops linearly, where POV-Ray interpolates
     // C and filter and multiplies: the same at the stops and wherever filter or C is constant.

@@ -52,4 +52,16 @@ std::vector<ParamSpec> octave_params() {
 
 Octaves get_octaves(const Params& p) { return {p.get_int("octaves"), p.get_float("omega"), p.get_float("lambda")}; }
 
+std::vector<ParamSpec> turbulence_warp_params(const char* what) {
+  return {
+      {"turbulence", ParamType::Float, 0.0, what, Range::non_negative()},
+      {"turbulence_axes", ParamType::Vec3, Default::vec(1, 1, 1),
+       "Multiplies turbulence per axis (POV-Ray's turbulence <x, y, z>)"},
+  };
+}
+
+TurbulenceWarp get_turbulence_warp(const Params& p) {
+  return {p.get_float("turbulence") * p.get_vec3("turbulence_axes"), get_octaves(p)};
+}
+
 }  // namespace glint

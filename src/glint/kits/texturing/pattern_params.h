@@ -28,4 +28,16 @@ ColorPipeline get_color_pipeline(const Params& p);
 std::vector<ParamSpec> octave_params();
 Octaves get_octaves(const Params& p);
 
+// POV-Ray's turbulence warp, which moves the point before any pattern but marble and wood reads
+// it: q + turbulence (axes * DTurb(q)), DTurb the vector turbulence over the octaves.
+std::vector<ParamSpec> turbulence_warp_params(const char* what);
+struct TurbulenceWarp {
+  Vec3 amount{0.0};  // per axis
+  Octaves octaves;
+  Vec3 operator()(const Vec3& q) const {
+    return amount == Vec3(0.0) ? q : q + amount * pov_vector_turbulence(q, octaves);
+  }
+};
+TurbulenceWarp get_turbulence_warp(const Params& p);
+
 }  // namespace glint
