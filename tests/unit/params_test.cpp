@@ -70,6 +70,11 @@ TEST(Params, TopLevelAndFilmChecks) {
 TEST(Params, SingularTransformAndQuadricWithoutSurface) {
   EXPECT_EQ(shape_error(R"({"type": "sphere", "transform": [{"scale": [1, 0, 1]}]})"),
             "test.json:4: bad transform: transform matrix is singular (determinant 0)");
+  // Nearly singular is a flattening against the largest stretch, not a small determinant: a
+  // needle 1e5 long and 0.01 thick is fine, a disc 1e-13 thin is not.
+  EXPECT_EQ(shape_error(R"({"type": "sphere", "transform": [{"scale": [0.01, 0.01, 1e5]}, {"rotate": {"axis": [1, 1, 0], "angle": 30}}]})"), "");
+  EXPECT_NE(shape_error(R"({"type": "sphere", "transform": [{"scale": [1, 1e-13, 1]}]})").find("singular"),
+            std::string::npos);
   EXPECT_EQ(shape_error(R"({"type": "quadric", "coefficients": [0,0,0,0,0,0,0,0,0,1]})"),
             "test.json:4: \"coefficients\": describes no surface: every term in x, y, z is zero");
   // x^2 + xy + y^2 + z^2 + 1 > 0 everywhere (the xy block's eigenvalues are 1/2 and 3/2)

@@ -3,6 +3,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
@@ -14,9 +15,12 @@ Transform::Transform(const Mat4& m) : m_(m) {
       throw std::invalid_argument("transform matrix has a NaN or infinite entry");
   const Mat3 linear(m);
   const double det = glm::determinant(linear);
-  double scale = 0;
-  for (int c = 0; c < 3; ++c) scale = std::max(scale, glm::length(linear[c]));
-  if (!(std::abs(det) > 1e-12 * scale * scale * scale) || scale == 0) {
+  // Singular, or nearly: the smallest stretch the matrix gives, estimated as |det| over the two
+  // longest columns (exact for orthogonal ones), is a vanishing share of the largest. So a
+  // pattern stretched 1e5 along one axis and 0.01 along the others is fine; a flattened one is not.
+  double len[3] = {glm::length(linear[0]), glm::length(linear[1]), glm::length(linear[2])};
+  std::sort(len, len + 3);
+  if (!(len[0] > 0) || !(std::abs(det) / (len[1] * len[2]) > 1e-12 * len[2])) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "transform matrix is singular (determinant %g)", det);
     throw std::invalid_argument(buf);
