@@ -4,6 +4,7 @@
 // from the box entry or the ray origin, whichever comes later, so that the coefficients do not
 // cancel when the ray starts far away.
 #include "glint/contract/plugin.h"
+#include "glint/kits/geometry/clip_box_face.h"
 #include "glint/math/polynomial.h"
 
 #include <algorithm>
@@ -97,7 +98,7 @@ class Polynomial final : public AnalyticShape {
     const std::vector<double> roots = polynomial_roots(f, t0 - origin, t1 - origin);
     auto inside_at = [&](double s) { return polynomial_eval(f, s) < 0; };
     bool inside = inside_at(t0 - origin);
-    if (inside) out.push_back({t0, true, kBoxFace, 0});
+    if (inside) out.push_back({t0, true, kClipBoxFace, 0});
     for (size_t i = 0; i < roots.size(); ++i) {
       const double next = i + 1 < roots.size() ? roots[i + 1] : t1 - origin;
       const bool after = inside_at(0.5 * (roots[i] + next));
@@ -105,13 +106,13 @@ class Polynomial final : public AnalyticShape {
       out.push_back({polish(ray, origin + roots[i]), after, Vec2(0.0), 0});
       inside = after;
     }
-    if (inside) out.push_back({t1, false, kBoxFace, 0});
+    if (inside) out.push_back({t1, false, kClipBoxFace, 0});
   }
 
   LocalSurface surface_object(const Ray& ray, double t, const Vec2& uv) const override {
     LocalSurface s;
     s.p = ray.at(t);
-    if (uv == kBoxFace) return box_face(ray, s);
+    if (uv == kClipBoxFace) return clip_box_face(box_, ray, t);
     double f, f_scale;
     Vec3 grad;
     Mat3 hessian;
@@ -201,24 +202,6 @@ class Polynomial final : public AnalyticShape {
     return b;
   }
 
-  // Where the solid meets its box: the face the point lies on, its outward normal.
-  LocalSurface box_face(const Ray& ray, LocalSurface& s) const {
-    int axis = 0;
-    double best = kInfinity, side = 1;
-    for (int a = 0; a < 3; ++a)
-      for (const double bound : {box_.lo[a], box_.hi[a]}) {
-        const double gap = std::abs(s.p[a] - bound) / (box_.hi[a] - box_.lo[a]);
-        if (gap < best) best = gap, axis = a, side = bound == box_.lo[a] ? -1.0 : 1.0;
-      }
-    s.n = Vec3(0.0);
-    s.n[axis] = side;
-    s.p[axis] = side < 0 ? box_.lo[axis] : box_.hi[axis];
-    s.p_error = double_gamma(4) * (glm::abs(ray.origin) + glm::abs(s.p));
-    orthonormal_basis(s.n, s.dpdu, s.dpdv);
-    return s;
-  }
-
-  static constexpr Vec2 kBoxFace{-1.0, -1.0};  // the uv a crossing on the box carries
   int degree_ = 4;
   std::vector<Term> terms_;
   Bounds3 box_;

@@ -1,6 +1,8 @@
 // A general quadric surface p^T Q p = 0 (p homogeneous, Q a symmetric 4x4 matrix), clipped to an
-// axis-aligned box in object space so cylinders, cones, paraboloids and hyperboloids are bounded.
+// axis-aligned box in object space so cylinders, cones, paraboloids and hyperboloids are bounded;
+// its solid p^T Q p < 0 inside the box may be a CSG operand.
 #include "glint/contract/plugin.h"
+#include "glint/kits/geometry/clip_box_face.h"
 
 #include <array>
 #include <sstream>
@@ -105,31 +107,10 @@ class Quadric final : public AnalyticShape {
   Bounds3 object_bounds() const override { return box_; }
 
   bool intersect_object(const Ray& ray, double tmax, double& t, Vec2& uv) const override {
-    const Vec4 o(ray.origin, 1.0), d(ray.direction, 0.0);
-    const Vec4 qo = mul(o), qd = mul(d);
-    const double a = dot4(d, qd), b = dot4(d, qo), c = dot4(o, qo);  // a t^2 + 2 b t + c = 0
     double roots[2];
-    int n = 0;
-    const double scale = std::abs(a) + std::abs(b) + std::abs(c);
-    if (std::abs(a) <= 1e-14 * scale) {  // the ray runs along an asymptotic direction: linear
-      if (b == 0) return false;
-      roots[n++] = -c / (2 * b);
-    } else {
-      const double disc = b * b - a * c;
-      if (disc < 0) return false;
-      const double q = -(b + std::copysign(std::sqrt(disc), b));
-      roots[n++] = q / a;
-      if (q != 0) roots[n++] = c / q;
-      if (n == 2 && roots[0] > roots[1]) std::swap(roots[0], roots[1]);
-    }
+    const int n = line_roots(ray, roots);
     for (int i = 0; i < n; ++i) {
-      double r = roots[i];
-      // One Newton step, with f evaluated at the point itself: a t^2 + 2 b t + c loses digits
-      // in proportion to the distance from the ray origin, p^T Q p only in proportion to |p|.
-      const Vec4 p(ray.at(r), 1.0);
-      const Vec4 qp = mul(p);
-      const double df = 2 * dot4(d, qp);
-      if (df != 0) r -= dot4(p, qp) / df;
+      const double r = roots[i];
       if (!(r > ray.tmin && r < tmax)) continue;
       if (!inside_box(ray.at(r))) continue;
       t = r;
@@ -139,7 +120,37 @@ class Quadric final : public AnalyticShape {
     return false;
   }
 
-  LocalSurface surface_object(const Ray& ray, double t, const Vec2&) const override {
+  // The solid p^T Q p < 0 inside the box is closed: CSG meets the surface and, where the solid
+  // reaches the box, the box's faces (a POV-Ray quadric is a solid, and its far box unseen).
+  bool closed() const override { return true; }
+  void crossings_object(const Ray& ray, std::vector<Crossing>& out) const override {
+    double t0, t1;
+    Bounds3 box = box_;
+    const Vec3 pad = 1e-9 * (box.hi - box.lo);
+    box.lo -= pad;
+    box.hi += pad;
+    if (!clip_to_box(ray, box, t0, t1)) return;
+    auto f = [&](double t) {
+      const Vec4 p(ray.at(t), 1.0);
+      return dot4(p, mul(p));
+    };
+    double roots[2];
+    const int n = line_roots(ray, roots);
+    bool inside = f(t0) < 0;
+    if (inside) out.push_back({t0, true, kClipBoxFace, 0});
+    for (int i = 0; i < n; ++i) {
+      if (!(roots[i] > t0 && roots[i] < t1)) continue;
+      const double next = i + 1 < n && roots[i + 1] < t1 ? roots[i + 1] : t1;
+      const bool after = f(0.5 * (roots[i] + next)) < 0;
+      if (after == inside) continue;
+      out.push_back({roots[i], after, Vec2(0.0), 0});
+      inside = after;
+    }
+    if (inside) out.push_back({t1, false, kClipBoxFace, 0});
+  }
+
+  LocalSurface surface_object(const Ray& ray, double t, const Vec2& uv) const override {
+    if (uv == kClipBoxFace) return clip_box_face(box_, ray, t);
     LocalSurface s;
     s.p = ray.at(t);
     const Vec4 p4(s.p, 1.0), d4(ray.direction, 0.0);
@@ -166,6 +177,36 @@ class Quadric final : public AnalyticShape {
   }
 
  private:
+  // Where the ray's whole line meets the surface, ascending: a t^2 + 2 b t + c = 0, each root then
+  // polished by one Newton step with f evaluated at the point itself (a t^2 + 2 b t + c loses
+  // digits in proportion to the distance from the ray origin, p^T Q p only in proportion to |p|).
+  int line_roots(const Ray& ray, double roots[2]) const {
+    const Vec4 o(ray.origin, 1.0), d(ray.direction, 0.0);
+    const Vec4 qo = mul(o), qd = mul(d);
+    const double a = dot4(d, qd), b = dot4(d, qo), c = dot4(o, qo);
+    int n = 0;
+    const double scale = std::abs(a) + std::abs(b) + std::abs(c);
+    if (std::abs(a) <= 1e-14 * scale) {  // the ray runs along an asymptotic direction: linear
+      if (b == 0) return 0;
+      roots[n++] = -c / (2 * b);
+    } else {
+      const double disc = b * b - a * c;
+      if (disc < 0) return 0;
+      const double q = -(b + std::copysign(std::sqrt(disc), b));
+      roots[n++] = q / a;
+      if (q != 0) roots[n++] = c / q;
+      if (n == 2 && roots[0] > roots[1]) std::swap(roots[0], roots[1]);
+    }
+    for (int i = 0; i < n; ++i) {
+      const Vec4 p(ray.at(roots[i]), 1.0);
+      const Vec4 qp = mul(p);
+      const double df = 2 * dot4(d, qp);
+      if (df != 0) roots[i] -= dot4(p, qp) / df;
+    }
+    if (n == 2 && roots[0] > roots[1]) std::swap(roots[0], roots[1]);
+    return n;
+  }
+
   Vec4 mul(const Vec4& v) const { return apply(q_, v); }
   Vec4 abs_mul(const Vec4& v) const { return apply(abs_q_, v); }
   static Vec4 apply(const double m[4][4], const Vec4& v) {

@@ -1,5 +1,6 @@
 // The algebraic surface (POV-Ray's poly, cubic, quartic) against analytic answers: a torus and a
-// sphere written as polynomials, their normals, no self-hits, and CSG over the solid F < 0.
+// sphere written as polynomials, their normals, no self-hits, and CSG over the solid F < 0 (and
+// over a quadric's).
 #include "test_util.h"
 
 #include "glint/math/sampling.h"
@@ -69,6 +70,23 @@ TEST(PolynomialSurface, CsgSeesTheSolidInsideItsBox) {
   ASSERT_TRUE(scene->intersect(ray(Vec3(R, 0, 19), Vec3(0, 0, -1)), h));
   EXPECT_NEAR(h.p.z, 0, 1e-9);  // the cut face of the ring
   EXPECT_NEAR(glm::length(h.ng - Vec3(0, 0, 1)), 0, 1e-12);
+}
+
+TEST(PolynomialSurface, AQuadricSolidIsACsgOperandToo) {
+  // The infinite cylinder x^2 + y^2 < 1 (POV-Ray's order A..J), in a box, intersected with a
+  // sphere of radius 2: along z the ray meets the sphere's cap inside the cylinder; along x, the
+  // cylinder's wall.
+  auto scene = single_shape(R"({"type": "csg", "operation": "intersection", "shapes": [
+      {"type": "quadric", "coefficients": [1, 1, 0, 0, 0, 0, 0, 0, 0, -1],
+       "bounds_min": [-100, -100, -100], "bounds_max": [100, 100, 100]},
+      {"type": "sphere", "radius": 2}]})");
+  Hit h;
+  ASSERT_TRUE(scene->intersect(ray(Vec3(0.5, 0, 10), Vec3(0, 0, -1)), h));
+  EXPECT_NEAR(h.p.z, std::sqrt(4 - 0.25), 1e-12);
+  ASSERT_TRUE(scene->intersect(ray(Vec3(10, 0, 0.5), Vec3(-1, 0, 0)), h));
+  EXPECT_NEAR(h.p.x, 1, 1e-12);
+  EXPECT_NEAR(glm::length(h.ng - Vec3(1, 0, 0)), 0, 1e-12);
+  EXPECT_FALSE(scene->intersect(ray(Vec3(10, 1.5, 0), Vec3(-1, 0, 0)), h));  // outside the cylinder
 }
 
 TEST(PolynomialSurface, CoefficientsMustFitTheDegree) {
