@@ -7,7 +7,7 @@ add_executable(glint_tests
 add_dependencies(glint_tests glint_oiio)  # read_image loads it at run time
 target_link_libraries(glint_tests PRIVATE glint GTest::gtest_main TBB::tbb)
 add_dependencies(glint_tests camera_pinhole camera_thin_lens camera_orthographic shape_sphere shape_quadric shape_polynomial shape_mesh shape_plane shape_disc shape_box shape_torus shape_cylinder shape_cone shape_csg shape_polygon shape_instance shape_subdiv
-                 material_phong material_mirror material_glass material_diffuse material_principled texture_checker texture_image light_point
+                 material_phong material_mirror material_glass material_diffuse material_principled material_mix texture_checker texture_image light_point
                  light_directional light_spot integrator_whitted test_plugin_wrong_abi test_plugin_not_a_plugin)
 target_compile_definitions(glint_tests PRIVATE
   GLINT_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/bad_plugins")

@@ -186,7 +186,7 @@ TEST(PovScene, ClearPigmentsAndLayeredTextures) {
   EXPECT_FALSE(bumped["under"].contains("bump"));
   EXPECT_NE(refusal("#declare T = texture { pigment { rgb 1 } } texture { pigment { rgbt 1 } }\n"
                     "sphere { 0, 1 texture { T pigment { rgb 0 } } }")
-                .find("changing a layered texture's pigment"),
+                .find("changing a layered or patterned texture's pigment"),
             std::string::npos);
 }
 
@@ -224,6 +224,32 @@ TEST(PovScene, TextFindsItsFontLikeAnInclude) {
   expect_vec(t[0]["offset"], 0.1, 0, -0.3);  // mirrored, as glint's text is extruded toward -z
   EXPECT_EQ(std::filesystem::path(t[1]["font"].get<std::string>()).filename(), "timrom.ttf");  // internal 1
   EXPECT_NE(refusal("text { ttf \"no_such_font.ttf\" \"a\" 1, 0 }").find("cannot find the font"), std::string::npos);
+}
+
+TEST(PovScene, AnInvertedPartOfACsgIsItsComplement) {
+  // intersection { A, B inverse } is A minus B: the inverted shape becomes an inverted union of one.
+  const Json c = scene("intersection { sphere { 0, 2 } sphere { 0, 1 inverse } }")["shapes"][0];
+  EXPECT_EQ(c["operation"], "intersection");
+  const Json& part = c["shapes"][1];
+  EXPECT_EQ(part["type"], "csg");
+  EXPECT_EQ(part["operation"], "union");
+  EXPECT_EQ(part["inverse"], true);
+  EXPECT_EQ(part["shapes"][0]["type"], "sphere");
+  EXPECT_EQ(c["shapes"][0]["type"], "sphere");  // the other part as it was
+}
+
+TEST(PovScene, ACheckerOfTexturesIsAMix) {
+  // texture { checker texture { A } texture { B } } chooses A or B by the checker's cell, moved
+  // with the texture (a move and a uniform scale keep POV-Ray's cells).
+  const Json root = scene("plane { y, 0 texture { checker texture { pigment { rgb <1, 0, 0> } } "
+                          "texture { pigment { rgb <0, 0, 1> } finish { reflection 0.5 } } translate <0.1, 0, 0.2> scale 2 } }");
+  const Json m = root["materials"][root["shapes"][0]["material"].get<std::string>()];
+  EXPECT_EQ(m["type"], "mix");
+  expect_vec(m["a"]["color"], 1, 0, 0);
+  EXPECT_EQ(m["b"]["reflection"], 0.5);
+  EXPECT_EQ(m["amount"]["type"], "checker");
+  EXPECT_EQ(m["amount"]["size"], 2.0);
+  expect_vec(m["amount"]["offset"], -0.1, 0, 0.2 + 1 - 2e-10);  // x moved back; z through the mirror
 }
 
 TEST(PovScene, CheckerKeepsPovRaysParity) {

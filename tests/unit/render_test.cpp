@@ -83,6 +83,30 @@ TEST(Render, ClearAndLayeredPhongAddUpAsPovRaysLayers) {
             std::string::npos);
 }
 
+TEST(Render, AMixBlendsEveryTermOfItsParts) {
+  // 0.25 of a blue mirror-ish phong over 0.75 of a red one: ambient, and the reflection of the
+  // background, both blend linearly; a constant amount of 0 or 1 is one part alone.
+  auto render_with = [](const std::string& amount) {
+    const std::string json = R"({"film": {"width": 8, "height": 8},
+      "camera": {"type": "pinhole", "position": [0, 5, 0.0001], "look_at": [0, 0, 0], "fov": 2},
+      "ambient_light": 1, "background": [0, 1, 0],
+      "materials": {"floor": {"type": "mix", "amount": )" + amount + R"(,
+        "a": {"type": "phong", "color": [1, 0, 0], "ambient": 1, "diffuse": 0},
+        "b": {"type": "phong", "color": [0, 0, 1], "ambient": 1, "diffuse": 0, "reflection": 0.5}}},
+      "shapes": [{"type": "plane", "material": "floor"}]})";
+    return render_film(*scene_from_json(json)).at(4, 4).rgb;
+  };
+  const Color blend = render_with("0.25");
+  EXPECT_NEAR(blend.x, 0.75, 1e-9);
+  EXPECT_NEAR(blend.y, 0.25 * 0.5, 1e-9);  // the background, through b's reflection only
+  EXPECT_NEAR(blend.z, 0.25, 1e-9);
+  const Color a = render_with("0"), b = render_with("1");
+  EXPECT_NEAR(a.x, 1, 1e-9);
+  EXPECT_NEAR(a.y, 0, 1e-9);
+  EXPECT_NEAR(b.z, 1, 1e-9);
+  EXPECT_NEAR(b.y, 0.5, 1e-9);
+}
+
 TEST(Render, MaxDepthReturnsBlackLikePovRay) {
   // Looking into a mirror sphere: depth 1 shows no reflection at all (only the primary ray).
   const std::string scene_text = R"({"film": {"width": 4, "height": 4},

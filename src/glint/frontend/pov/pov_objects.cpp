@@ -495,7 +495,8 @@ void Parser::object_modifiers(Object& o) {
     } else if (w == "pigment" || w == "finish" || w == "normal") {
       // Parts of the object's own texture.
       next();
-      if (o.texture && !o.texture->layers.empty()) unsupported("changing a layered texture's " + w);
+      if (o.texture && (!o.texture->layers.empty() || !o.texture->pattern.empty()))
+        unsupported("changing a layered or patterned texture's " + w);
       auto tex = std::make_shared<Texture>(o.texture ? *o.texture : *default_texture());
       if (w == "pigment") tex->pigment = pigment_block();
       if (w == "finish") {

@@ -382,6 +382,14 @@ class Writer {
     if (o.no_shadow && !top) throw Unsupported(o.where, "no_shadow on a part of a CSG is not supported yet");
     if (o.no_shadow || no_shadow_) j["shadows"] = false;
     j["material"] = material(tex, tex_space, interior, o.where);
+    if (o.inverse && j["type"] != "csg" && !top) {
+      // An inverted part of a CSG is its complement: glint inverts composites, so it becomes a
+      // union of one shape, inverted.
+      Json wrapper = {{"type", "csg"}, {"operation", "union"}, {"inverse", true}, {"material", j["material"]}};
+      if (j.contains("shadows")) wrapper["shadows"] = j["shadows"];
+      wrapper["shapes"] = Json::array({j});
+      return wrapper;
+    }
     return j;
   }
 
@@ -425,17 +433,21 @@ class Writer {
     if (!p || p->pattern.empty()) return rgb(channel(p ? p->color : pov::Color5{0, 0, 0, 0, 0}, ch));
     const Mat4 to_object = space * p->transform;
     if (p->pattern != "checker") return noise_pattern(*p, to_object, ch);
-    const double size = uniform_scale(to_object);
+    Mat4 linear = to_object;
+    linear[3] = Vec4(0, 0, 0, 1);
+    const double size = uniform_scale(linear);
     if (size == 0)
-      throw Unsupported(p->where, "a checker moved, turned or stretched relative to its object is not supported yet "
-                                  "(only a uniform scale is)");
+      throw Unsupported(p->where, "a checker turned or stretched relative to its object is not supported yet "
+                                  "(only a uniform scale and a move are)");
+    const Vec3 move = Vec3(to_object[3]) / size;
     for (const auto& e : p->entries)
       if (!e->pattern.empty()) throw Unsupported(p->where, "a checker of patterns is not supported yet");
-    // POV-Ray counts floor(a), a = z + 1e-10, where glint sees -z. Shifted by one cell less 2e-10,
-    // glint counts floor(1 - a) = -floor(a): the same parity, on the cell walls (z whole) too.
+    // POV-Ray counts floor(a), a = (z - move) + 1e-10, where glint sees -z. Shifted by one cell
+    // less 2e-10, glint counts floor(1 - a) = -floor(a): the same parity, on the cell walls (z
+    // whole) too. x and y just take the move back.
     return {{"type", "checker"}, {"color1", rgb(channel(p->entries[0]->color, ch))},
             {"color2", rgb(channel(p->entries[1]->color, ch))}, {"size", size},
-            {"offset", Json::array({0.0, 0.0, 1 - 2e-10})}};
+            {"offset", Json::array({-move.x, -move.y, move.z + 1 - 2e-10})}};
   }
 
   // A colour map cut to [0, 1], where pattern values lie (POV-Ray scenes have stops beyond):
@@ -528,28 +540,10 @@ class Writer {
     return Bump{pigment(&values, space, n.where), k * n.amount * scale, n.accuracy / std::sqrt(3.0) * scale};
   }
 
-  // The glint material of a texture: one layer's, or a layered texture's chain of phong layers
-  // (each `under` the next), the one normal pattern they may have on the top.
+  // The glint material of a texture, named once for every shape that has the same one.
   std::string material(const pov::Texture* t, const Mat4& space, std::optional<pov::Interior> interior,
                        const SourceLocation& where) {
-    Json m;
-    if (t && !t->layers.empty()) {
-      Json bump;
-      for (const auto& layer : t->layers) {
-        Json j = layer_material(*layer, space * t->transform, interior, where);
-        if (j.contains("bump")) {
-          if (!bump.is_null()) throw Unsupported(layer->where, "several layers with normal patterns are not supported yet");
-          for (const char* k : {"bump", "bump_strength", "bump_step"}) bump[k] = j[k], j.erase(k);
-        }
-        if (j["type"] != "phong") throw Unsupported(layer->where, "a glass or mirror layer in a layered texture is not supported yet");
-        // An opaque layer hides the ones below it.
-        if (!m.is_null() && j.contains("transmit")) j["under"] = m;
-        m = j;
-      }
-      for (auto it = bump.begin(); it != bump.end(); ++it) m[it.key()] = it.value();
-    } else {
-      m = layer_material(t ? *t : pov::Texture{}, space, interior, where);
-    }
+    const Json m = material_json(t, space, interior, where);
     const SourceLocation at = t && !t->where.file.empty() ? t->where : where;
     const std::string key = m.dump();
     auto it = material_names_.find(key);
@@ -559,6 +553,46 @@ class Writer {
     materials_[name] = m;
     locate("/materials/" + name, at);
     return name;
+  }
+
+  // One layer's material; a layered texture's chain of phong layers (each `under` the next, the
+  // one normal pattern they may have on the top); a checker of two textures as a mix by the
+  // checker's 0 or 1.
+  Json material_json(const pov::Texture* t, const Mat4& space, const std::optional<pov::Interior>& interior,
+                     const SourceLocation& where) {
+    if (t && !t->pattern.empty()) {
+      Json parts[2];
+      for (int i = 0; i < 2; ++i) {
+        parts[i] = material_json(t->entries[size_t(i)].get(), space * t->transform, interior, where);
+        if (parts[i].contains("bump"))
+          throw Unsupported(t->where, "a normal pattern inside a texture pattern is not supported yet");
+      }
+      pov::Pigment cells;
+      cells.pattern = "checker";
+      cells.where = t->where;
+      for (const double v : {0.0, 1.0}) {
+        auto e = std::make_shared<pov::Pigment>();
+        e->color = {v, v, v, 0, 0};
+        cells.entries.push_back(e);
+      }
+      return {{"type", "mix"}, {"a", parts[0]}, {"b", parts[1]}, {"amount", pigment(&cells, space * t->transform, where)}};
+    }
+    if (!t || t->layers.empty()) return layer_material(t ? *t : pov::Texture{}, space, interior, where);
+    Json m, bump;
+    for (const auto& layer : t->layers) {
+      Json j = material_json(layer.get(), space * t->transform, interior, where);
+      if (j.contains("bump")) {
+        if (!bump.is_null()) throw Unsupported(layer->where, "several layers with normal patterns are not supported yet");
+        for (const char* k : {"bump", "bump_strength", "bump_step"}) bump[k] = j[k], j.erase(k);
+      }
+      if (j["type"] != "phong")
+        throw Unsupported(layer->where, "a glass, mirror or patterned layer in a layered texture is not supported yet");
+      // An opaque layer hides the ones below it.
+      if (!m.is_null() && j.contains("transmit")) j["under"] = m;
+      m = j;
+    }
+    for (auto it = bump.begin(); it != bump.end(); ++it) m[it.key()] = it.value();
+    return m;
   }
 
   Json layer_material(const pov::Texture& tex, const Mat4& space, std::optional<pov::Interior> interior,

@@ -46,10 +46,23 @@ std::shared_ptr<const Texture> Parser::texture_block() {
   auto t = std::make_shared<Texture>(*default_texture());
   t->where = here();
   if (const auto v = base_value(Value::Type::Texture)) *t = *v->texture;
-  const bool layered = !t->layers.empty();
   const Token first = peek();
-  if (first.kind == TokenKind::Identifier && (later_patterns().count(first.text) || is_mapped_pattern(first.text)))
+  if (first.is_word("checker")) {
+    // A checker of two textures (docs/povray_import.md): the textures in its cells.
+    next();
+    auto pattern = std::make_shared<Texture>();
+    pattern->where = here_of(first);
+    pattern->pattern = "checker";
+    for (int i = 0; i < 2; ++i) {
+      if (i == 1) comma();
+      if (!accept_word("texture")) fail("expected the checker's texture " + std::to_string(i + 1) + ", found " + peek().describe());
+      pattern->entries.push_back(texture_block());
+    }
+    *t = *pattern;
+  } else if (first.kind == TokenKind::Identifier && (later_patterns().count(first.text) || is_mapped_pattern(first.text))) {
     unsupported("texture patterns (texture { " + first.text + " ... })");
+  }
+  const bool layered = !t->layers.empty() || !t->pattern.empty();
   for (;;) {
     const Token k = peek();
     if (k.is("}")) break;
@@ -60,7 +73,7 @@ std::shared_ptr<const Texture> Parser::texture_block() {
     }
     next();
     if (layered && (k.is_word("pigment") || k.is_word("finish") || k.is_word("normal")))
-      unsupported("changing a layered texture's " + k.text);
+      unsupported("changing a layered or patterned texture's " + k.text);
     if (k.is_word("pigment")) {
       // A pigment given after transforms of the texture is not moved by them.
       auto p = std::make_shared<Pigment>(*pigment_block());

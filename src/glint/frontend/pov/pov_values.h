@@ -85,6 +85,10 @@ struct Texture {
   // A layered texture (texture { } texture { }...): its layers from the bottom up, each seen
   // through `transform`; the fields above are then unused.
   std::vector<std::shared_ptr<const Texture>> layers;
+  // A texture pattern (texture { checker texture { } texture { } }): the pattern and its two
+  // textures, each seen through `transform`.
+  std::string pattern;
+  std::vector<std::shared_ptr<const Texture>> entries;
   SourceLocation where;
 };
 
