@@ -95,18 +95,10 @@ class Polynomial final : public AnalyticShape {
     if (!clip_to_box(ray, padded_box(), t0, t1)) return;
     const double origin = std::clamp(0.0, t0, t1);
     const std::vector<double> f = along(ray, origin);
-    const std::vector<double> roots = polynomial_roots(f, t0 - origin, t1 - origin);
-    auto inside_at = [&](double s) { return polynomial_eval(f, s) < 0; };
-    bool inside = inside_at(t0 - origin);
-    if (inside) out.push_back({t0, true, kClipBoxFace, 0});
-    for (size_t i = 0; i < roots.size(); ++i) {
-      const double next = i + 1 < roots.size() ? roots[i + 1] : t1 - origin;
-      const bool after = inside_at(0.5 * (roots[i] + next));
-      if (after == inside) continue;
-      out.push_back({polish(ray, origin + roots[i]), after, Vec2(0.0), 0});
-      inside = after;
-    }
-    if (inside) out.push_back({t1, false, kClipBoxFace, 0});
+    std::vector<double> roots = polynomial_roots(f, t0 - origin, t1 - origin);
+    for (double& r : roots) r = polish(ray, origin + r);
+    std::sort(roots.begin(), roots.end());
+    clipped_solid_crossings(t0, t1, roots, [&](double t) { return polynomial_eval(f, t - origin) < 0; }, out);
   }
 
   LocalSurface surface_object(const Ray& ray, double t, const Vec2& uv) const override {

@@ -136,17 +136,7 @@ class Quadric final : public AnalyticShape {
     };
     double roots[2];
     const int n = line_roots(ray, roots);
-    bool inside = f(t0) < 0;
-    if (inside) out.push_back({t0, true, kClipBoxFace, 0});
-    for (int i = 0; i < n; ++i) {
-      if (!(roots[i] > t0 && roots[i] < t1)) continue;
-      const double next = i + 1 < n && roots[i + 1] < t1 ? roots[i + 1] : t1;
-      const bool after = f(0.5 * (roots[i] + next)) < 0;
-      if (after == inside) continue;
-      out.push_back({roots[i], after, Vec2(0.0), 0});
-      inside = after;
-    }
-    if (inside) out.push_back({t1, false, kClipBoxFace, 0});
+    clipped_solid_crossings(t0, t1, std::vector<double>(roots, roots + n), [&](double t) { return f(t) < 0; }, out);
   }
 
   LocalSurface surface_object(const Ray& ray, double t, const Vec2& uv) const override {
