@@ -35,6 +35,8 @@ class Phong final : public Material {
         specular_(p.get_float("specular")),
         roughness_(p.get_float("roughness")),
         reflection_(p.get_color("reflection")),
+        metallic_(p.get_float("metallic")),
+        reflection_metallic_(p.get_float("reflection_metallic")),
         clear_(!is_zero(*transmit_)) {
     if (under_ && !clear_) p.fail("under", "cannot show through a layer whose transmit is 0");
   }
@@ -56,6 +58,10 @@ class Phong final : public Material {
 
   int specular_branches(const Hit& hit, const Vec3& wo, SpecularBranch* out) const override {
     Color reflected = reflection_, through = clear_ ? transmit_->evaluate(hit) : Color(0.0);
+    if (reflection_metallic_ > 0 && max_component(reflection_) > 0) {
+      const Vec3 n = glm::dot(hit.ns, wo) < 0 ? -hit.ns : hit.ns;
+      reflected *= metallic_tint(reflection_metallic_, color_->evaluate(hit), glm::dot(n, wo));
+    }
     if (under_) {
       // The layers share the hit's shading normal, so their mirror directions are one.
       SpecularBranch below[2];
@@ -104,17 +110,28 @@ class Phong final : public Material {
     const double opacity = clear_ ? opacity_->evaluate(hit).x : 1.0;
     Color result = c * (diffuse_ * opacity) * (brilliance_ == 1 ? cos_i : std::pow(cos_i, brilliance_));
     if (!(lobes & kLobeGlossy)) return result / kPi;
+    double highlight = 0;
     if (phong_ > 0) {
       const double cr = glm::dot(reflect(-wo, n), wi);
-      if (cr > 0 && !(phong_size_ >= 60 && cr <= 0.0008)) result += Color(phong_ * std::pow(cr, phong_size_));
+      if (cr > 0 && !(phong_size_ >= 60 && cr <= 0.0008)) highlight += phong_ * std::pow(cr, phong_size_);
     }
     if (specular_ > 0) {
       const Vec3 h = wi + wo;
       const double len = glm::length(h);
       const double ch = len > 0 ? glm::dot(h, n) / len : 0;
-      if (ch > 0) result += Color(specular_ * std::pow(ch, 1.0 / roughness_));
+      if (ch > 0) highlight += specular_ * std::pow(ch, 1.0 / roughness_);
     }
+    if (highlight > 0) result += highlight * (metallic_ > 0 ? metallic_tint(metallic_, c, cos_i) : Color(1.0));
     return result / kPi;
+  }
+
+  // POV-Ray's metallic: 1 + m (1 - F) (C - 1), F an approximate Fresnel curve of the angle
+  // (docs/povray_model.md section 3), so highlights and reflections take the surface's colour
+  // away from grazing.
+  static Color metallic_tint(double m, const Color& c, double cosine) {
+    const double x = std::acos(std::clamp(cosine, -1.0, 1.0)) / (kPi / 2);
+    const double f = std::clamp(0.014567225 / ((x - 1.12) * (x - 1.12)) - 0.011612903, 0.0, 1.0);
+    return Color(1.0) + m * (1 - f) * (c - Color(1.0));
   }
 
   std::shared_ptr<const Texture> color_, transmit_, opacity_;
@@ -122,6 +139,7 @@ class Phong final : public Material {
   Color ambient_;
   double diffuse_, brilliance_, phong_, phong_size_, specular_, roughness_;
   Color reflection_;
+  double metallic_, reflection_metallic_;
   bool clear_;  // transmit is not a constant 0
 };
 
@@ -144,6 +162,11 @@ GLINT_PLUGIN(registry) {
                  {"specular", ParamType::Float, 0.0, "Blinn highlight strength", Range::non_negative()},
                  {"roughness", ParamType::Float, 0.05, "Blinn roughness (exponent 1/roughness)", Range::positive()},
                  {"reflection", ParamType::Color, 0.0, "Mirror reflection colour", Range::closed(0, 1)},
+                 {"metallic", ParamType::Float, 0.0,
+                  "Tints the highlights by the colour, less toward grazing (POV-Ray's finish metallic)",
+                  Range::non_negative()},
+                 {"reflection_metallic", ParamType::Float, 0.0,
+                  "Tints the mirror reflection likewise (POV-Ray's reflection { ... metallic })", Range::non_negative()},
                  {"transmit", ParamType::Texture, 0.0,
                   "Light let through unbent (POV-Ray's colour times filter, plus transmit; above 1 it amplifies)",
                   Range::non_negative()},

@@ -13,15 +13,16 @@ class Checker final : public Texture {
  public:
   explicit Checker(const Params& p)
       : even_(p.get_texture("color1")), odd_(p.get_texture("color2")), size_(p.get_float("size")),
-        offset_(p.get_vec3("offset")), aa_(p.get_bool("aa")) {}
+        offset_(p.get_vec3("offset")), transform_(p.get_transform("transform")), aa_(p.get_bool("aa")) {}
 
   Color evaluate(const Hit& hit) const override {
-    const Vec3 q = hit.p_object / size_ + offset_ + 1e-10;
+    const Vec3 q = transform_.inverse_point(hit.p_object) / size_ + offset_ + 1e-10;
     if (!aa_) {
       const double k = std::floor(q.x) + std::floor(q.y) + std::floor(q.z);
       return std::fmod(std::abs(k), 2.0) < 0.5 ? even_->evaluate(hit) : odd_->evaluate(hit);
     }
-    const Vec3 h = footprint_half_width(object_dpdx(hit), object_dpdy(hit)) / size_;
+    const Vec3 h = footprint_half_width(transform_.inverse_vector(object_dpdx(hit)),
+                                        transform_.inverse_vector(object_dpdy(hit))) / size_;
     double sign = 1;
     for (int a = 0; a < 3; ++a) sign *= checker_sign_average(q[a] - h[a], q[a] + h[a]);
     return blend_by_coverage(0.5 * (1 + sign), *even_, *odd_, hit);
@@ -31,6 +32,7 @@ class Checker final : public Texture {
   std::shared_ptr<const Texture> even_, odd_;
   double size_;
   Vec3 offset_;
+  Transform transform_;  // the cells' frame in object space
   bool aa_;
 };
 
@@ -48,6 +50,8 @@ GLINT_PLUGIN(registry) {
                  {"offset", ParamType::Vec3, Default::vec(0, 0, 0),
                   "Added to the point, in cells, before they are counted (the POV-Ray import uses it to keep "
                   "POV-Ray's parity through the z mirror)"},
+                 {"transform", ParamType::Transform, Json::array(),
+                  "Moves, turns or stretches the cells in object space (steps in the order written)"},
                  {"aa", ParamType::Bool, false,
                   "Average over the pixel's footprint (box filter, exact); off matches POV-Ray's point samples"},
              }},

@@ -252,6 +252,19 @@ TEST(PovScene, ACheckerOfTexturesIsAMix) {
   expect_vec(m["amount"]["offset"], -0.1, 0, 0.2 + 1 - 2e-10);  // x moved back; z through the mirror
 }
 
+TEST(PovScene, MeshTexturesAreSeenFromTheWorld) {
+  // glint gives a mesh's textures the world point: a mesh scaled by 2 scales its checker with it;
+  // a sphere's stays in its own frame. A turned checker keeps its cells as a transform.
+  const Json root = scene("mesh { triangle { <0, 0, 0>, <1, 0, 0>, <0, 1, 0> } pigment { checker } scale 2 }\n"
+                          "sphere { 0, 1 pigment { checker } scale 2 }\n"
+                          "sphere { 0, 1 pigment { checker rotate 30*y } }");
+  auto colour = [&](int i) { return root["materials"][root["shapes"][i]["material"].get<std::string>()]["color"]; };
+  EXPECT_EQ(colour(0)["size"], 2.0);
+  EXPECT_EQ(colour(1)["size"], 1.0);
+  EXPECT_TRUE(colour(2).contains("transform"));
+  EXPECT_FALSE(colour(2).contains("offset"));
+}
+
 TEST(PovScene, CheckerKeepsPovRaysParity) {
   const Json root = scene("plane { y, 0 pigment { checker rgb 1, rgb 0 scale 2 } }");
   const Json& c = root["materials"]["m0"]["color"];
@@ -260,7 +273,9 @@ TEST(PovScene, CheckerKeepsPovRaysParity) {
   EXPECT_EQ(c["color2"], 0.0);
   EXPECT_EQ(c["size"], 2.0);
   EXPECT_NEAR(c["offset"][2].get<double>(), 1.0, 1e-9);
-  EXPECT_NE(refusal("plane { y, 0 pigment { checker rgb 1, rgb 0 rotate y*45 } }").find("only a uniform scale"),
+  // A checker of patterns is refused by name.
+  EXPECT_NE(refusal("plane { y, 0 pigment { checker pigment { bozo color_map { [0 rgb 0] [1 rgb 1] } }, rgb 0 } }")
+                .find("a checker of patterns"),
             std::string::npos);
 }
 

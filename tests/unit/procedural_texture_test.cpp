@@ -148,6 +148,20 @@ TEST(ProceduralTexture, CheckerAveragesItsPointSamplesOverTheObjectSpaceBox) {
   }
 }
 
+TEST(ProceduralTexture, ACheckersTransformPlacesItsCells) {
+  // Cells stretched 2 along x and turned 90 degrees about z: (1.5, 0.5, 0.5) turns back to
+  // (0.5, -1.5, 0.5) and unstretches to (0.25, -1.5, 0.5): floor sum -2, even.
+  const auto plain = make_texture(R"({"type": "checker", "color1": 1, "color2": 0})");
+  const auto placed = make_texture(R"({"type": "checker", "color1": 1, "color2": 0,
+      "transform": [{"scale": [2, 1, 1]}, {"rotate": {"axis": [0, 0, 1], "angle": 90}}]})");
+  Hit hit;
+  hit.p_object = Vec3(1.5, 0.5, 0.5);
+  EXPECT_EQ(plain->evaluate(hit).x, 0.0);  // floor sum 1: odd
+  EXPECT_EQ(placed->evaluate(hit).x, 1.0);
+  hit.p_object = Vec3(0.5, 1.5, 0.5);  // back to (1.5, -0.5, 0.5), unstretched (0.75, -0.5, 0.5): odd
+  EXPECT_EQ(placed->evaluate(hit).x, 0.0);
+}
+
 TEST(ProceduralTexture, BrickAveragesItsPointSamplesOverTheObjectSpaceBox) {
   const std::string params = R"("color1": 0, "color2": 1, "brick_size": [2, 0.7, 1.3], "mortar": 0.1)";
   const auto filtered = make_texture(R"({"type": "brick", )" + params + "}");

@@ -107,6 +107,26 @@ TEST(Render, AMixBlendsEveryTermOfItsParts) {
   EXPECT_NEAR(b.y, 0.5, 1e-9);
 }
 
+TEST(Render, MetallicHighlightsTakeTheSurfacesColour) {
+  // A highlight seen along the mirror direction at normal incidence: POV-Ray's metallic scales it
+  // by 1 + m (1 - F) (C - 1), F = clamp(0.014567225 / 1.12^2 - 0.011612903, 0, 1) there.
+  auto centre = [](double metallic) {
+    const std::string json = R"({"film": {"width": 8, "height": 8},
+      "camera": {"type": "pinhole", "position": [0, 5, 0], "look_at": [0, 0, 0], "up": [0, 0, -1], "fov": 0.5},
+      "materials": {"floor": {"type": "phong", "color": [1, 0.5, 0.25], "ambient": 0, "diffuse": 0, "phong": 1,
+                              "phong_size": 1, "metallic": )" + std::to_string(metallic) + R"(}},
+      "shapes": [{"type": "plane", "material": "floor"}],
+      "lights": [{"type": "directional", "direction": [0, -1, 0], "color": 1}]})";
+    return render_film(*scene_from_json(json)).at(4, 4).rgb;
+  };
+  const double f = std::clamp(0.014567225 / (1.12 * 1.12) - 0.011612903, 0.0, 1.0);
+  const Color plain = centre(0), metal = centre(1);
+  EXPECT_NEAR(plain.y, plain.x, 1e-9);  // white without metallic
+  EXPECT_NEAR(metal.x / plain.x, 1.0, 1e-3);
+  EXPECT_NEAR(metal.y / plain.x, 1 + (1 - f) * (0.5 - 1), 1e-3);
+  EXPECT_NEAR(metal.z / plain.x, 1 + (1 - f) * (0.25 - 1), 1e-3);
+}
+
 TEST(Render, MaxDepthReturnsBlackLikePovRay) {
   // Looking into a mirror sphere: depth 1 shows no reflection at all (only the primary ray).
   const std::string scene_text = R"({"film": {"width": 4, "height": 4},

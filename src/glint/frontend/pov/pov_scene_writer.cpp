@@ -381,7 +381,11 @@ class Writer {
     if (!steps.empty()) j["transform"] = steps;
     if (o.no_shadow && !top) throw Unsupported(o.where, "no_shadow on a part of a CSG is not supported yet");
     if (o.no_shadow || no_shadow_) j["shadows"] = false;
-    j["material"] = material(tex, tex_space, interior, o.where);
+    // glint's triangle meshes (mesh, bezier_patch, text) give textures the world point, not the
+    // object's: their texture space is then placed in the world.
+    const bool world_frame = o.type == "mesh" || o.type == "bezier_patch" || o.type == "text";
+    texture_frame_to_world_ = world_frame ? Mat4(1.0) : to_world_;
+    j["material"] = material(tex, world_frame ? to_world_ * tex_space : tex_space, interior, o.where);
     if (o.inverse && j["type"] != "csg" && !top) {
       // An inverted part of a CSG is its complement: glint inverts composites, so it becomes a
       // union of one shape, inverted.
@@ -433,15 +437,19 @@ class Writer {
     if (!p || p->pattern.empty()) return rgb(channel(p ? p->color : pov::Color5{0, 0, 0, 0, 0}, ch));
     const Mat4 to_object = space * p->transform;
     if (p->pattern != "checker") return noise_pattern(*p, to_object, ch);
+    for (const auto& e : p->entries)
+      if (!e->pattern.empty()) throw Unsupported(p->where, "a checker of patterns is not supported yet");
     Mat4 linear = to_object;
     linear[3] = Vec4(0, 0, 0, 1);
     const double size = uniform_scale(linear);
-    if (size == 0)
-      throw Unsupported(p->where, "a checker turned or stretched relative to its object is not supported yet "
-                                  "(only a uniform scale and a move are)");
+    if (size == 0) {
+      // Turned or stretched: the cells' frame as a transform, which glint inverts at its own,
+      // mirrored, object point: T = S to_object gives back POV-Ray's pattern point exactly.
+      return {{"type", "checker"}, {"color1", rgb(channel(p->entries[0]->color, ch))},
+              {"color2", rgb(channel(p->entries[1]->color, ch))},
+              {"transform", matrix_steps(pov::scaling({1, 1, -1}) * to_object)}};
+    }
     const Vec3 move = Vec3(to_object[3]) / size;
-    for (const auto& e : p->entries)
-      if (!e->pattern.empty()) throw Unsupported(p->where, "a checker of patterns is not supported yet");
     // POV-Ray counts floor(a), a = (z - move) + 1e-10, where glint sees -z. Shifted by one cell
     // less 2e-10, glint counts floor(1 - a) = -floor(a): the same parity, on the cell walls (z
     // whole) too. x and y just take the move back.
@@ -516,7 +524,8 @@ class Writer {
     double strength, step;
   };
   std::optional<Bump> normal_bump(const pov::Normal& n, const Mat4& space) {
-    const double scale = std::cbrt(std::abs(glm::determinant(Mat3(to_world_ * space * n.pattern.transform))));
+    const double scale =
+        std::cbrt(std::abs(glm::determinant(Mat3(texture_frame_to_world_ * space * n.pattern.transform))));
     if (!(scale > 0) || !std::isfinite(scale))
       throw Unsupported(n.where, "a normal pattern scaled to nothing is not supported yet");
     pov::Pigment values = n.pattern;
@@ -601,10 +610,8 @@ class Writer {
     const SourceLocation at = !tex.where.file.empty() ? tex.where : where;
     if (f.where.file.empty()) f.where = at;  // the default finish: blame the object
     const std::optional<Bump> bump = tex.normal ? normal_bump(*tex.normal, space * tex.transform) : std::nullopt;
-    if (f.metallic != 0) throw Unsupported(f.where, "finish metallic is not supported yet");
     if (f.emission != Vec3(0)) throw Unsupported(f.where, "finish emission is not supported yet");
     if (f.reflection_exponent != 1) throw Unsupported(f.where, "reflection exponent is not supported yet");
-    if (f.reflection_metallic != 0) throw Unsupported(f.where, "reflection metallic is not supported yet");
     if (!f.fresnel && f.reflection_min != f.reflection_max)
       throw Unsupported(f.where, "variable reflection (reflection { min, max }) is not supported yet");
     check_colour(f.ambient, f.where);
@@ -641,6 +648,8 @@ class Writer {
            {"specular", f.specular},
            {"roughness", f.roughness},
            {"reflection", rgb(reflection)}};
+      if (f.metallic != 0) m["metallic"] = f.metallic;
+      if (f.reflection_metallic != 0) m["reflection_metallic"] = f.reflection_metallic;
       if (clear) {
         m["transmit"] = pigment(pg, pattern_space, at, Channel::Transmit);
         m["opacity"] = pigment(pg, pattern_space, at, Channel::Opacity);
@@ -658,6 +667,8 @@ class Writer {
       const Vec3 tint = Vec3(c[0], c[1], c[2]) * c[3] + Vec3(c[4]);
       m = {{"type", "glass"}, {"ior", interior->ior}, {"tint", rgb(tint)}};
     }
+    if ((f.metallic != 0 || f.reflection_metallic != 0) && m["type"] != "phong")
+      throw Unsupported(f.where, "metallic on a fresnel mirror or a glass is not supported yet");
     if (interior && interior->fade_distance != 0 && m["type"] == "glass") {
       if (interior->fade_power < 1000)
         throw Unsupported(interior->where, "interior fade_power below 1000 is not supported yet (glint's "
@@ -676,6 +687,7 @@ class Writer {
   int width_, height_;
   bool lenient_;
   Mat4 to_world_{1.0};  // the shape being written, object space to the world
+  Mat4 texture_frame_to_world_{1.0};  // the frame its textures are evaluated in, to the world
   Json lights_, shapes_, materials_;
   std::map<std::string, std::string> material_names_;
   bool no_shadow_ = false;  // inside a top-level union marked no_shadow
