@@ -241,6 +241,25 @@ TEST(LightSampling, SphereAndDiscPowerAndPhotons) {
   EXPECT_NEAR(mean_photon_power(*scene->lights()[1], 1000, Vec3(0, 1, 0)).x, disc, 1e-9);
 }
 
+TEST(LightSampling, ASpotWiderThanAHemisphereStopsAtItsSide) {
+  // POV-Ray's falloff may pass 90 degrees: the smooth edge then starts behind the spot, but no light
+  // leaves behind it. Falloff 100, radius 50: at 70 degrees off the axis, smoothstep of
+  // u = (cos 70 - cos 100) / (cos 50 - cos 100); at 95 degrees, nothing.
+  auto scene = light_scene(
+      R"({"type": "spot", "position": [0, 0, 0], "direction": [0, 1, 0], "color": 1, "inner_angle": 50,
+          "outer_angle": 100})",
+      R"({"type": "sphere", "center": [0, -50, 0], "radius": 1, "material": "white"})");
+  const Light& spot = *scene->lights()[0];
+  auto irradiance_at = [&](double degrees) {
+    const double a = radians(degrees);
+    return spot.sample(Vec3(std::sin(a), std::cos(a), 0), Vec2(0.5)).irradiance.x;
+  };
+  const double u = (std::cos(radians(70)) - std::cos(radians(100))) / (std::cos(radians(50)) - std::cos(radians(100)));
+  EXPECT_NEAR(irradiance_at(70), kPi * u * u * (3 - 2 * u), 1e-12);
+  EXPECT_NEAR(irradiance_at(30), kPi, 1e-12);
+  EXPECT_EQ(irradiance_at(95), 0.0);
+}
+
 TEST(LightSampling, DeltaLightPowerAndPhotons) {
   // Point, inverse square: intensity pi C, power 4 pi^2 C. Spot with a hard 30 degree cone:
   // pi C * 2 pi (1 - cos 30). Directional over a unit sphere's bounding box (radius sqrt 3):
