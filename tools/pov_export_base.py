@@ -160,7 +160,7 @@ EXPORTED = {
     # Exported as the triangles glint refines it to, so every parameter of the refinement counts.
     ("shape", "subdiv"): SHAPE_BASE | {"scheme", "file", "positions", "face_counts", "face_indices", "indices",
                                        "creases", "corners", "boundary", "level", "edge_pixels", "limit"},
-    ("texture", "checker"): {"color1", "color2", "size", "offset", "aa"},
+    ("texture", "checker"): {"color1", "color2", "size", "offset", "transform", "aa"},
     ("texture", "brick"): {"color1", "color2", "brick_size", "mortar", "aa"},
     ("texture", "stripes"): {"color1", "color2", "width", "aa"} | UV_TRANSFORM,
     ("texture", "grid"): {"color1", "color2", "line_width", "aa"} | UV_TRANSFORM,

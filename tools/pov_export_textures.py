@@ -223,6 +223,8 @@ def parse_texture(v, where, ctx):
         return ("brick", c1, c2, p.vec3("brick_size"), p.float("mortar", positive=True))
     if p.type == "checker":
         # POV-Ray point-samples its checker: aa changes edge pixels only.
+        if not is_identity(parse_transform(p.raw("transform"), p.at("transform"))):
+            fail(p.at("transform"), 'texture "checker": a turned or stretched checker has no POV-Ray export yet')
         return ("checker", parse_texture(p.raw("color1"), p.at("color1"), ctx),
                 parse_texture(p.raw("color2"), p.at("color2"), ctx), p.float("size", positive=True), p.vec3("offset"))
     if p.type in ("stripes", "grid"):
