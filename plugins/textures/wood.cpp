@@ -9,7 +9,10 @@ namespace {
 
 class Wood final : public SolidPattern {
  public:
-  explicit Wood(const Params& p) : SolidPattern(p), octaves_(get_octaves(p)), turbulence_(p.get_float("turbulence") * p.get_vec3("turbulence_axes")) {}
+  explicit Wood(const Params& p)
+      : SolidPattern(p),
+        octaves_(get_octaves(p)),
+        turbulence_(p.get_float("turbulence") * p.get_vec3("turbulence_axes")) {}
 
  private:
   double value(const Vec3& q) const override {
