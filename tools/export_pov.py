@@ -67,6 +67,8 @@ def finish_phong(p):
              f"phong_size {num(p.float('phong_size', non_negative=True))}",
              f"specular {num(p.float('specular', non_negative=True))}",
              f"roughness {num(p.float('roughness', positive=True))}"]
+    if p.float("crand", non_negative=True) > 0:
+        parts.append(f"crand {num(p.float('crand'))}")
     refl = p.color("reflection")
     if max(refl) > 0:
         parts.append(f"reflection {{ {rgb(refl)} }}")
@@ -556,7 +558,7 @@ def camera_text(obj, width, height, where="camera"):
 
 
 def fade_and_shadows(p, where):
-    """The point and spot lights' falloff and shadows as POV-Ray modifiers."""
+    """The point and spot lights' falloff, area grid and shadows as POV-Ray modifiers."""
     extra = ""
     falloff = p.string("falloff")
     if falloff not in ("none", "inverse_square"):
@@ -567,6 +569,13 @@ def fade_and_shadows(p, where):
         warn(f"{where}: falloff \"inverse_square\" is approximated by POV-Ray's fade "
              "(1/(d^2 + 0.5) instead of 1/d^2)")
         extra += INVERSE_SQUARE
+    size = p.ints("area_size")
+    if size != [1, 1]:  # glint's area parameters are POV-Ray's area_light (kits/shading/shadow_grid.h)
+        extra += (f"\n  area_light {vec(mirror(p.vec3('area_axis1')))}, {vec(mirror(p.vec3('area_axis2')))}, "
+                  f"{size[0]}, {size[1]} adaptive {p.int('adaptive')}")
+        extra += "".join(f" {key}" for key in ("jitter", "circular", "orient") if p.bool(key))
+        if p.bool("area_illumination"):
+            extra += " area_illumination on"
     if not p.bool("shadows"):
         # POV-Ray's shadowless light adds no phong/specular highlights (docs/povray_model.md 2);
         # glint's shadows: false keeps them (see export() for the warning).

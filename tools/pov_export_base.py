@@ -121,6 +121,8 @@ OCTAVES = {"octaves", "omega", "lambda"}
 # The light tracer's estimator settings (gather, kernel, passes) change how fast its image
 # converges, not what it converges to; POV-Ray's photon map has its own estimator.
 TRACER = {"max_depth", "cutoff", "max_rays"}
+# POV-Ray's area_light, which the point and spot lights take over (kits/shading/shadow_grid.h).
+AREA_GRID = {"area_size", "area_axis1", "area_axis2", "adaptive", "jitter", "circular", "orient", "area_illumination"}
 EXPORTED = {
     ("camera", "pinhole"): {"position", "look_at", "up", "fov", "aspect"},
     ("camera", "thin_lens"): {"position", "look_at", "up", "fov", "aspect", "aperture_radius", "focus_distance"},
@@ -130,16 +132,16 @@ EXPORTED = {
     ("integrator", "auto"): {"indirect", "max_depth", "photons"},
     ("integrator", "light_tracer"): TRACER | {"photons", "photon_bounces", "radius", "gather", "nearest", "kernel",
                                               "passes", "alpha", "filtered_shadows"},
-    ("light", "point"): {"position", "color", "falloff", "shadows"},
+    ("light", "point"): {"position", "color", "falloff", "shadows"} | AREA_GRID,
     ("light", "spot"): {"position", "direction", "color", "inner_angle", "outer_angle", "tightness", "falloff",
-                        "shadows"},
+                        "shadows"} | AREA_GRID,
     ("light", "directional"): {"direction", "color"},
     ("light", "rect"): {"center", "edge_u", "edge_v", "transform", "color", "power", "two_sided"},
     ("light", "disc"): {"center", "normal", "radius", "color", "power", "two_sided"},
     ("light", "sphere"): {"center", "radius", "color", "power"},
     ("light", "environment"): {"file", "colorspace", "color", "scale", "transform"},
     ("material", "phong"): {"color", "ambient", "diffuse", "brilliance", "phong", "phong_size", "specular",
-                            "roughness", "reflection", "bump", "bump_strength"},
+                            "roughness", "reflection", "crand", "bump", "bump_strength"},
     ("material", "mirror"): {"tint", "fresnel", "ior", "roughness", "bump", "bump_strength"},
     ("material", "glass"): {"ior", "tint", "absorption", "roughness", "bump", "bump_strength"},
     ("material", "diffuse"): {"reflectance", "bump", "bump_strength"},

@@ -94,7 +94,7 @@ class Distributed final : public SamplingIntegrator {
       const Color f = m.eval(hit, hit.wo, ls.wi, shadows ? kLobeAll : unsigned(kLobeDiffuse));
       if (is_black(f)) continue;
       const double w = (!delta && lobes_traced) ? power_heuristic(ls.pdf, m.pdf(hit, hit.wo, ls.wi)) : 1.0;
-      L += f * ls.irradiance * w * (shadows ? scene.transmittance(hit, ls) : Color(1.0));
+      L += f * ls.irradiance * w * light_shadow(scene, hit, *light, ls, ShadowRule::Filtered);
     }
     return L;
   }

@@ -6,8 +6,11 @@
 // With inverse_square the intensity is pi * colour * attenuation, its integral over the cone the
 // power, and photons leave uniformly within the outer cone; without, there is no finite power and
 // no photons.
+// With area_size above [1, 1] it is POV-Ray's area spotlight: the cone and shading from the
+// position, the shadow over a grid about it (kits/shading/shadow_grid.h).
 #include "glint/contract/plugin.h"
 #include "glint/kits/shading/area_light.h"
+#include "glint/kits/shading/shadow_grid.h"
 
 namespace glint {
 namespace {
@@ -21,7 +24,8 @@ class SpotLight final : public Light {
         cos_outer_(std::cos(radians(p.get_float("outer_angle")))),
         tightness_(p.get_float("tightness")),
         inverse_square_(p.get_string("falloff") == "inverse_square"),
-        shadows_(p.get_bool("shadows")) {
+        shadows_(p.get_bool("shadows")),
+        grid_(shadow_grid_from(p)) {
     if (glm::length(p.get_vec3("direction")) == 0) p.fail("direction", "has zero length");
     axis_ = glm::normalize(p.get_vec3("direction"));
     if (p.get_float("inner_angle") > p.get_float("outer_angle"))
@@ -41,18 +45,19 @@ class SpotLight final : public Light {
     return a;
   }
 
-  LightSample sample(const Vec3& p, const Vec2&) const override {
+  LightSample sample(const Vec3& p, const Vec2& u) const override {
     LightSample s;
-    const Vec3 to_light = position_ - p;
+    s.position = grid_ ? shadow_grid_sample(*grid_, position_, p, u) : position_;
+    const Vec3 to_light = s.position - p;
     const double d2 = glm::dot(to_light, to_light);
     s.wi = to_light / std::sqrt(d2);
-    s.position = position_;
     s.irradiance = kPi * color_ * attenuation(glm::dot(axis_, -s.wi)) * (inverse_square_ ? 1.0 / d2 : 1.0);
     return s;
   }
   bool is_delta() const override { return true; }
   bool casts_shadows() const override { return shadows_; }
   Vec3 position() const override { return position_; }
+  const ShadowGrid* shadow_grid() const override { return grid_ ? &*grid_ : nullptr; }
 
   bool sample_emission(const Vec2&, const Vec2& u_direction, EmissionSample& out) const override {
     const double pdf = uniform_cone_pdf(cos_outer_);
@@ -81,6 +86,7 @@ class SpotLight final : public Light {
   Color color_;
   double cos_inner_, cos_outer_, tightness_, cone_power_ = 0;
   bool inverse_square_, shadows_;
+  std::optional<ShadowGrid> grid_;
 };
 
 }  // namespace
@@ -90,7 +96,7 @@ GLINT_PLUGIN(registry) {
   using namespace glint;
   registry.add<Light>(
       Schema{"light", "spot", "A spot light: a point light within a cone with a smooth edge (POV-Ray's spotlight).",
-             {
+             with({
                  {"position", ParamType::Vec3, Default::required(), "Position"},
                  {"direction", ParamType::Vec3, Default::required(), "Axis of the cone, the way the light shines"},
                  {"color", ParamType::Color, 1.0, "Colour on the axis: the radiance of a facing white diffuse surface",
@@ -105,6 +111,6 @@ GLINT_PLUGIN(registry) {
                   Range::non_negative()},
                  {"falloff", ParamType::String, "none", "Distance falloff", {}, {"none", "inverse_square"}},
                  {"shadows", ParamType::Bool, true, "Cast shadows (false: POV-Ray's shadowless)"},
-             }},
+             }, shadow_grid_params())},
       [](const Params& p) { return std::make_unique<SpotLight>(p); });
 }

@@ -6,11 +6,15 @@
 //
 // A partly clear pigment lets `transmit` (POV-Ray's C·filter + transmit) through unbent, and its
 // ambient and diffuse terms are scaled by `opacity` (1 − filter − transmit); highlights are not.
+// With an `ior` other than 1 that light bends as it passes (a clear pigment on a refracting
+// object: POV-Ray's interior ior), and where it cannot leave it is totally reflected, at full
+// weight in place of the surface's own reflection (section 4).
 // A layered texture is a chain of these: the layer `under` this one shows through `transmit`
 // (its light terms and what passes it), while the reflections of all layers add up unscaled, as
 // POV-Ray renders them (section 3, "Layered textures").
 #include "glint/contract/plugin.h"
 #include "glint/math/optics.h"
+#include "glint/math/sampling.h"
 
 namespace glint {
 namespace {
@@ -37,8 +41,11 @@ class Phong final : public Material {
         reflection_(p.get_color("reflection")),
         metallic_(p.get_float("metallic")),
         reflection_metallic_(p.get_float("reflection_metallic")),
+        crand_(p.get_float("crand")),
+        ior_(p.get_float("ior")),
         clear_(!is_zero(*transmit_)) {
     if (under_ && !clear_) p.fail("under", "cannot show through a layer whose transmit is 0");
+    if (under_ && ior_ != 1) p.fail("ior", "cannot bend the light a layer beneath receives");
   }
 
   unsigned lobes() const override {
@@ -84,6 +91,20 @@ class Phong final : public Material {
       out[n].direction = -wo;
       out[n].weight = through;
       out[n].lobe = kLobeSpecular | kLobeTransmission;
+      if (ior_ != 1) {
+        const Vec3 facing = hit.facing_normal();
+        const double eta = hit.front_face ? 1.0 / ior_ : ior_;  // n_incident / n_transmitted
+        const auto refracted = refract(-wo, facing, eta);
+        if (!refracted) {
+          out[0].direction = reflect(-wo, facing);
+          out[0].weight = Color(1.0);
+          out[0].lobe = kLobeSpecular | kLobeReflection;
+          out[0].total_internal_reflection = true;
+          return 1;
+        }
+        out[n].direction = glm::normalize(*refracted);
+        out[n].eta = eta;
+      }
       ++n;
     }
     return n;
@@ -108,7 +129,9 @@ class Phong final : public Material {
     if (cos_i < 1e-10) return Color(0.0);
     const Color c = color_->evaluate(hit);
     const double opacity = clear_ ? opacity_->evaluate(hit).x : 1.0;
-    Color result = c * (diffuse_ * opacity) * (brilliance_ == 1 ? cos_i : std::pow(cos_i, brilliance_));
+    double diffuse = diffuse_ * opacity;
+    if (crand_ > 0) diffuse *= 1 - crand_ * (mix_bits(hash_point(hit.p)) >> 11) * 0x1p-53;
+    Color result = c * diffuse * (brilliance_ == 1 ? cos_i : std::pow(cos_i, brilliance_));
     if (!(lobes & kLobeGlossy)) return result / kPi;
     double highlight = 0;
     if (phong_ > 0) {
@@ -139,7 +162,7 @@ class Phong final : public Material {
   Color ambient_;
   double diffuse_, brilliance_, phong_, phong_size_, specular_, roughness_;
   Color reflection_;
-  double metallic_, reflection_metallic_;
+  double metallic_, reflection_metallic_, crand_, ior_;
   bool clear_;  // transmit is not a constant 0
 };
 
@@ -167,12 +190,19 @@ GLINT_PLUGIN(registry) {
                   Range::non_negative()},
                  {"reflection_metallic", ParamType::Float, 0.0,
                   "Tints the mirror reflection likewise (POV-Ray's reflection { ... metallic })", Range::non_negative()},
+                 {"crand", ParamType::Float, 0.0,
+                  "Grain: the diffuse term of each point darkened by this much times a uniform random number "
+                  "(POV-Ray's crand; the number a hash of the point)",
+                  Range::non_negative()},
                  {"transmit", ParamType::Texture, 0.0,
                   "Light let through unbent (POV-Ray's colour times filter, plus transmit; above 1 it amplifies)",
                   Range::non_negative()},
                  {"opacity", ParamType::Texture, 1.0,
                   "Scales the ambient and diffuse terms of a clear surface (1 - filter - transmit, below 0 where "
                   "transmit amplifies)"},
+                 {"ior", ParamType::Float, 1.0,
+                  "Index of refraction inside, against 1 outside: what transmit lets through bends by it",
+                  Range::positive()},
                  {"under", ParamType::Material, Default::none(),
                   "The layer beneath (POV-Ray's layered textures): seen through transmit"},
              }},

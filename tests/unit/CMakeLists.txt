@@ -3,12 +3,12 @@ add_executable(glint_tests
   test_util.cpp document_test.cpp params_test.cpp plugin_test.cpp intersection_test.cpp
   optics_test.cpp acne_test.cpp render_test.cpp image_test.cpp sampling_test.cpp flat_shapes_test.cpp
   robustness_test.cpp torus_test.cpp polynomial_surface_test.cpp gltf_scene_test.cpp csg_test.cpp normals_test.cpp edge_cases_test.cpp subdiv_test.cpp
-  differentials_test.cpp texture_test.cpp native_image_test.cpp camera_test.cpp)
+  differentials_test.cpp texture_test.cpp native_image_test.cpp camera_test.cpp shadow_grid_test.cpp)
 add_dependencies(glint_tests glint_oiio)  # read_image loads it at run time
 target_link_libraries(glint_tests PRIVATE glint GTest::gtest_main TBB::tbb)
 add_dependencies(glint_tests camera_pinhole camera_thin_lens camera_orthographic shape_sphere shape_quadric shape_polynomial shape_mesh shape_plane shape_disc shape_box shape_torus shape_cylinder shape_cone shape_csg shape_polygon shape_instance shape_subdiv
                  material_phong material_mirror material_glass material_diffuse material_principled material_mix texture_checker texture_image light_point
-                 light_directional light_spot integrator_whitted test_plugin_wrong_abi test_plugin_not_a_plugin)
+                 light_directional light_spot integrator_whitted integrator_distributed test_plugin_wrong_abi test_plugin_not_a_plugin)
 target_compile_definitions(glint_tests PRIVATE
   GLINT_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/bad_plugins")
 gtest_discover_tests(glint_tests DISCOVERY_TIMEOUT 60)
@@ -50,7 +50,7 @@ add_dependencies(glint_tests integrator_path integrator_distributed light_rect l
 # Procedural and solid textures, bump and normal maps.
 target_sources(glint_tests PRIVATE procedural_texture_test.cpp noise_test.cpp bump_test.cpp)
 add_dependencies(glint_tests texture_stripes texture_grid texture_brick texture_noise texture_fbm texture_turbulence
-                 texture_marble texture_wood texture_granite)
+                 texture_marble texture_wood texture_granite texture_hexagon)
 
 # Texture synthesis (texture optimisation), its cache and the synthesized texture plugin.
 target_sources(glint_tests PRIVATE texture_synthesis_test.cpp)

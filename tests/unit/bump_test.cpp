@@ -1,5 +1,6 @@
 // Bump and normal maps: Blinn's perturbed normal against the closed form for a sine height field,
-// shading normals that never face away from the viewer, and tangent-space normal maps.
+// POV-Ray's normal patterns in their own frame, shading normals that never face away from the
+// viewer, and tangent-space normal maps.
 #include "test_util.h"
 
 #include "glint/kits/texturing/bump.h"
@@ -72,6 +73,43 @@ TEST(Bump, AGivenStepInSceneUnitsOverridesTheFootprint) {
   const double du = 0.025, slope = a * k * std::cos(k * 0.4) * std::sin(k * du) / (k * du) / 2;
   const Vec3 want = glm::normalize(Vec3(-slope, 1, 0));
   EXPECT_LT(glm::length(bump_normal(hit, height, 1.0, 0.05) - want), 1e-12);
+}
+
+// h = g . p_object: a linear height, in the object's frame.
+class LinearHeight final : public Texture {
+ public:
+  explicit LinearHeight(const Vec3& g) : g_(g) {}
+  Color evaluate(const Hit& hit) const override { return Color(glm::dot(g_, hit.p_object)); }
+
+ private:
+  Vec3 g_;
+};
+
+TEST(Bump, APatternFrameTiltsAsPovRaysNormalPatterns) {
+  // POV-Ray (docs/povray_model.md section 6): N' = normalize(N - k grad v) in pattern space for a
+  // linear v, whatever the tetrahedron's size, and the tilt does not change with the pattern's
+  // scale (a render of `gradient x 0.5 scale S` shades alike for S = 1 and 0.1).
+  const double k = 2.0 / 15 * 0.5;
+  Hit hit = plane_hit(Vec2(0.3, 0.2));
+  hit.front_face = true;
+  for (double scale : {1.0, 0.1, 7.0}) {
+    // The pattern v(q) = q.x in a frame scaled by `scale`: in the object, h = x / scale.
+    const LinearHeight height(Vec3(1 / scale, 0, 0));
+    const Transform frame = Transform::scale(Vec3(scale));
+    for (double step : {0.02, 0.2}) {
+      const Vec3 got = pattern_frame_bump_normal(hit, height, k, step * scale, frame);
+      const Vec3 want = glm::normalize(Vec3(-k, 1, 0));
+      EXPECT_LT(glm::length(got - want), 1e-12) << scale << " " << step;
+    }
+  }
+  // Its slope along the normal counts too, unlike Blinn's: v = x + y tilts by k / (1 - k).
+  const LinearHeight both(Vec3(1, 1, 0));
+  const Vec3 got = pattern_frame_bump_normal(hit, both, k, 0.02, Transform());
+  EXPECT_LT(glm::length(got - glm::normalize(Vec3(-k, 1 - k, 0))), 1e-12);
+  // Seen from the back, the facing normal is tilted and the result returned on ns's side.
+  hit.front_face = false;
+  const Vec3 back = pattern_frame_bump_normal(hit, both, k, 0.02, Transform());
+  EXPECT_LT(glm::length(back - glm::normalize(Vec3(k, 1 + k, 0))), 1e-12);
 }
 
 TEST(Bump, NeverFacesAwayFromTheViewer) {

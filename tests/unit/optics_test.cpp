@@ -1,5 +1,5 @@
-// Snell's law, the Fresnel equations and total internal reflection, and the glass material's
-// energy balance.
+// Snell's law, the Fresnel equations and total internal reflection, the glass material's energy
+// balance, and a clear Phong surface that refracts.
 #include "test_util.h"
 
 #include "glint/math/optics.h"
@@ -61,6 +61,43 @@ TEST(Optics, GlassConservesEnergyAndReflectsTotallyInside) {
       for (int i = 0; i < n; ++i) total += b[i].weight;
       EXPECT_NEAR(total.x, 1.0, 1e-12) << deg << " " << inside;
       if (inside && deg > 42) EXPECT_TRUE(n == 1 && b[0].total_internal_reflection) << deg;
+    }
+  }
+}
+
+TEST(Optics, AClearPhongSurfaceBendsWhatItLetsThrough) {
+  // POV-Ray's clear pigment on an object of interior ior 1.3 (docs/povray_model.md section 4): the
+  // light through keeps transmit's weight and bends by Snell's law; past the critical angle inside
+  // it is reflected at full weight, in place of the surface's own reflection.
+  auto scene = scene_from_json(R"({"camera": {"type": "pinhole"},
+    "materials": {"p": {"type": "phong", "color": [1, 0.8, 0.2], "transmit": 0.6, "opacity": 0.4,
+                        "reflection": 0.1, "ior": 1.3}},
+    "shapes": [{"type": "sphere", "radius": 1, "material": "p"}]})");
+  const Material& phong = *scene->materials.at("p");
+  for (double deg : {0.0, 30.0, 45.0, 60.0, 80.0}) {
+    for (bool inside : {false, true}) {
+      Hit h;
+      h.ns = h.ng = Vec3(0, 1, 0);
+      h.front_face = !inside;
+      const double th = radians(deg);
+      h.wo = inside ? Vec3(-std::sin(th), -std::cos(th), 0) : Vec3(-std::sin(th), std::cos(th), 0);
+      SpecularBranch b[2];
+      const int n = phong.specular_branches(h, h.wo, b);
+      const double eta = inside ? 1.3 : 1 / 1.3;
+      if (eta * std::sin(th) > 1) {
+        ASSERT_EQ(n, 1) << deg;
+        EXPECT_TRUE(b[0].total_internal_reflection);
+        EXPECT_EQ(b[0].weight, Color(1.0));
+        EXPECT_NEAR(b[0].direction.y, h.wo.y, 1e-12);  // back to the side it came from
+        continue;
+      }
+      ASSERT_EQ(n, 2) << deg << " " << inside;
+      EXPECT_NEAR(b[0].weight.x, 0.1, 1e-12);
+      EXPECT_NEAR(b[1].weight.x, 0.6, 1e-12);
+      EXPECT_NEAR(b[1].eta, eta, 1e-12);
+      // Snell: sin(out) = eta sin(in), on the far side.
+      EXPECT_NEAR(std::abs(b[1].direction.x), eta * std::sin(th), 1e-12) << deg;
+      EXPECT_LT(b[1].direction.y * h.wo.y, 0);
     }
   }
 }

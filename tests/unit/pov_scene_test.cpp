@@ -137,25 +137,34 @@ TEST(PovScene, FinishesMapToPhong) {
 
 TEST(PovScene, NormalPatternsBecomeBumps) {
   // A value pattern's slope tilts the normal by 2/15 of the amount per unit of pattern gradient,
-  // in pattern space: glint's height is in scene units, so the strength and the difference step
-  // (accuracy / sqrt 3 along each axis) carry the pattern's scale in the world (section 6).
+  // differenced in 3D over the accuracy, in pattern space (section 6): the bump's frame is the
+  // pattern's, mirrored like every placement, and strength and step are POV-Ray's own.
   const Json root = scene("sphere { 0, 1 pigment { rgb 1 } normal { gradient x 0.6 scale 0.25 } scale 2 }\n"
                           "plane { y, 0 normal { bumps 0.4 accuracy 0.01 } }\n"
                           "#declare N = normal { checker 0.3 }\n"
-                          "box { 0, 1 normal { N scale 3 } }");
+                          "box { 0, 1 normal { N scale 3 } }\n"
+                          "box { 0, 1 normal { hexagon 1.5 } }");
   auto material = [&](int i) { return root["materials"][root["shapes"][i]["material"].get<std::string>()]; };
   const Json gradient = material(0);
   EXPECT_EQ(gradient["bump"]["type"], "gradient");
-  EXPECT_NEAR(gradient["bump_strength"].get<double>(), 2.0 / 15 * 0.6 * 0.5, 1e-12);
-  EXPECT_NEAR(gradient["bump_step"].get<double>(), 0.02 / std::sqrt(3.0) * 0.5, 1e-12);
+  EXPECT_NEAR(gradient["bump_strength"].get<double>(), 2.0 / 15 * 0.6, 1e-12);
+  EXPECT_NEAR(gradient["bump_step"].get<double>(), 0.02, 1e-12);
+  EXPECT_EQ(gradient["bump_frame"], gradient["bump"]["transform"]);
+  // bumps: a noise height on Blinn's bump, its slope spread as POV-Ray's, in scene units.
   const Json bumps = material(1);
-  EXPECT_EQ(bumps["bump"]["type"], "noise");  // bumps: a noise height, its slope spread as POV-Ray's
+  EXPECT_EQ(bumps["bump"]["type"], "noise");
   EXPECT_NEAR(bumps["bump_step"].get<double>(), 0.01 / std::sqrt(3.0), 1e-12);
+  EXPECT_FALSE(bumps.contains("bump_frame"));
   const Json checker = material(2);
   EXPECT_EQ(checker["bump"]["type"], "checker");
   EXPECT_EQ(checker["bump"]["color1"], 0.0);
   EXPECT_EQ(checker["bump"]["color2"], 1.0);
-  EXPECT_NEAR(checker["bump_strength"].get<double>(), 2.0 / 15 * 0.3 * 3, 1e-12);
+  EXPECT_NEAR(checker["bump_strength"].get<double>(), 2.0 / 15 * 0.3, 1e-12);
+  const Json hexagon = material(3);
+  EXPECT_EQ(hexagon["bump"]["type"], "hexagon");
+  EXPECT_EQ(hexagon["bump"]["color2"], 0.5);
+  EXPECT_EQ(hexagon["bump"]["color3"], 1.0);
+  EXPECT_TRUE(hexagon.contains("bump_frame"));
   EXPECT_NE(refusal("sphere { 0, 1 normal { ripples 0.5 } }").find("the normal pattern ripples is not supported yet"),
             std::string::npos);
   EXPECT_NE(refusal("sphere { 0, 1 normal { bozo 0.5 slope_map { [0 <0, 1>] [1 <1, 0>] } } }")
@@ -379,9 +388,16 @@ TEST(PovScene, GlassAndItsLimits) {
   EXPECT_EQ(g["ior"], 1.5);
   expect_vec(g["tint"], 0.9, 1, 0.9);
   expect_vec(g["absorption"], 0.25, 0, 0);
-  EXPECT_EQ(refusal("sphere { 0, 1\n pigment { rgbf <1, 1, 1, 0.5> } interior { ior 1.3 } }"),
-            "test.pov:2: a partly clear pigment (filter + transmit below 1) on a refracting object is not supported "
-            "yet");
+  // A partly clear pigment that refracts is a clear phong with the interior's ior.
+  const Json p = scene("sphere { 0, 1 pigment { rgbf <1, 0.5, 1, 0.8> } finish { phong 1 } interior { ior 1.3 } }")
+                      ["materials"]["m0"];
+  EXPECT_EQ(p["type"], "phong");
+  EXPECT_EQ(p["ior"], 1.3);
+  EXPECT_EQ(p["phong"], 1.0);
+  expect_vec(p["transmit"], 0.8, 0.4, 0.8);
+  EXPECT_EQ(refusal("sphere { 0, 1\n pigment { rgbf <1, 1, 1, 0.5> }\n finish { reflection { 0.1 fresnel } }\n"
+                    " interior { ior 1.3 } }"),
+            "test.pov:3: fresnel reflection on a refracting surface other than glass is not supported yet");
 }
 
 TEST(PovScene, Lights) {
@@ -401,8 +417,35 @@ TEST(PovScene, Lights) {
   EXPECT_EQ(l[2]["type"], "directional");
   expect_vec(l[2]["direction"], 0, -10, -10);
   EXPECT_EQ(l[3]["shadows"], false);
-  EXPECT_NE(refusal("light_source { 0, 1 area_light x, z, 2, 2 }").find("area_light in a light_source is not supported yet"),
+  EXPECT_NE(refusal("light_source { 0, 1 cylinder }").find("cylinder in a light_source is not supported yet"),
             std::string::npos);
+}
+
+TEST(PovScene, AreaLightsAndLooksLike) {
+  std::vector<std::string> warnings;
+  const Json root = scene("light_source { <0, 5, 0> rgb 1 area_light <2, 0, 0>, <0, 0, 4>, 3, 5 adaptive 1 jitter\n"
+                          "  looks_like { sphere { 0, 0.5 } } translate x }\n"
+                          "light_source { 0, 1 spotlight point_at -y area_light x, y, 4, 4 circular orient"
+                          " area_illumination }",
+                          false, &warnings);
+  const Json& l = root["lights"];
+  ASSERT_EQ(l.size(), 2u);
+  EXPECT_EQ(l[0]["area_size"], Json::array({3, 5}));
+  expect_vec(l[0]["area_axis1"], 2, 0, 0);
+  expect_vec(l[0]["area_axis2"], 0, 0, -4);  // mirrored in z like every vector
+  EXPECT_EQ(l[0]["adaptive"], 1);
+  EXPECT_EQ(l[0]["jitter"], true);
+  EXPECT_EQ(l[1]["type"], "spot");
+  EXPECT_EQ(l[1]["circular"], true);
+  EXPECT_EQ(l[1]["orient"], true);
+  EXPECT_EQ(l[1]["area_illumination"], true);
+  // The looks_like object sits at the light, moved with it, and casts no shadow.
+  const Json& lamp = root["shapes"][0];
+  EXPECT_EQ(lamp["type"], "sphere");
+  EXPECT_EQ(lamp["shadows"], false);
+  EXPECT_NE(lamp["transform"].dump().find("5"), std::string::npos) << lamp.dump();
+  EXPECT_EQ(refusal("light_source { 0, 1 area_light x, z, 0, 2 }"),
+            "test.pov:1: area_light needs 1 to 1024 points along each axis, found 0");
 }
 
 TEST(PovScene, NoShadowAndGlobalSettings) {

@@ -162,6 +162,35 @@ TEST(ProceduralTexture, ACheckersTransformPlacesItsCells) {
   EXPECT_EQ(placed->evaluate(hit).x, 0.0);
 }
 
+TEST(ProceduralTexture, HexagonsOfSideOneTileInThreeColours) {
+  // POV-Ray's documentation: color1's hexagon at the origin, color2's next to it in +z, color3's
+  // to either side, side 1 (so the neighbours' centres are sqrt 3 away), rods along y.
+  const auto hex = make_texture(R"({"type": "hexagon", "color1": 0, "color2": 1, "color3": 2})");
+  const auto at = [&](double x, double z, double y = 0) {
+    Hit hit;
+    hit.p_object = Vec3(x, y, z);
+    return hex->evaluate(hit).x;
+  };
+  const double s3 = std::sqrt(3.0);
+  EXPECT_EQ(at(0, 0), 0);
+  EXPECT_EQ(at(0, 0, 100), 0);
+  EXPECT_EQ(at(0, s3), 1);
+  EXPECT_EQ(at(1.5, s3 / 2), 2);
+  EXPECT_EQ(at(-1.5, s3 / 2), 2);
+  // The hexagon's corners lie 1 from its centre on the x axis, its edges sqrt 3 / 2 away in z.
+  EXPECT_EQ(at(0.99, 0), 0);
+  EXPECT_EQ(at(0, 0.86), 0);
+  EXPECT_EQ(at(0, 0.87), 1);
+  EXPECT_EQ(at(0.49, 0.86), 0);
+  // Every neighbour of every hexagon differs from it, far from the origin too.
+  const Vec3 steps[6] = {{0, 0, s3}, {0, 0, -s3}, {1.5, 0, s3 / 2}, {1.5, 0, -s3 / 2}, {-1.5, 0, s3 / 2}, {-1.5, 0, -s3 / 2}};
+  for (int i = -7; i <= 7; ++i)
+    for (int j = -7; j <= 7; ++j) {
+      const Vec3 c = double(i) * Vec3(0, 0, s3) + double(j) * Vec3(1.5, 0, s3 / 2);
+      for (const Vec3& d : steps) EXPECT_NE(at(c.x, c.z), at(c.x + d.x, c.z + d.z)) << i << " " << j;
+    }
+}
+
 TEST(ProceduralTexture, BrickAveragesItsPointSamplesOverTheObjectSpaceBox) {
   const std::string params = R"("color1": 0, "color2": 1, "brick_size": [2, 0.7, 1.3], "mortar": 0.1)";
   const auto filtered = make_texture(R"({"type": "brick", )" + params + "}");

@@ -83,6 +83,31 @@ TEST(Render, ClearAndLayeredPhongAddUpAsPovRaysLayers) {
             std::string::npos);
 }
 
+TEST(Render, CrandDarkensTheDiffuseTermByAUniformFraction) {
+  // POV-Ray 3.7, measured: a white floor with crand 0.5 renders 1 - 0.5 u, u uniform in [0, 1)
+  // (mean 0.75, none below 0.5); a grey one of 0.5 is halved (0.375): a factor on the diffuse term.
+  const std::string json = R"({"film": {"width": 64, "height": 64},
+    "camera": {"type": "pinhole", "position": [0, 5, 0.0001], "look_at": [0, 0, 0], "fov": 60},
+    "materials": {"floor": {"type": "phong", "color": 0.5, "ambient": 0, "diffuse": 1, "crand": 0.5}},
+    "shapes": [{"type": "plane", "material": "floor"}],
+    "lights": [{"type": "directional", "direction": [0, -1, 0], "color": 1}]})";
+  const Film film = render_film(*scene_from_json(json));
+  double sum = 0, lowest = 1, highest = 0;
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) {
+      const double v = film.at(x, y).rgb.x;
+      sum += v;
+      lowest = std::min(lowest, v);
+      highest = std::max(highest, v);
+    }
+  const double mean = sum / (64 * 64);
+  EXPECT_NEAR(mean, 0.375, 4 * 0.125 / std::sqrt(12.0 * 64 * 64));  // four standard errors
+  EXPECT_GE(lowest, 0.25);
+  EXPECT_LE(highest, 0.5);
+  EXPECT_GT(highest - lowest, 0.2);
+  EXPECT_EQ(render_film(*scene_from_json(json)).at(7, 9).rgb, film.at(7, 9).rgb);  // repeatable
+}
+
 TEST(Render, AMixBlendsEveryTermOfItsParts) {
   // 0.25 of a blue mirror-ish phong over 0.75 of a red one: ambient, and the reflection of the
   // background, both blend linearly; a constant amount of 0 or 1 is one part alone.

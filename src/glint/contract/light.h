@@ -30,6 +30,19 @@ struct EmissionSample {
   Color power{0.0};  // the flux the ray carries, already divided by its sampling density
 };
 
+// POV-Ray's area_light (docs/povray_model.md section 2): the light shades from its centre, and only
+// its shadow is averaged, over a grid of points about the centre sampled by an adaptive quad-tree
+// (kits/shading/shadow_grid.h).
+struct ShadowGrid {
+  Vec3 axis1{0.0}, axis2{0.0};  // the edges of the light's rectangle, centred on the light
+  int size1 = 1, size2 = 1;     // points along each edge
+  int adaptive = 100;           // quad-tree levels always split, whatever the corners say
+  bool jitter = false;          // each point moved within its cell, by a hash of the shaded point
+  bool circular = false;        // the rectangle stretched onto the ellipse it holds
+  bool orient = false;          // the grid turned to face each shaded point
+  bool illumination = false;    // shading from every point (POV-Ray's area_illumination)
+};
+
 class Light : public Object {
  public:
   static constexpr PluginKind kKind = PluginKind::Light;
@@ -55,6 +68,9 @@ class Light : public Object {
   }
   // Total emitted power (flux), for choosing among lights in proportion; 0 if unknown.
   virtual double power() const { return 0.0; }
+  // A POV-Ray area light's grid about position(); null for every other light. Such a light's
+  // sample(p, u) picks a point of the grid's area by u, its centre at u = (0.5, 0.5).
+  virtual const ShadowGrid* shadow_grid() const { return nullptr; }
 };
 
 }  // namespace glint

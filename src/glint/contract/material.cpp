@@ -12,6 +12,10 @@ std::vector<ParamSpec> Material::base_params() {
       {"bump_step", ParamType::Float, Default::none(),
        "Distance in scene units over which the bump's slope is differenced (default: half the pixel's footprint)",
        Range::positive()},
+      {"bump_frame", ParamType::Transform, Default::none(),
+       "POV-Ray's normal patterns: the bump's frame (its pattern space, placed in object space); the slope "
+       "is then differenced in 3D there, bump_step in its units, and the normal tilted by bump_strength "
+       "times the slope in that frame"},
       {"normal_map", ParamType::Texture, Default::none(),
        "Tangent-space normal map: rgb = (n + 1) / 2 in the frame of dp/du and the normal"},
   };
@@ -24,6 +28,11 @@ void Material::apply_base_params(const Params& p) {
   if (p.has("normal_map")) perturbation->normal_map = p.get_texture("normal_map");
   perturbation->bump_strength = p.get_float("bump_strength");
   if (p.has("bump_step")) perturbation->bump_step = p.get_float("bump_step");
+  if (p.has("bump_frame")) {
+    if (!p.has("bump")) p.fail("bump_frame", "needs a \"bump\"");
+    if (!p.has("bump_step")) p.fail("bump_frame", "needs a \"bump_step\"");
+    perturbation->bump_frame = p.get_transform("bump_frame");
+  }
   set_normal_perturbation(std::move(perturbation));
 }
 

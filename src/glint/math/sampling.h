@@ -5,6 +5,7 @@
 #include "glint/math/math.h"
 
 #include <cstdint>
+#include <cstring>
 
 namespace glint {
 
@@ -18,6 +19,17 @@ inline uint64_t mix_bits(uint64_t v) {  // splitmix64 finaliser
 }
 
 inline uint64_t hash_combine(uint64_t a, uint64_t b) { return mix_bits(a ^ (b + 0x9e3779b97f4a7c15ULL + (a << 6) + (a >> 2))); }
+
+// A hash of a point's exact bits: randomness tied to where a ray landed, not to which thread shaded it.
+inline uint64_t hash_point(const Vec3& v) {
+  uint64_t h = 0;
+  for (int i = 0; i < 3; ++i) {
+    uint64_t bits;
+    std::memcpy(&bits, &v[i], sizeof bits);
+    h = hash_combine(h, bits);
+  }
+  return h;
+}
 
 // PCG32 (O'Neill 2014).
 class Pcg32 {

@@ -625,7 +625,10 @@ void Parser::text_body(Object& o) {
     font = string_expr();
   }
   comma();
-  const std::filesystem::path found = find_file(font);
+  std::filesystem::path found = find_file(font);
+  // A name without its extension is found as POV-Ray finds it, with .ttf or .ttc added.
+  for (const char* ext : {".ttf", ".ttc"})
+    if (found.empty() && std::filesystem::path(font).extension().empty()) found = find_file(font + ext);
   if (found.empty())
     fail_at(at, "cannot find the font \"" + font + "\" beside the scene or in the include folders");
   if (const std::string problem = read_scope_problem(found); !problem.empty())

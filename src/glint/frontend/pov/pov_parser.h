@@ -214,6 +214,8 @@ class Parser {
   std::shared_ptr<const Texture> texture_block();
   std::shared_ptr<const Pigment> pigment_block();
   void pigment_body(Pigment& p);
+  void block_entries(Pigment& p);
+  bool is_block_entry(const Token& t);
   std::shared_ptr<const ColorMap> color_map_block();
   void finish_block(Finish& f);
   std::shared_ptr<const Normal> normal_block();  // null for an empty block
@@ -227,6 +229,8 @@ class Parser {
   // ---- pov_scene_items.cpp
   Camera camera_block();
   std::shared_ptr<const Light> light_block();
+  int grid_count(const std::string& keyword);
+  bool optional_switch();
   void global_settings();
   void background();
   void sky_sphere();

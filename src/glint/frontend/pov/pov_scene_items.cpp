@@ -2,6 +2,8 @@
 // (docs/povray_import.md, "Scene").
 #include "glint/frontend/pov/pov_parser.h"
 
+#include <sstream>
+
 namespace glint::pov {
 
 void Parser::top_level_item() {
@@ -182,12 +184,37 @@ std::shared_ptr<const Light> Parser::light_block() {
     } else if (w == "fade_power") {
       l->fade_power = float_expr();
     } else if (w == "media_interaction" || w == "media_attenuation") {
-      const Token& b = peek();
-      if (b.kind == TokenKind::Number || b.is_word("on") || b.is_word("off")) float_expr();
+      optional_switch();
     } else if (w == "photons") {
       skip_block();
-    } else if (w == "area_light" || w == "looks_like" || w == "projected_through" || w == "cylinder" ||
-               w == "circular" || w == "orient" || w == "jitter" || w == "adaptive" || w == "area_illumination") {
+    } else if (w == "area_light") {
+      l->axis1 = vector_expr();
+      expect(",");
+      l->axis2 = vector_expr();
+      expect(",");
+      l->size1 = grid_count(w);
+      expect(",");
+      l->size2 = grid_count(w);
+    } else if (w == "adaptive") {
+      const double a = float_expr();
+      if (!(a >= 0)) fail("adaptive must not be negative");
+      l->adaptive = int(std::min(a, 100.0));  // beyond the finest grid, more levels change nothing
+    } else if (w == "jitter") {
+      l->jitter = true;
+    } else if (w == "circular") {
+      l->circular = true;
+    } else if (w == "orient") {
+      l->orient = true;
+    } else if (w == "area_illumination") {
+      l->area_illumination = optional_switch();
+    } else if (w == "looks_like") {
+      expect("{");
+      const Token t = peek();
+      if (t.kind == TokenKind::Identifier && is_object_keyword(t.text)) l->looks_like = object_item();
+      else if (const auto v = base_value(Value::Type::Object)) l->looks_like = v->object;
+      else fail_at(t, "expected an object in looks_like, found " + t.describe());
+      expect("}");
+    } else if (w == "projected_through" || w == "cylinder") {
       unsupported(w + " in a light_source");
     } else {
       fail_at(k, "expected a light_source item or '}', found " + k.describe());
@@ -195,6 +222,26 @@ std::shared_ptr<const Light> Parser::light_block() {
   }
   expect("}");
   return l;
+}
+
+// A light grid's count of points along one axis.
+int Parser::grid_count(const std::string& keyword) {
+  const double n = float_expr();
+  if (!(n >= 1 && n <= 1024)) {
+    std::ostringstream found;
+    found << n;
+    fail(keyword + " needs 1 to 1024 points along each axis, found " + found.str());
+  }
+  return int(n);
+}
+
+// An optional on/off after a keyword (a number, or a boolean word): on when left out.
+bool Parser::optional_switch() {
+  const Token& b = peek();
+  if (b.kind == TokenKind::Number || b.is_word("on") || b.is_word("off") || b.is_word("true") ||
+      b.is_word("false") || b.is_word("yes") || b.is_word("no"))
+    return float_expr() != 0;
+  return true;
 }
 
 void Parser::global_settings() {

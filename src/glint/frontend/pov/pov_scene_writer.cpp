@@ -255,8 +255,43 @@ class Writer {
     }
     if (l.shadowless)
       warnings.push_back(l.where.str() + ": warning: a shadowless light: POV-Ray gives it no highlights, glint does");
+    if (l.size1 * l.size2 > 1) area_light(l, m, j);
     locate("/lights/" + std::to_string(lights_.size()), l.where);
     lights_.push_back(std::move(j));
+    if (l.looks_like) {
+      // Drawn at the light and moved with it; it casts no shadow (POV-Ray's implied no_shadow).
+      const bool outer = no_shadow_;
+      no_shadow_ = true;
+      top_level(*l.looks_like, m * glm::translate(Mat4(1.0), l.location), nullptr, Mat4(1.0), std::nullopt);
+      no_shadow_ = outer;
+    }
+  }
+
+  // POV-Ray's area_light onto the point or spot light's area parameters.
+  void area_light(const pov::Light& l, const Mat4& m, Json& j) {
+    if (l.parallel) throw Unsupported(l.where, "a parallel area light is not supported yet");
+    Vec3 a1 = pov::apply_vector(m, l.axis1), a2 = pov::apply_vector(m, l.axis2);
+    bool circular = l.circular;
+    if (l.orient) {
+      // POV-Ray mends these two itself, with a warning; the lengths are made equal here by their mean.
+      if (!circular) warnings.push_back(l.where.str() + ": warning: orient needs circular; circular is turned on");
+      circular = true;
+      const double len1 = glm::length(a1), len2 = glm::length(a2);
+      if (std::abs(len1 - len2) > 1e-9 * std::max(len1, len2)) {
+        warnings.push_back(l.where.str() + ": warning: orient needs axes of equal length; both get their mean");
+        const double mean = 0.5 * (len1 + len2);
+        if (len1 > 0) a1 *= mean / len1;
+        if (len2 > 0) a2 *= mean / len2;
+      }
+    }
+    j["area_size"] = {l.size1, l.size2};
+    j["area_axis1"] = vec(mirror(a1));
+    j["area_axis2"] = vec(mirror(a2));
+    if (l.adaptive != 100) j["adaptive"] = l.adaptive;
+    if (l.jitter) j["jitter"] = true;
+    if (circular) j["circular"] = true;
+    if (l.orient) j["orient"] = true;
+    if (l.area_illumination) j["area_illumination"] = true;
   }
 
   // ---- objects (section 7)
@@ -436,9 +471,15 @@ class Writer {
       check_colour(Vec3(e->color[0], e->color[1], e->color[2]), p->where);
     if (!p || p->pattern.empty()) return rgb(channel(p ? p->color : pov::Color5{0, 0, 0, 0, 0}, ch));
     const Mat4 to_object = space * p->transform;
-    if (p->pattern != "checker") return noise_pattern(*p, to_object, ch);
+    if (p->pattern != "checker" && p->pattern != "hexagon") return noise_pattern(*p, to_object, ch);
     for (const auto& e : p->entries)
-      if (!e->pattern.empty()) throw Unsupported(p->where, "a checker of patterns is not supported yet");
+      if (!e->pattern.empty()) throw Unsupported(p->where, "a " + p->pattern + " of patterns is not supported yet");
+    if (p->pattern == "hexagon") {
+      // The pattern's frame as a transform that glint inverts at its own mirrored object point.
+      return {{"type", "hexagon"}, {"color1", rgb(channel(p->entries[0]->color, ch))},
+              {"color2", rgb(channel(p->entries[1]->color, ch))}, {"color3", rgb(channel(p->entries[2]->color, ch))},
+              {"transform", matrix_steps(pov::scaling({1, 1, -1}) * to_object)}};
+    }
     Mat4 linear = to_object;
     linear[3] = Vec4(0, 0, 0, 1);
     const double size = uniform_scale(linear);
@@ -514,14 +555,15 @@ class Writer {
     return t;
   }
 
-  // A normal pattern as glint's bump: a height texture and its strength (docs/povray_model.md
-  // section 6). POV-Ray tilts the normal in pattern space by k = 2/15 of the amount per unit of the
-  // pattern value's gradient there, whatever the pattern's scale; glint's height is in scene
-  // units, so its strength is k times the pattern's scale in the world (for a scale that differs
-  // by axis, its geometric mean). bumps is a noise height whose slope spreads as POV-Ray's does.
+  // A normal pattern as glint's bump (docs/povray_model.md section 6): the pattern's value as a
+  // height, differenced in 3D in the pattern's own frame over POV-Ray's accuracy and tilting the
+  // normal there by 2/15 of the amount per unit of gradient, as POV-Ray does. bumps is a noise
+  // vector, not a slope: a noise height on glint's Blinn bump stands in for it, with strength
+  // kBumpsSlope times the amount and the pattern's scale in the world, so its slopes spread alike.
   struct Bump {
     Json height;
     double strength, step;
+    Json frame;  // null for Blinn's bump
   };
   std::optional<Bump> normal_bump(const pov::Normal& n, const Mat4& space) {
     const double scale =
@@ -529,24 +571,25 @@ class Writer {
     if (!(scale > 0) || !std::isfinite(scale))
       throw Unsupported(n.where, "a normal pattern scaled to nothing is not supported yet");
     pov::Pigment values = n.pattern;
-    double k = 2.0 / 15.0;
-    if (values.pattern == "checker") {
+    if (values.pattern == "checker" || values.pattern == "hexagon") {
       auto level = [](double v) {
         auto e = std::make_shared<pov::Pigment>();
         e->color = {v, v, v, 0, 0};
         return e;
       };
-      values.entries = {level(0), level(1)};
+      // The blocks' heights: 0 and 1 for checker; 0, 1/2 and 1 for hexagon (fitted to a POV-Ray render).
+      values.entries = {level(0), level(values.pattern == "hexagon" ? 0.5 : 1)};
+      if (values.pattern == "hexagon") values.entries.push_back(level(1));
     } else {
-      if (values.pattern == "bumps") {
-        values.pattern = "bozo";
-        k = kBumpsSlope;
-      }
+      if (values.pattern == "bumps") values.pattern = "bozo";
       values.color_map = std::make_shared<pov::ColorMap>(
           pov::ColorMap{{0.0, pov::Color5{0, 0, 0, 0, 0}}, {1.0, pov::Color5{1, 1, 1, 0, 0}}});
     }
-    // POV-Ray's four samples lie accuracy from the point, each accuracy/sqrt(3) along an axis.
-    return Bump{pigment(&values, space, n.where), k * n.amount * scale, n.accuracy / std::sqrt(3.0) * scale};
+    const Json height = pigment(&values, space, n.where);
+    if (n.pattern.pattern == "bumps")  // POV-Ray's four samples lie accuracy away, accuracy/sqrt(3) along an axis
+      return Bump{height, kBumpsSlope * n.amount * scale, n.accuracy / std::sqrt(3.0) * scale, Json()};
+    return Bump{height, 2.0 / 15.0 * n.amount, n.accuracy,
+                matrix_steps(pov::scaling({1, 1, -1}) * space * n.pattern.transform)};
   }
 
   // The glint material of a texture, named once for every shape that has the same one.
@@ -592,7 +635,8 @@ class Writer {
       Json j = material_json(layer.get(), space * t->transform, interior, where);
       if (j.contains("bump")) {
         if (!bump.is_null()) throw Unsupported(layer->where, "several layers with normal patterns are not supported yet");
-        for (const char* k : {"bump", "bump_strength", "bump_step"}) bump[k] = j[k], j.erase(k);
+        for (const char* k : {"bump", "bump_strength", "bump_step", "bump_frame"})
+          if (j.contains(k)) bump[k] = j[k], j.erase(k);
       }
       if (j["type"] != "phong")
         throw Unsupported(layer->where, "a glass, mirror or patterned layer in a layered texture is not supported yet");
@@ -632,12 +676,20 @@ class Writer {
         throw Unsupported(f.where, "fresnel reflection on a surface that is not a pure mirror is not supported yet");
       m = {{"type", "mirror"}, {"tint", rgb(f.reflection_max)}, {"fresnel", true},
            {"ior", interior ? interior->ior : 1.0}};
-    } else if (!clear || !bends) {
-      // Opaque, or clear without refraction: light passes a clear part unbent (section 3). With
+    } else if (bends && pg->pattern.empty() && std::abs(1 - c[3] - c[4]) <= 1e-9 && f.phong == 0 &&
+               f.specular == 0 && f.fresnel && f.reflection_min == Vec3(0) && f.reflection_max == Vec3(1) &&
+               f.conserve_energy) {
+      // POV-Ray's glass: all clear, Fresnel reflection, energy conserved.
+      const Vec3 tint = Vec3(c[0], c[1], c[2]) * c[3] + Vec3(c[4]);
+      m = {{"type", "glass"}, {"ior", interior->ior}, {"tint", rgb(tint)}};
+    } else {
+      // Opaque, or clear: light passes a clear part, bent by the interior's ior (section 3). With
       // no change of index Fresnel's reflectance is 0, so reflection { min, max fresnel } is min.
+      if (bends && f.fresnel)
+        throw Unsupported(f.where, "fresnel reflection on a refracting surface other than glass is not supported yet");
       const Vec3 reflection = f.fresnel ? f.reflection_min : f.reflection_max;
       if (f.conserve_energy && clear && reflection != Vec3(0))
-        throw Unsupported(f.where, "conserve_energy on a clear reflecting surface without refraction is not supported yet");
+        throw Unsupported(f.where, "conserve_energy on a clear reflecting surface other than glass is not supported yet");
       m = {{"type", "phong"},
            {"color", pigment(pg, pattern_space, at)},
            {"ambient", rgb(f.ambient)},
@@ -650,25 +702,21 @@ class Writer {
            {"reflection", rgb(reflection)}};
       if (f.metallic != 0) m["metallic"] = f.metallic;
       if (f.reflection_metallic != 0) m["reflection_metallic"] = f.reflection_metallic;
+      if (f.crand != 0) m["crand"] = f.crand;
       if (clear) {
         m["transmit"] = pigment(pg, pattern_space, at, Channel::Transmit);
         m["opacity"] = pigment(pg, pattern_space, at, Channel::Opacity);
       }
-    } else {
-      if (!pg->pattern.empty()) throw Unsupported(pg->where, "a patterned clear pigment on a refracting object is not supported yet");
-      if (std::abs(1 - c[3] - c[4]) > 1e-9)
-        throw Unsupported(pg->where.file.empty() ? at : pg->where,
-                          "a partly clear pigment (filter + transmit below 1) on a refracting object is not supported yet");
-      if (f.phong != 0 || f.specular != 0)
-        throw Unsupported(f.where, "highlights (phong, specular) on a clear surface are not supported yet");
-      if (!(f.fresnel && f.reflection_min == Vec3(0) && f.reflection_max == Vec3(1) && f.conserve_energy))
-        throw Unsupported(f.where, "a clear surface other than glass (reflection { 0, 1 fresnel on } "
-                                   "conserve_energy) is not supported yet");
-      const Vec3 tint = Vec3(c[0], c[1], c[2]) * c[3] + Vec3(c[4]);
-      m = {{"type", "glass"}, {"ior", interior->ior}, {"tint", rgb(tint)}};
+      if (clear && bends) {
+        if (interior->fade_distance != 0)
+          throw Unsupported(interior->where, "interior fade on a refracting surface other than glass is not supported yet");
+        m["ior"] = interior->ior;
+      }
     }
     if ((f.metallic != 0 || f.reflection_metallic != 0) && m["type"] != "phong")
       throw Unsupported(f.where, "metallic on a fresnel mirror or a glass is not supported yet");
+    if (f.crand != 0 && m["type"] != "phong")
+      throw Unsupported(f.where, "crand on a fresnel mirror or a glass is not supported yet");
     if (interior && interior->fade_distance != 0 && m["type"] == "glass") {
       if (interior->fade_power < 1000)
         throw Unsupported(interior->where, "interior fade_power below 1000 is not supported yet (glint's "
@@ -679,6 +727,7 @@ class Writer {
       m["bump"] = bump->height;
       m["bump_strength"] = bump->strength;
       m["bump_step"] = bump->step;
+      if (!bump->frame.is_null()) m["bump_frame"] = bump->frame;
     }
     return m;
   }

@@ -26,7 +26,7 @@ const char* const kMappedPatterns = "gradient, wood, marble, granite, bozo";
 const std::set<std::string>& later_patterns() {
   static const std::set<std::string> s = {
       "agate", "aoi", "average", "boxed", "bozo", "bumps", "cells", "crackle", "cylindrical", "density_file",
-      "dents", "facets", "function", "granite", "hexagon", "image_map", "image_pattern", "leopard",
+      "dents", "facets", "function", "granite", "image_map", "image_pattern", "leopard",
       "marble", "mandel", "julia", "magnet", "onion", "object", "pavement", "planar", "quilted", "radial",
       "ripples", "spherical", "spiral1", "spiral2", "spotted", "square", "tiling", "triangular", "waves", "wood",
       "wrinkles", "cubic", "slope", "pigment_pattern", "color_map", "colour_map", "pigment_map", "brick"};
@@ -111,41 +111,50 @@ std::shared_ptr<const Pigment> Parser::pigment_block() {
   return p;
 }
 
+// A block pattern's colours or pigments (checker's two, hexagon's three), each optional from the
+// first one left out, commas between them optional; what is left out keeps its default.
+void Parser::block_entries(Pigment& p) {
+  for (size_t i = 0; i < p.entries.size(); ++i) {
+    if (i > 0 && !accept(",") && !is_block_entry(peek())) break;
+    const Token& e = peek();
+    if (e.is_word("pigment")) {
+      next();
+      p.entries[i] = pigment_block();
+    } else if (is_block_entry(e)) {
+      auto entry = std::make_shared<Pigment>();
+      entry->color = color_expr();
+      p.entries[i] = entry;
+    } else if (i == 0) {
+      break;
+    } else {
+      fail_at(e, "expected the " + p.pattern + "'s colour " + std::to_string(i + 1) + ", found " + e.describe());
+    }
+  }
+}
+
+// Whether a block pattern's next colour or pigment starts here.
+bool Parser::is_block_entry(const Token& t) {
+  return t.is_word("pigment") || is_color_start(t) ||
+         (t.kind == TokenKind::Identifier && lookup(t.text) && lookup(t.text)->type == Value::Type::Color);
+}
+
 void Parser::pigment_body(Pigment& p) {
   if (peek().is_word("uv_mapping")) unsupported("uv_mapping");
   const Token first = peek();
   if (first.kind == TokenKind::Identifier && !is_color_start(first)) {
     const std::string& w = first.text;
-    if (w == "checker") {
+    if (w == "checker" || w == "hexagon") {
       next();
-      p.pattern = "checker";
-      // POV-Ray's checker defaults to blue and green.
-      auto entry = [&](const Color5& c) {
-        auto e = std::make_shared<Pigment>();
-        e->color = c;
-        return e;
-      };
-      p.entries = {entry({0, 0, 1, 0, 0}), entry({0, 1, 0, 0, 0})};
-      for (size_t i = 0; i < 2; ++i) {
-        if (i == 1 && !accept(",")) {
-          if (!is_color_start(peek()) && !peek().is_word("pigment") &&
-              !(peek().kind == TokenKind::Identifier && lookup(peek().text) &&
-                lookup(peek().text)->type == Value::Type::Color))
-            break;
-        }
-        const Token& e = peek();
-        if (e.is_word("pigment")) {
-          next();
-          p.entries[i] = pigment_block();
-        } else if (is_color_start(e) || (e.kind == TokenKind::Identifier && lookup(e.text) &&
-                                         lookup(e.text)->type == Value::Type::Color)) {
-          p.entries[i] = entry(color_expr());
-        } else if (i == 0) {
-          break;
-        } else {
-          fail_at(e, "expected the checker's second colour, found " + e.describe());
-        }
+      p.pattern = w;
+      // POV-Ray's defaults: blue and green, and red for the hexagon's third.
+      p.entries.clear();
+      const Color5 defaults[3] = {{0, 0, 1, 0, 0}, {0, 1, 0, 0, 0}, {1, 0, 0, 0, 0}};
+      for (size_t i = 0; i < (w == "checker" ? 2u : 3u); ++i) {
+        auto entry = std::make_shared<Pigment>();
+        entry->color = defaults[i];
+        p.entries.push_back(entry);
       }
+      block_entries(p);
     } else if (is_mapped_pattern(w)) {
       next();
       p.pattern = w == "spotted" ? "bozo" : w;
@@ -301,7 +310,10 @@ void Parser::finish_block(Finish& f) {
       f.refraction = float_expr();
     } else if (w == "ior") {
       f.ior = float_expr();
-    } else if (w == "crand" || w == "irid" || w == "subsurface" || w == "caustics" || w == "fade_distance" ||
+    } else if (w == "crand") {
+      f.crand = float_expr();
+      if (!(f.crand >= 0)) fail_at(k, "crand must not be negative");
+    } else if (w == "irid" || w == "subsurface" || w == "caustics" || w == "fade_distance" ||
                w == "fade_power") {
       unsupported("finish " + w);
     } else {
@@ -350,7 +362,8 @@ std::shared_ptr<const Normal> Parser::normal_block() {
   }
   const Token first = peek();
   const std::string& w = first.text;
-  if (first.kind == TokenKind::Identifier && (is_mapped_pattern(w) || w == "checker" || w == "bumps")) {
+  if (first.kind == TokenKind::Identifier &&
+      (is_mapped_pattern(w) || w == "checker" || w == "hexagon" || w == "bumps")) {
     next();
     n->pattern = Pigment{};
     n->pattern.pattern = w == "spotted" ? "bozo" : w;
@@ -362,7 +375,8 @@ std::shared_ptr<const Normal> Parser::normal_block() {
       if (n->pattern.gradient == Vec3(0)) fail_at(at, "gradient needs a direction, not <0, 0, 0>");
       accept(",");
     }
-    if (w == "checker" && peek().is_word("normal")) unsupported("a checker of normals (normal { checker normal {...} })");
+    if ((w == "checker" || w == "hexagon") && peek().is_word("normal"))
+      unsupported("a " + w + " of normals (normal { " + w + " normal {...} })");
     n->amount = starts_float(peek()) ? float_expr() : 0.5;
     given = true;
   } else if (first.kind == TokenKind::Identifier && (later_patterns().count(w) || w == "bump_map" || w == "ripples" ||

@@ -53,7 +53,7 @@ struct Finish {
   Vec3 ambient{0.1};
   Vec3 emission{0.0};
   double diffuse = 0.6, brilliance = 1, phong = 0, phong_size = 40, specular = 0, roughness = 0.05;
-  double metallic = 0;
+  double metallic = 0, crand = 0;
   Vec3 reflection_min{0.0}, reflection_max{0.0};
   bool fresnel = false, conserve_energy = false;
   double reflection_falloff = 1, reflection_exponent = 1, reflection_metallic = 0;
@@ -123,6 +123,11 @@ struct Light {
   double radius = 30, falloff = 45, tightness = 0;
   bool shadowless = false, parallel = false;
   double fade_distance = 0, fade_power = 0;
+  // area_light: a grid of size1 x size2 points spanning axis1 and axis2 (size 1 x 1: none).
+  Vec3 axis1{0.0}, axis2{0.0};
+  int size1 = 1, size2 = 1, adaptive = 100;
+  bool jitter = false, circular = false, orient = false, area_illumination = false;
+  std::shared_ptr<const Object> looks_like;  // drawn at the light, casting no shadow
   Mat4 transform{1.0};
   SourceLocation where;
 };

@@ -1,6 +1,8 @@
 #include "glint/kits/shading/whitted_shading.h"
 
 #include "glint/contract/differentials.h"
+#include "glint/kits/shading/shadow_grid.h"
+#include "glint/math/sampling.h"
 
 namespace glint {
 
@@ -11,6 +13,34 @@ void record_aov(const Hit& hit, const Ray& ray, AovSample* aov) {
   aov->albedo = hit.material ? hit.material->albedo(hit) : Color(0.0);
 }
 
+namespace {
+
+// What one shadow ray from the hit towards `to` lets through.
+Color shadow_ray(const Scene& scene, const Hit& hit, const LightSample& ls, const Vec3& to, ShadowRule rule) {
+  LightSample towards = ls;
+  towards.position = to;
+  if (rule == ShadowRule::Filtered) return scene.transmittance(hit, towards);
+  return scene.occluded(ls.infinite ? hit.spawn(ls.wi) : hit.spawn_to(to)) ? Color(0.0) : Color(1.0);
+}
+
+// The light sample of the grid's point (i, j), for area_illumination.
+LightSample grid_point_sample(const Light& light, const ShadowGrid& g, const Vec3& p, int i, int j) {
+  const Vec2 u(g.size1 > 1 ? double(i) / (g.size1 - 1) : 0.5, g.size2 > 1 ? double(j) / (g.size2 - 1) : 0.5);
+  return light.sample(p, u);
+}
+
+}  // namespace
+
+Color light_shadow(const Scene& scene, const Hit& hit, const Light& light, const LightSample& ls, ShadowRule rule) {
+  if (!light.casts_shadows()) return Color(1.0);
+  const ShadowGrid* grid = light.shadow_grid();
+  if (!grid) return shadow_ray(scene, hit, ls, ls.position, rule);
+  const Vec3 center = light.position();
+  const uint64_t seed = hash_combine(hash_point(hit.p), hash_point(center));
+  return shadow_grid_transmittance(*grid, center, hit.p, seed,
+                                   [&](const Vec3& to) { return shadow_ray(scene, hit, ls, to, rule); });
+}
+
 Color pov_direct_light(const Scene& scene, const Hit& hit, const Material& m, ShadowRule rule) {
   Color L(0.0);
   const Vec3 n = hit.facing_normal();
@@ -18,13 +48,21 @@ Color pov_direct_light(const Scene& scene, const Hit& hit, const Material& m, Sh
     const LightSample ls = light->sample(hit.p, Vec2(0.5));
     if (ls.infinite && !light->is_delta()) continue;
     if (glm::dot(n, ls.wi) < 1e-10) continue;
-    const bool shadows = light->casts_shadows();
-    const Color f = m.eval(hit, hit.wo, ls.wi, shadows ? kLobeAll : unsigned(kLobeDiffuse));
-    if (is_black(f)) continue;
-    Color visible(1.0);
-    if (shadows && rule == ShadowRule::Filtered) visible = scene.transmittance(hit, ls);
-    else if (shadows && scene.occluded(ls.infinite ? hit.spawn(ls.wi) : hit.spawn_to(ls.position))) visible = Color(0.0);
-    L += f * ls.irradiance * visible;
+    const unsigned lobes = light->casts_shadows() ? kLobeAll : unsigned(kLobeDiffuse);
+    const ShadowGrid* grid = light->shadow_grid();
+    Color lit(0.0);
+    if (grid && grid->illumination) {
+      for (int j = 0; j < grid->size2; ++j)
+        for (int i = 0; i < grid->size1; ++i) {
+          const LightSample s = grid_point_sample(*light, *grid, hit.p, i, j);
+          if (glm::dot(n, s.wi) >= 1e-10) lit += m.eval(hit, hit.wo, s.wi, lobes) * s.irradiance;
+        }
+      lit /= double(grid->size1) * grid->size2;
+    } else {
+      lit = m.eval(hit, hit.wo, ls.wi, lobes) * ls.irradiance;
+    }
+    if (is_black(lit)) continue;
+    L += lit * light_shadow(scene, hit, *light, ls, rule);
   }
   return L;
 }

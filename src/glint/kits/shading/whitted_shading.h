@@ -16,9 +16,15 @@ void record_aov(const Hit& hit, const Ray& ray, AovSample* aov);
 // opaque (a light tracer brings the light through glass as photons instead).
 enum class ShadowRule { Filtered, Opaque };
 
+// What the shadow rays of light sample ls let through to the hit, by the rule; a POV-Ray area
+// light's shadow averaged over its grid (kits/shading/shadow_grid.h). 1 for shadowless lights.
+Color light_shadow(const Scene& scene, const Hit& hit, const Light& light, const LightSample& ls, ShadowRule rule);
+
 // Light from each light at one point (an area light at its centre), POV-Ray style: shadowless
 // lights light the diffuse lobe only and cast no shadow, and an environment lights nothing
 // directly (as POV-Ray's sky_sphere: it reaches surfaces through reflection and refraction only).
+// A POV-Ray area light with area_illumination shades from each point of its grid, under the
+// one shadow factor of the grid.
 Color pov_direct_light(const Scene& scene, const Hit& hit, const Material& m, ShadowRule rule);
 
 // One delta lobe to follow: the spawned ray (carrying the pixel footprint, Igehy 1999) and what

@@ -1,6 +1,7 @@
 #include "glint/kits/texturing/bump.h"
 
 #include "glint/contract/material.h"
+#include "glint/contract/shape.h"
 #include "glint/kits/texturing/filtered_pattern.h"
 
 namespace glint {
@@ -44,6 +45,32 @@ Vec3 bump_normal(const Hit& hit, const Texture& height, double strength, double 
   return length > 0 && std::isfinite(length) ? bumped / length : n;
 }
 
+Vec3 pattern_frame_bump_normal(const Hit& hit, const Texture& height, double strength, double step,
+                               const Transform& frame) {
+  // The pattern's frame in the world: through the shape's own transform where it has one (a
+  // triangle mesh gives textures the world point itself).
+  const auto* analytic = dynamic_cast<const AnalyticShape*>(hit.shape);
+  const Transform to_world = analytic ? analytic->to_world(hit.time) * frame : frame;
+  const Vec3 facing = hit.facing_normal();
+  const Vec3 n_pattern = glm::transpose(Mat3(to_world.matrix())) * facing;
+  if (!(glm::dot(n_pattern, n_pattern) > 0)) return hit.ns;
+  // The height at the tetrahedron's corners; sum_i h_i e_i is (4/3) step times the gradient.
+  static const Vec3 corners[4] = {Vec3(1, 1, 1), Vec3(1, -1, -1), Vec3(-1, 1, -1), Vec3(-1, -1, 1)};
+  Vec3 sum(0.0);
+  for (const Vec3& c : corners) {
+    const Vec3 offset = c * (step / std::sqrt(3.0));
+    Hit moved = hit;
+    moved.p += to_world.vector(offset);
+    moved.p_object += frame.vector(offset);
+    sum += height.evaluate(moved).x * (c / std::sqrt(3.0));
+  }
+  const Vec3 tilted = glm::normalize(n_pattern) - strength * (3 / (4 * step)) * sum;
+  const Vec3 n = to_world.normal(tilted);
+  const double length = glm::length(n);
+  if (!(length > 0) || !std::isfinite(length)) return hit.ns;
+  return (hit.front_face ? 1.0 : -1.0) * n / length;  // back on the shading normal's side
+}
+
 Vec3 normal_map_normal(const Hit& hit, const Texture& map) {
   const Vec3& n = hit.ns;
   Vec3 t = hit.dpdu - glm::dot(hit.dpdu, n) * n, b;
@@ -75,7 +102,10 @@ void perturb_shading_normal(Hit& hit) {
   const NormalPerturbation* perturbation = hit.material ? hit.material->normal_perturbation() : nullptr;
   if (!perturbation) return;
   if (perturbation->normal_map) hit.ns = normal_map_normal(hit, *perturbation->normal_map);
-  if (perturbation->bump)
+  if (perturbation->bump && perturbation->bump_frame)
+    hit.ns = pattern_frame_bump_normal(hit, *perturbation->bump, perturbation->bump_strength, perturbation->bump_step,
+                                       *perturbation->bump_frame);
+  else if (perturbation->bump)
     hit.ns = bump_normal(hit, *perturbation->bump, perturbation->bump_strength, perturbation->bump_step);
   hit.ns = keep_facing_viewer(hit.ns, hit.ng, hit.wo);
 }

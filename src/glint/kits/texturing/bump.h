@@ -5,8 +5,10 @@
 
 #include "glint/contract/ray.h"
 #include "glint/contract/texture.h"
+#include "glint/math/transform.h"
 
 #include <memory>
+#include <optional>
 
 namespace glint {
 
@@ -14,6 +16,9 @@ struct NormalPerturbation {
   std::shared_ptr<const Texture> bump;  // height along the normal (channel 0), in scene units
   double bump_strength = 1;             // multiplies the height
   double bump_step = 0;                 // difference step in scene units; 0: half the pixel footprint
+  // POV-Ray's normal patterns: the frame (pattern space to object space) in which the slope is
+  // differenced in 3D and the normal tilted; bump_step is then in that frame's units.
+  std::optional<Transform> bump_frame;
   std::shared_ptr<const Texture> normal_map;  // tangent-space normal, rgb = (n + 1) / 2
 };
 
@@ -24,6 +29,13 @@ struct NormalPerturbation {
 // n' = dp'/du x dp'/dv on the side of n. Object-space textures see the step through
 // dpdu_object/dpdv_object.
 Vec3 bump_normal(const Hit& hit, const Texture& height, double strength, double step = 0);
+// POV-Ray's perturbation by a normal pattern (docs/povray_model.md section 6): the normal, turned
+// to face the viewer, moved into the pattern's frame and normalised there, tilted by -strength
+// times the height's gradient in that frame, differenced in 3D at the four corners of a
+// tetrahedron `step` from the point, and moved back. Unlike Blinn's bump, the gradient's part
+// along the normal counts, and a pattern that changes only across the surface tilts it too.
+Vec3 pattern_frame_bump_normal(const Hit& hit, const Texture& height, double strength, double step,
+                               const Transform& frame);
 // The normal a tangent-space normal map gives: the tangent from dp/du made orthogonal to the
 // shading normal, the bitangent completing a frame of the surface's handedness.
 Vec3 normal_map_normal(const Hit& hit, const Texture& map);
