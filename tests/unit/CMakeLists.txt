@@ -50,7 +50,7 @@ add_dependencies(glint_tests integrator_path integrator_distributed light_rect l
 # Procedural and solid textures, bump and normal maps.
 target_sources(glint_tests PRIVATE procedural_texture_test.cpp noise_test.cpp bump_test.cpp)
 add_dependencies(glint_tests texture_stripes texture_grid texture_brick texture_noise texture_fbm texture_turbulence
-                 texture_marble texture_wood texture_granite texture_hexagon)
+                 texture_marble texture_wood texture_granite texture_hexagon texture_shape_patterns)
 
 # Texture synthesis (texture optimisation), its cache and the synthesized texture plugin.
 target_sources(glint_tests PRIVATE texture_synthesis_test.cpp)

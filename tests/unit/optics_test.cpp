@@ -43,6 +43,16 @@ TEST(Optics, FresnelMatchesKnownValues) {
   EXPECT_NEAR(fresnel_dielectric(std::cos(ti), 1.5), (rs2 + rp) / 2, 1e-12);
 }
 
+// A hit on the plane y = 0 (normal +y), seen at deg from the normal, from outside or inside.
+Hit surface_seen_at(double deg, bool inside) {
+  Hit h;
+  h.ns = h.ng = Vec3(0, 1, 0);
+  h.front_face = !inside;
+  const double th = radians(deg);
+  h.wo = inside ? Vec3(-std::sin(th), -std::cos(th), 0) : Vec3(-std::sin(th), std::cos(th), 0);
+  return h;
+}
+
 TEST(Optics, GlassConservesEnergyAndReflectsTotallyInside) {
   auto scene = scene_from_json(R"({"camera": {"type": "pinhole"},
     "materials": {"g": {"type": "glass", "ior": 1.5}},
@@ -50,11 +60,7 @@ TEST(Optics, GlassConservesEnergyAndReflectsTotallyInside) {
   const Material* glass = scene->materials.at("g").get();
   for (double deg = 0; deg < 90; deg += 5) {
     for (bool inside : {false, true}) {
-      Hit h;
-      h.ns = h.ng = Vec3(0, 1, 0);
-      h.front_face = !inside;
-      const double th = radians(deg);
-      h.wo = inside ? Vec3(-std::sin(th), -std::cos(th), 0) : Vec3(-std::sin(th), std::cos(th), 0);
+      const Hit h = surface_seen_at(deg, inside);
       SpecularBranch b[2];
       const int n = glass->specular_branches(h, h.wo, b);
       Color total(0.0);
@@ -76,11 +82,8 @@ TEST(Optics, AClearPhongSurfaceBendsWhatItLetsThrough) {
   const Material& phong = *scene->materials.at("p");
   for (double deg : {0.0, 30.0, 45.0, 60.0, 80.0}) {
     for (bool inside : {false, true}) {
-      Hit h;
-      h.ns = h.ng = Vec3(0, 1, 0);
-      h.front_face = !inside;
+      const Hit h = surface_seen_at(deg, inside);
       const double th = radians(deg);
-      h.wo = inside ? Vec3(-std::sin(th), -std::cos(th), 0) : Vec3(-std::sin(th), std::cos(th), 0);
       SpecularBranch b[2];
       const int n = phong.specular_branches(h, h.wo, b);
       const double eta = inside ? 1.3 : 1 / 1.3;

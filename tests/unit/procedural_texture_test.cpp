@@ -191,6 +191,28 @@ TEST(ProceduralTexture, HexagonsOfSideOneTileInThreeColours) {
     }
 }
 
+TEST(ProceduralTexture, ShapePatternsFollowPovRaysDefinitions) {
+  // POV-Ray's documentation gives each as a formula; a map from 0 to 1 shows the value itself.
+  const auto value = [](const std::string& type, const Vec3& q) {
+    const auto t = make_texture(R"({"type": ")" + type + R"(", "color_map": [[0, 0], [1, 1]]})");
+    Hit hit;
+    hit.p_object = q;
+    return t->evaluate(hit).x;
+  };
+  EXPECT_NEAR(value("onion", Vec3(0, 2.3, 0)), 0.3, 1e-12);
+  EXPECT_NEAR(value("onion", Vec3(0.6, 0, 0.8)), 0.0, 1e-12);  // |q| = 1: the next shell begins
+  EXPECT_NEAR(value("spherical", Vec3(0.3, 0, 0.4)), 0.5, 1e-12);
+  EXPECT_NEAR(value("spherical", Vec3(3, 0, 0)), 0.0, 1e-12);
+  EXPECT_NEAR(value("cylindrical", Vec3(0.6, 9, 0)), 0.4, 1e-12);
+  EXPECT_NEAR(value("planar", Vec3(5, -0.25, 7)), 0.75, 1e-12);
+  EXPECT_NEAR(value("boxed", Vec3(0.1, -0.7, 0.2)), 0.3, 1e-12);
+  // radial turns from +x (0) through -z (0.25), -x (0.5) and +z (0.75).
+  EXPECT_NEAR(value("radial", Vec3(1, 3, 0)), 0.0, 1e-12);
+  EXPECT_NEAR(value("radial", Vec3(0, 0, -2)), 0.25, 1e-12);
+  EXPECT_NEAR(value("radial", Vec3(-1, 0, 0)), 0.5, 1e-12);
+  EXPECT_NEAR(value("radial", Vec3(0, 0, 1)), 0.75, 1e-12);
+}
+
 TEST(ProceduralTexture, BrickAveragesItsPointSamplesOverTheObjectSpaceBox) {
   const std::string params = R"("color1": 0, "color2": 1, "brick_size": [2, 0.7, 1.3], "mortar": 0.1)";
   const auto filtered = make_texture(R"({"type": "brick", )" + params + "}");

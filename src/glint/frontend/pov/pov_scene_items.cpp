@@ -189,11 +189,11 @@ std::shared_ptr<const Light> Parser::light_block() {
       skip_block();
     } else if (w == "area_light") {
       l->axis1 = vector_expr();
-      expect(",");
+      comma();
       l->axis2 = vector_expr();
-      expect(",");
+      comma();
       l->size1 = grid_count(w);
-      expect(",");
+      comma();
       l->size2 = grid_count(w);
     } else if (w == "adaptive") {
       const double a = float_expr();

@@ -400,6 +400,9 @@ class Writer {
       if (o.inverse) j["inverse"] = true;
       Json parts = Json::array();
       for (const auto& c : o.children) {
+        // POV-Ray gives the flat shapes a plane's inside in CSG; glint's CSG takes closed solids.
+        if (c->type == "disc" || c->type == "polygon")
+          throw Unsupported(c->where, "a " + c->type + " inside a CSG (POV-Ray takes its plane's inside) is not supported yet");
         const pov::Texture* ct = c->texture ? c->texture.get() : tex;
         const Mat4 cs = c->texture ? c->texture_to_object : glm::inverse(c->transform) * tex_space;
         const std::optional<pov::Interior> ci = c->interior ? c->interior : interior;

@@ -18,17 +18,20 @@ bool is_color_start(const Token& t) {
 // The patterns glint takes with a colour map and the wave modifiers: gradient and the noise
 // patterns (spotted is bozo under another name, in POV-Ray 3.7).
 bool is_mapped_pattern(const std::string& w) {
-  return w == "gradient" || w == "wood" || w == "marble" || w == "granite" || w == "bozo" || w == "spotted";
+  static const std::set<std::string> s = {"gradient", "wood",   "marble", "granite", "bozo",  "spotted",
+                                          "onion",    "planar", "boxed",  "radial",  "spherical", "cylindrical"};
+  return s.count(w) > 0;
 }
-const char* const kMappedPatterns = "gradient, wood, marble, granite, bozo";
+const char* const kMappedPatterns = "gradient, wood, marble, granite, bozo, onion, spherical, cylindrical, planar, "
+                                    "boxed, radial";
 
 // Patterns POV-Ray has and glint does not translate yet.
 const std::set<std::string>& later_patterns() {
   static const std::set<std::string> s = {
-      "agate", "aoi", "average", "boxed", "bozo", "bumps", "cells", "crackle", "cylindrical", "density_file",
+      "agate", "aoi", "average", "bozo", "bumps", "cells", "crackle", "density_file",
       "dents", "facets", "function", "granite", "image_map", "image_pattern", "leopard",
-      "marble", "mandel", "julia", "magnet", "onion", "object", "pavement", "planar", "quilted", "radial",
-      "ripples", "spherical", "spiral1", "spiral2", "spotted", "square", "tiling", "triangular", "waves", "wood",
+      "marble", "mandel", "julia", "magnet", "object", "pavement", "quilted",
+      "ripples", "spiral1", "spiral2", "spotted", "square", "tiling", "triangular", "waves", "wood",
       "wrinkles", "cubic", "slope", "pigment_pattern", "color_map", "colour_map", "pigment_map", "brick"};
   return s;
 }
