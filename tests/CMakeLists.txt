@@ -83,6 +83,13 @@ add_test(NAME mitsuba.cornell_box
                  ${PROJECT_SOURCE_DIR}/scenes/cornell_box.json --glint $<TARGET_FILE:glint_app>
                  --spp 256 --resolution 128x128 --max-depth 16 --threshold 0.006)
 set_tests_properties(mitsuba.cornell_box PROPERTIES LABELS slow SKIP_RETURN_CODE 77 TIMEOUT 900)
+# The same box lit by its lamp as an emitting mesh (one-sided, as Mitsuba's area emitter): area
+# sampling of emitting surfaces and the MIS weights of the rays that meet them.
+add_test(NAME mitsuba.emitting_mesh
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/compare_mitsuba.py
+                 ${CMAKE_CURRENT_SOURCE_DIR}/mitsuba/scenes/cornell_lamp.json --glint $<TARGET_FILE:glint_app>
+                 --spp 256 --resolution 128x128 --max-depth 16 --threshold 0.006)
+set_tests_properties(mitsuba.emitting_mesh PROPERTIES LABELS slow SKIP_RETURN_CODE 77 TIMEOUT 900)
 # Real glTF assets against Blender's Cycles (tests/cycles/run_assets.py): skipped without Blender.
 add_test(NAME cycles.assets COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cycles/run_assets.py)
 set_tests_properties(cycles.assets PROPERTIES LABELS slow SKIP_RETURN_CODE 77 TIMEOUT 1800

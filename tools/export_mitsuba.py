@@ -11,7 +11,8 @@ The mapping, for scenes glint's path integrator and Mitsuba's path tracer both r
   materials   phong -> diffuse with reflectance colour * diffuse (only its Lambertian term: a phong
               with highlights or reflection has no exact peer and is refused); mirror -> conductor
               "none" (perfect reflector) times tint; glass -> dielectric with int_ior = ior; diffuse ->
-              diffuse.
+              diffuse; a material's constant one-sided emission on a mesh -> an area emitter of
+              that radiance.
   lights      point (falloff inverse_square only: intensity = pi * colour, glint's point light gives
               irradiance pi * colour / d^2); rect -> rectangle with an area emitter of radiance colour
               on the side of cross(edge_u, edge_v); background -> constant environment.
@@ -111,6 +112,20 @@ def export_material(name, m):
     raise ExportError(f"material {name!r} of type {kind!r} has no Mitsuba export")
 
 
+def area_emitter(name, m):
+    """The Mitsuba area emitter of an emitting material, or None: one-sided emission only, which
+    both emit from the front face (the one the winding makes)."""
+    emission = m.get("emission")
+    if emission is None or not float(m.get("emission_strength", 1.0)):
+        return None
+    if isinstance(emission, dict):
+        raise ExportError(f"material {name!r}: textured emission is not exported")
+    if m.get("emission_two_sided", True):
+        raise ExportError(f"material {name!r}: Mitsuba's area emitters have one face; set emission_two_sided false")
+    radiance = [c * float(m.get("emission_strength", 1.0)) for c in vec3(emission)]
+    return {"type": "area", "radiance": {"type": "rgb", "value": radiance}} if any(radiance) else None
+
+
 def to_world(mi, matrix):
     return mi.ScalarTransform4f(matrix)
 
@@ -151,8 +166,10 @@ def export(scene_path, mesh_dir, max_depth=None, spp=16, mi=None, glint=None):
         mat = shape.get("material")
         if isinstance(mat, str):
             bsdf = {"type": "ref", "id": "bsdf_" + mat}
+            emitter = area_emitter(mat, scene["materials"][mat])
         elif isinstance(mat, dict):
             bsdf = export_material(f"shapes[{index}]", mat)
+            emitter = area_emitter(f"shapes[{index}]", mat)
         else:
             raise ExportError(f"shape {index} has no material")
         if "transform_end" in shape:
@@ -175,6 +192,10 @@ def export(scene_path, mesh_dir, max_depth=None, spp=16, mi=None, glint=None):
                                      "face_normals": "normals" not in shape}
         else:
             raise ExportError(f"shape {index} of type {shape['type']!r} has no Mitsuba export")
+        if emitter:
+            if shape["type"] != "mesh":
+                raise ExportError(f"shape {index}: only emitting meshes are exported (glint samples no other)")
+            out[f"shape_{index}"]["emitter"] = emitter
 
     for index, light in enumerate(scene["lights"]):
         color = vec3(light["color"])

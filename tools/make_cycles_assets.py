@@ -5,6 +5,9 @@ exporter, for tools/compare_cycles.py to render with both renderers:
   sphere_grid.glb    spheres of metallic 0 and 1 (rows) at roughness 0.1 to 1 (columns) over a
                      grey floor, with coloured bases
   dielectrics.glb    rough plastics of three colours and indices of refraction
+  emitters.glb       a warm emitting panel (emission strength 6, which the exporter writes as
+                     KHR_materials_emissive_strength) and a small blue emitting sphere over
+                     white and grey plastics
 """
 import math
 import sys
@@ -24,6 +27,14 @@ def principled(name, base, metallic, roughness, ior=1.5):
     bsdf.inputs["IOR"].default_value = ior
     # Blender's "Specular" is F0 / 0.08: 0.5 is the F0 of 0.04 that ior 1.5 gives.
     bsdf.inputs["Specular"].default_value = ((ior - 1) / (ior + 1)) ** 2 / 0.08
+    return m
+
+
+def emitter(name, colour, strength):
+    m = principled(name, (0, 0, 0), 0, 1)
+    bsdf = m.node_tree.nodes["Principled BSDF"]
+    bsdf.inputs["Emission"].default_value = (*colour, 1)
+    bsdf.inputs["Emission Strength"].default_value = strength
     return m
 
 
@@ -74,6 +85,16 @@ def main():
                                                 ((0.1, 0.2, 0.7), 2.0, 0.2))):
         sphere(((i - 1) * 1.1, 0, 0.45), principled(f"plastic {i}", base, 0, roughness, ior), radius=0.45)
     export(out / "dielectrics.glb")
+
+    bpy.ops.wm.read_factory_settings(use_empty=True)
+    floor(6, principled("floor", (0.6, 0.6, 0.6), 0, 0.7))
+    camera((0, -3.6, 2.4), (0, 0, 0.5))
+    sphere((-0.6, 0.2, 0.45), principled("white", (0.8, 0.8, 0.8), 0, 0.6), radius=0.45)
+    sphere((0.7, -0.1, 0.35), principled("grey", (0.4, 0.4, 0.4), 0, 0.3), radius=0.35)
+    sphere((0.2, -0.7, 0.15), emitter("blue lamp", (0.2, 0.4, 1.0), 4), radius=0.15)
+    bpy.ops.mesh.primitive_plane_add(size=1.2, location=(0, 0.8, 1.8), rotation=(math.radians(60), 0, 0))
+    bpy.context.active_object.data.materials.append(emitter("panel", (1.0, 0.8, 0.5), 6))
+    export(out / "emitters.glb")
 
 
 main()

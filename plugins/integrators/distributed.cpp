@@ -58,7 +58,7 @@ class Distributed final : public SamplingIntegrator {
     const Material* m = hit.material;
     if (!m) return Color(0.0);
 
-    Color L = m->ambient(hit) * scene.ambient_light;
+    Color L = m->ambient(hit) * scene.ambient_light + emission_seen(scene, hit, arrival.pdf, arrival.from);
     const bool lobes_traced = traces_lobes(*m);
     if (m->lobes() & (kLobeDiffuse | kLobeGlossy)) L += direct_light(scene, hit, *m, lobes_traced, sampler);
 

@@ -81,7 +81,7 @@ class LightTracer final : public SamplingIntegrator {
     const Material* m = hit.material;
     if (!m) return Color(0.0);
 
-    Color L = m->ambient(hit) * scene.ambient_light;
+    Color L = m->ambient(hit) * scene.ambient_light + m->emitted(hit);
     if (m->lobes() & (kLobeDiffuse | kLobeGlossy))
       L += pov_direct_light(scene, hit, *m, filtered_shadows_ ? ShadowRule::Filtered : ShadowRule::Opaque) +
            caustic(hit, *m);

@@ -47,6 +47,7 @@ class PathTracer final : public SamplingIntegrator {
         L += beta * escaped(scene, ray, delta_ray ? 0.0 : bsdf_pdf, from);
         break;
       }
+      L += beta * emission_seen(scene, hit, delta_ray ? 0.0 : bsdf_pdf, from);
       const Material* m = hit.material;
       if (depth == 0 && aov) {
         aov->depth = hit.t * glm::length(ray.direction);

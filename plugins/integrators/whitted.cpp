@@ -32,7 +32,7 @@ class Whitted final : public SamplingIntegrator {
     const Material* m = hit.material;
     if (!m) return Color(0.0);
 
-    Color L = m->ambient(hit) * scene.ambient_light;
+    Color L = m->ambient(hit) * scene.ambient_light + m->emitted(hit);
     if (m->lobes() & (kLobeDiffuse | kLobeGlossy)) L += pov_direct_light(scene, hit, *m, ShadowRule::Filtered);
     add_specular_continuations(L, hit, ray, *m, weight, limits_, [&](const Ray& next, double w) {
       return trace(scene, next, depth + 1, w, budget, sampler, nullptr);

@@ -228,10 +228,15 @@ TEST_F(GltfSceneTest, MaterialsMapToPrincipledOrGlass) {
        {"extensions", {{"KHR_materials_transmission", {{"transmissionFactor", 0.8}}}}}},
       {{"name", "brushed"},
        {"pbrMetallicRoughness", pbr({0.6, 0.3, 0.3, 1}, 1, 1)},
-       {"emissiveFactor", {1, 0, 0}}},
+       {"emissiveFactor", {1, 0.5, 0}},
+       {"extensions", {{"KHR_materials_emissive_strength", {{"emissiveStrength", 4}}}}}},
       {{"name", "textured"},
        {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}, {"baseColorFactor", {0.5, 0.5, 1, 1}},
-                                 {"metallicRoughnessTexture", {{"index", 1}}}}}},
+                                 {"metallicRoughnessTexture", {{"index", 1}}}}},
+       {"normalTexture", {{"index", 1}, {"scale", 0.5}}},
+       {"emissiveFactor", {1, 1, 1}},
+       {"emissiveTexture", {{"index", 0}}},
+       {"doubleSided", true}},
       {{"name", "embedded"},
        {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 2}}}, {"baseColorFactor", {0.2, 0.3, 0.4, 1}}}}}};
   const Json textures = {
@@ -255,6 +260,17 @@ TEST_F(GltfSceneTest, MaterialsMapToPrincipledOrGlass) {
   EXPECT_EQ(m["glass"]["ior"], 1.5);  // KHR_materials_ior's default
   EXPECT_EQ(m["glass"]["tint"], Json({0.9, 1, 0.9}));
   EXPECT_EQ(m["brushed"]["roughness"], 1);
+  // Emission: the factor times KHR_materials_emissive_strength, from the front face of a
+  // single-sided material; a texture (sRGB) from both faces of a double-sided one.
+  EXPECT_EQ(m["brushed"]["emission"], Json({1, 0.5, 0}));
+  EXPECT_EQ(m["brushed"]["emission_strength"], 4);
+  EXPECT_EQ(m["brushed"]["emission_two_sided"], false);
+  EXPECT_EQ(m["textured"]["emission"], Json({{"type", "image"}, {"file", "chart one.png"}, {"colorspace", "sRGB"},
+                                            {"wrap", "clamp"}}));
+  EXPECT_FALSE(m["textured"].contains("emission_two_sided"));
+  // The normal texture, read as data, with its scale.
+  EXPECT_EQ(m["textured"]["normal_map"], Json({{"type", "image"}, {"file", "mr.png"}, {"colorspace", "raw"}}));
+  EXPECT_EQ(m["textured"]["normal_scale"], 0.5);
   // A texture beside the file: an sRGB image times the factor, the URI decoded, the sampler's wrap;
   // the packed metallic-roughness texture read as data. glTF's defaults: metallic 1, roughness 1.
   EXPECT_EQ(m["textured"]["base_color"], Json({{"type", "image"}, {"file", "chart one.png"}, {"colorspace", "sRGB"},
@@ -268,9 +284,8 @@ TEST_F(GltfSceneTest, MaterialsMapToPrincipledOrGlass) {
   // Each shape names its primitive's material.
   EXPECT_EQ(g.document->root()["shapes"][1]["material"], "chrome");
   // One warning per topic, not per material.
-  ASSERT_EQ(g.warnings.size(), 2u);
-  EXPECT_NE(g.warnings[0].find("emission is not rendered"), std::string::npos) << g.warnings[0];
-  EXPECT_NE(g.warnings[1].find("it has no lights"), std::string::npos) << g.warnings[1];
+  ASSERT_EQ(g.warnings.size(), 1u);
+  EXPECT_NE(g.warnings[0].find("it has no lights"), std::string::npos) << g.warnings[0];
 }
 
 TEST_F(GltfSceneTest, SpecularGlossinessIsADielectricOfThatF0) {

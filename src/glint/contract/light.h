@@ -9,6 +9,7 @@
 namespace glint {
 
 class Scene;
+class Shape;
 
 // Light arriving at a point from one light sample.
 struct LightSample {
@@ -59,6 +60,10 @@ class Light : public Object {
   virtual bool intersect(const Ray& /*ray*/, double /*tmax*/, double& /*t*/, Color& /*radiance*/) const {
     return false;
   }
+  // Lights that are shapes of the scene (emitting surfaces, which rays find as geometry): the
+  // shape, and the solid-angle density with which sample(p, .) picks the point a ray from p met.
+  virtual const Shape* emitting_shape() const { return nullptr; }
+  virtual double pdf_at(const Vec3& /*p*/, const Hit& /*on_light*/) const { return 0.0; }
   // Radiance arriving along a ray that leaves the scene (environment lights); 0 for others.
   virtual Color escaped(const Ray& /*ray*/) const { return Color(0.0); }
   // A photon: a ray leaving the light and its power. false where the light cannot emit photons

@@ -1,5 +1,6 @@
 #include "glint/contract/material.h"
 
+#include "glint/contract/texture.h"
 #include "glint/kits/texturing/bump.h"
 #include "glint/math/sampling.h"
 
@@ -18,14 +19,34 @@ std::vector<ParamSpec> Material::base_params() {
        "times the slope in that frame"},
       {"normal_map", ParamType::Texture, Default::none(),
        "Tangent-space normal map: rgb = (n + 1) / 2 in the frame of dp/du and the normal"},
+      {"normal_scale", ParamType::Float, 1.0,
+       "Multiplies the normal map's tangent components (glTF's normalTexture.scale)"},
+      {"emission", ParamType::Texture, Default::none(),
+       "Radiance emitted (linear RGB); the shape becomes an area light"},
+      {"emission_strength", ParamType::Float, 1.0, "Multiplies the emission", Range::non_negative()},
+      {"emission_two_sided", ParamType::Bool, true,
+       "Emit from both faces; false: from the front only, the side the geometric normal points to"},
   };
 }
 
+Color Material::emitted(const Hit& hit) const {
+  if (!emission_ || (!emission_two_sided_ && !hit.front_face)) return Color(0.0);
+  return emission_->evaluate(hit) * emission_strength_;
+}
+
 void Material::apply_base_params(const Params& p) {
+  if (p.has("emission") && p.get_float("emission_strength") > 0) {
+    emission_ = p.get_texture("emission");
+    emission_strength_ = p.get_float("emission_strength");
+    emission_two_sided_ = p.get_bool("emission_two_sided");
+    // A constant black emission emits nothing: no light is made of it.
+    if (const auto* c = dynamic_cast<const ConstantTexture*>(emission_.get()); c && is_black(c->color())) emission_.reset();
+  }
   if (!p.has("bump") && !p.has("normal_map")) return;
   auto perturbation = std::make_shared<NormalPerturbation>();
   if (p.has("bump")) perturbation->bump = p.get_texture("bump");
   if (p.has("normal_map")) perturbation->normal_map = p.get_texture("normal_map");
+  perturbation->normal_scale = p.get_float("normal_scale");
   perturbation->bump_strength = p.get_float("bump_strength");
   if (p.has("bump_step")) perturbation->bump_step = p.get_float("bump_step");
   if (p.has("bump_frame")) {

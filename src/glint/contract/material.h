@@ -14,6 +14,7 @@
 namespace glint {
 
 struct NormalPerturbation;  // glint/kits/texturing/bump.h
+class Texture;
 
 enum Lobe : unsigned {
   kLobeNone = 0,
@@ -70,7 +71,15 @@ class Material : public Object {
   // The surface's colour, for the albedo AOV.
   virtual Color albedo(const Hit&) const { return Color(0.0); }
 
-  // The parameters every material has (bump, bump_strength, normal_map): the registry adds them to
+  // Radiance the surface emits at the hit towards wo, the same in every direction: from both faces
+  // (as Cycles' emission), or from the front only (the side ng points to: glTF's single-sided
+  // materials, Mitsuba's and pbrt's area lights); black for a material that does not emit. Shapes
+  // of an emitting material are lights (kits/shading/surface_emitter.h).
+  Color emitted(const Hit& hit) const;
+  bool emits() const { return emission_ != nullptr; }
+  bool emits_from_both_faces() const { return emission_two_sided_; }
+
+  // The parameters every material has (bump, normal_map, emission, ...): the registry adds them to
   // each material's schema and calls apply_base_params after the factory; Scene::intersect
   // applies the perturbation to the shading normal once per hit, for every integrator.
   static std::vector<ParamSpec> base_params();
@@ -80,6 +89,9 @@ class Material : public Object {
 
  private:
   std::shared_ptr<const NormalPerturbation> perturbation_;
+  std::shared_ptr<const Texture> emission_;  // null: no emission
+  double emission_strength_ = 1;
+  bool emission_two_sided_ = true;
 };
 
 // A material with delta lobes only (mirrors, clear dielectrics): nothing to evaluate or sample

@@ -32,6 +32,13 @@ class Shape : public Object {
   // (when it has them)}; an instance's placements {"placements": [row-major 4x4 each], "parts":
   // [each part's geometry]}. null for analytic shapes.
   virtual Json geometry_json() const { return nullptr; }
+  // Emitting shapes are lights sampled by area (kits/shading/surface_emitter.h). A shape that can
+  // be sampled so prepares for it (once, before rendering) and returns true; sample_surface then
+  // gives a point uniform in area over the whole surface, as a full hit (normals, uv, object-space
+  // point; wo and t unset), at shutter open.
+  virtual bool prepare_surface_sampling() { return false; }
+  virtual double surface_area() const { return 0; }
+  virtual void sample_surface(const Vec2& /*u*/, Hit& /*hit*/) const {}
   // Whether any surface of the shape transmits light (shadow rays then walk through it).
   virtual bool transparent() const;
   // Composites whose parts carry their own materials need none of their own.

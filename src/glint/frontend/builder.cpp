@@ -4,6 +4,7 @@
 #include "glint/contract/plugin.h"
 #include "glint/contract/suggestion.h"
 #include "glint/frontend/gltf_scene.h"
+#include "glint/kits/shading/surface_emitter.h"
 #include "glint/render/signature.h"
 
 #include <algorithm>
@@ -306,6 +307,7 @@ std::unique_ptr<Scene> build_scene(const SceneDescription& d, const Registry& re
   auto integrator_object = registry.create<Integrator>(integrator, &context);
   scene->set_integrator(integrator_object);
 
+  std::vector<std::shared_ptr<Light>> emitters;
   for (const Node& n : d.shapes) {
     auto shape = context.shape(n);
     if (const Bounds3 b = shape->bounds(); !b.empty() && (beyond_float_range(b.lo) || beyond_float_range(b.hi)))
@@ -313,10 +315,19 @@ std::unique_ptr<Scene> build_scene(const SceneDescription& d, const Registry& re
              "Embree's float geometry holds");
     if (!shape->material() && !shape->has_part_materials())
       context.warn(n.location(), "shape has no \"material\"; it renders black");
+    // A shape of an emitting material is an area light too, where it can be sampled by area.
+    if (shape->material() && shape->material()->emits()) {
+      if (!shape->has_motion() && shape->prepare_surface_sampling())
+        emitters.push_back(std::make_shared<SurfaceEmitter>(*shape));
+      else
+        context.warn(n.location(), "rays see this shape's emission, but it lights nothing by light sampling: only "
+                                   "meshes at rest are sampled by area");
+    }
     scene->add_shape(std::move(shape));
   }
   for (const Node& n : d.lights) scene->add_light(registry.create<Light>(n, &context));
-  if (d.lights.empty()) context.warn(d.camera.location(), "the scene has no lights");
+  for (auto& emitter : emitters) scene->add_light(std::move(emitter));
+  if (scene->lights().empty()) context.warn(d.camera.location(), "the scene has no lights");
 
   scene->finalize();
   const SourceLocation integrator_at =

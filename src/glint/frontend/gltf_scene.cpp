@@ -123,9 +123,10 @@ class Translator {
   // An extension the file requires that glint does not render is an error naming it; one it only
   // uses is a warning, once for them all (glTF 2.0, 3.12).
   void check_extensions() {
-    static const std::set<std::string> kRendered = {"KHR_lights_punctual", "KHR_materials_ior",
-                                                    "KHR_materials_pbrSpecularGlossiness", "KHR_materials_specular",
-                                                    "KHR_materials_transmission", "KHR_texture_transform"};
+    static const std::set<std::string> kRendered = {
+        "KHR_lights_punctual",      "KHR_materials_emissive_strength",     "KHR_materials_ior",
+        "KHR_materials_specular",   "KHR_materials_pbrSpecularGlossiness", "KHR_materials_transmission",
+        "KHR_texture_transform"};
     for (const std::string& e : model_.extensionsRequired)
       if (!kRendered.count(e)) fail("", "requires the extension " + e + ", which glint does not support");
     std::string ignored;
@@ -239,18 +240,36 @@ class Translator {
   }
 
   // glTF's metallic-roughness model is glint's principled material, parameter for parameter
-  // (docs/gltf.md); transmission is still glass.
+  // (docs/gltf.md); transmission is still glass. Emission and the normal texture are parameters
+  // every glint material has, so they go on whichever the model becomes.
   Json map_material(const tinygltf::Material& m, const std::string& element) {
+    if (m.occlusionTexture.index >= 0)
+      warn_once("occlusion", element, "occlusion textures are ignored: the renderer traces the occlusion they bake");
+    if (m.alphaMode == "MASK" || m.alphaMode == "BLEND")
+      warn_once("alpha", element, "alphaMode " + m.alphaMode + " is not rendered; surfaces are opaque");
+    Json out = map_model(m, element);
+    const auto& e = m.emissiveFactor;
+    const bool emissive = std::any_of(e.begin(), e.end(), [](double v) { return v != 0; });
+    if (emissive && e.size() == 3) {
+      out["emission"] = texture_or(m.emissiveTexture, Json::array({e[0], e[1], e[2]}), "sRGB", element);
+      out["emission_strength"] = extension_number(m.extensions, "KHR_materials_emissive_strength", "emissiveStrength", 1);
+      if (!m.doubleSided) out["emission_two_sided"] = false;  // its back faces are not there to see
+    }
+    if (m.normalTexture.index >= 0) {
+      tinygltf::TextureInfo normal;
+      normal.index = m.normalTexture.index;
+      normal.texCoord = m.normalTexture.texCoord;
+      normal.extensions = m.normalTexture.extensions;
+      out["normal_map"] = texture_or(normal, 1.0, "raw", element);
+      if (m.normalTexture.scale != 1) out["normal_scale"] = m.normalTexture.scale;
+    }
+    return out;
+  }
+
+  Json map_model(const tinygltf::Material& m, const std::string& element) {
     const auto& pbr = m.pbrMetallicRoughness;
     const auto& f = pbr.baseColorFactor;
     const Json factor = f.size() >= 3 ? Json::array({f[0], f[1], f[2]}) : Json::array({1.0, 1.0, 1.0});
-    if (m.normalTexture.index >= 0 || m.occlusionTexture.index >= 0)
-      warn_once("textures", element, "normal and occlusion textures are not mapped; ignored");
-    const bool emissive = std::any_of(m.emissiveFactor.begin(), m.emissiveFactor.end(), [](double e) { return e != 0; });
-    if (emissive || m.emissiveTexture.index >= 0) warn_once("emissive", element, "emission is not rendered; ignored");
-    if (m.alphaMode == "MASK" || m.alphaMode == "BLEND")
-      warn_once("alpha", element, "alphaMode " + m.alphaMode + " is not rendered; surfaces are opaque");
-
     const double ior = extension_number(m.extensions, "KHR_materials_ior", "ior", 1.5);
     const double transmission = extension_number(m.extensions, "KHR_materials_transmission", "transmissionFactor", 0);
     if (transmission >= 0.5) return {{"type", "glass"}, {"ior", ior}, {"tint", factor}};

@@ -13,7 +13,10 @@ void Scene::finalize() {
     if (shape->transparent()) has_transparency_ = true;
   }
   accel_.commit();
-  for (const auto& light : lights_) light->preprocess(*this);
+  for (const auto& light : lights_) {
+    light->preprocess(*this);
+    if (const Shape* s = light->emitting_shape()) emitters_[s] = light.get();
+  }
   // Environment lights are the non-delta lights whose samples lie at infinity (as the transport
   // signature tells them apart from area lights).
   environment_lights_.clear();

@@ -15,6 +15,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace glint {
@@ -56,6 +57,12 @@ class Scene {
   // The probability choose_light gives this light (0 for a light not in the scene), for MIS.
   double light_probability(const Light* light) const;
 
+  // The light an emitting shape is (SurfaceEmitter); null for a shape no light samples.
+  const Light* emitter_of(const Shape* shape) const {
+    const auto it = emitters_.find(shape);
+    return it == emitters_.end() ? nullptr : it->second;
+  }
+
   const Camera& camera() const { return *camera_; }
   const Integrator& integrator() const { return *integrator_; }
   const std::vector<std::shared_ptr<Light>>& lights() const { return lights_; }
@@ -91,6 +98,7 @@ class Scene {
   Accel accel_;
   bool has_transparency_ = false;
   std::vector<const Light*> environment_lights_;  // non-delta lights at infinity
+  std::unordered_map<const Shape*, const Light*> emitters_;
   std::vector<double> light_cdf_;  // of choose_light; light_cdf_[i] = P(index <= i)
 };
 

@@ -22,7 +22,10 @@ std::string quoted_name(const Shape& s, size_t index) {
   if (!s.name().empty()) return "\"" + s.name() + "\"";
   return s.plugin_name() + " #" + std::to_string(index);
 }
-std::string light_name(const Light& l, size_t index) { return l.plugin_name() + " light #" + std::to_string(index); }
+std::string light_name(const Light& l, size_t index) {
+  if (const Shape* s = l.emitting_shape()) return "emitting " + s->plugin_name() + " " + quoted_name(*s, index);
+  return l.plugin_name() + " light #" + std::to_string(index);
+}
 
 std::string join(const std::vector<std::string>& parts, const std::string& sep) {
   std::string out;

@@ -3,6 +3,8 @@
 #include "glint/contract/build_context.h"
 #include "glint/render/accel.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include "glint/contract/differentials.h"
 
@@ -184,6 +186,43 @@ void TriangleMesh::fill_hit(const Ray& ray, const RawHit& raw, Hit& hit) const {
   } else {
     hit.dndu = hit.dndv = Vec3(0.0);
   }
+}
+
+bool TriangleMesh::prepare_surface_sampling() {
+  std::vector<double> areas(triangle_count());
+  area_ = 0;
+  for (size_t i = 0; i < areas.size(); ++i) {
+    const uint32_t* tri = &indices_[3 * i];
+    areas[i] = 0.5 * glm::length(glm::cross(vertex(tri[1]) - vertex(tri[0]), vertex(tri[2]) - vertex(tri[0])));
+    area_ += areas[i];
+  }
+  if (!(area_ > 0) || !std::isfinite(area_)) return false;
+  triangle_by_area_ = Distribution1D(std::move(areas));
+  return true;
+}
+
+// A triangle in proportion to its area by u.x, whose place within the triangle's bin is uniform
+// again and, with u.y, picks a point uniform in the triangle (pbrt-v4's SampleUniformTriangle by
+// square root). The hit is then filled as a ray along the normal would fill it.
+void TriangleMesh::sample_surface(const Vec2& u, Hit& hit) const {
+  int bin = 0;
+  const double x = triangle_by_area_.sample(u.x, nullptr, &bin);
+  const double u0 = std::clamp(x * triangle_by_area_.size() - bin, 0.0, 1.0), r = std::sqrt(u0);
+  const double b1 = r * (1.0 - u.y), b2 = r * u.y;
+  const uint32_t* tri = &indices_[size_t(bin) * 3];
+  const Vec3 v0 = vertex(tri[0]), v1 = vertex(tri[1]), v2 = vertex(tri[2]);
+  const Vec3 q = (1.0 - b1 - b2) * v0 + b1 * v1 + b2 * v2;
+  const Vec3 n = glm::normalize(glm::cross(v1 - v0, v2 - v0));
+  Ray ray;
+  ray.origin = q + n;
+  ray.direction = -n;
+  RawHit raw;
+  raw.primitive = unsigned(bin);
+  raw.t = 1;
+  raw.uv = Vec2(b1, b2);
+  fill_hit(ray, raw, hit);
+  hit.shape = this;
+  hit.material = material();
 }
 
 std::string TriangleMesh::summary() const {

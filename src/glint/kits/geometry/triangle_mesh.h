@@ -5,6 +5,7 @@
 
 #include "glint/contract/params.h"
 #include "glint/contract/shape.h"
+#include "glint/math/distribution.h"
 #include "glint/kits/geometry/mesh_data.h"
 
 namespace glint {
@@ -27,6 +28,9 @@ class TriangleMesh : public Shape {
   // puts them, with time steps in between for a mesh that turns.
   void set_motion(const Transform& start, const Transform& end) override;
   bool has_motion() const override { return !step_positions_.empty(); }
+  bool prepare_surface_sampling() override;
+  double surface_area() const override { return area_; }
+  void sample_surface(const Vec2& u, Hit& hit) const override;
 
  private:
   Vec3 vertex(uint32_t i) const { return Vec3(positions_[3 * i], positions_[3 * i + 1], positions_[3 * i + 2]); }
@@ -44,6 +48,8 @@ class TriangleMesh : public Shape {
   std::vector<std::vector<Vec3>> step_normals_;
   std::vector<Vec2> uvs_;
   Bounds3 bounds_;
+  Distribution1D triangle_by_area_;  // for sample_surface, once prepared
+  double area_ = 0;
 };
 
 }  // namespace glint

@@ -2,6 +2,7 @@
 // distributed and path integrators share.
 #pragma once
 
+#include "glint/contract/material.h"
 #include "glint/math/math.h"
 #include "glint/render/scene.h"
 
@@ -43,6 +44,18 @@ inline Color escaped(const Scene& scene, const Ray& ray, double bsdf_pdf, const 
     if (!is_black(e)) L -= (1 - power_heuristic(bsdf_pdf, light->pdf(from, dir))) * e;
   }
   return glm::max(L, Color(0.0));
+}
+
+// The radiance an emitting surface sends back along the ray that met it at `hit`, weighted against
+// sampling that surface as a light (SurfaceEmitter) for a ray drawn with solid-angle density
+// bsdf_pdf at `from`; 0 for a camera ray or a delta lobe (full weight), and full weight for an
+// emitting shape no light samples.
+inline Color emission_seen(const Scene& scene, const Hit& hit, double bsdf_pdf, const Vec3& from) {
+  if (!hit.material || !hit.material->emits()) return Color(0.0);
+  const Color le = hit.material->emitted(hit);
+  if (!(bsdf_pdf > 0)) return le;
+  const Light* light = scene.emitter_of(hit.shape);
+  return light ? le * power_heuristic(bsdf_pdf, light->pdf_at(from, hit)) : le;
 }
 
 }  // namespace glint

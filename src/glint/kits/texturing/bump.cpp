@@ -71,7 +71,7 @@ Vec3 pattern_frame_bump_normal(const Hit& hit, const Texture& height, double str
   return (hit.front_face ? 1.0 : -1.0) * n / length;  // back on the shading normal's side
 }
 
-Vec3 normal_map_normal(const Hit& hit, const Texture& map) {
+Vec3 normal_map_normal(const Hit& hit, const Texture& map, double scale) {
   const Vec3& n = hit.ns;
   Vec3 t = hit.dpdu - glm::dot(hit.dpdu, n) * n, b;
   if (glm::dot(t, t) > 0) {
@@ -82,7 +82,7 @@ Vec3 normal_map_normal(const Hit& hit, const Texture& map) {
     orthonormal_basis(n, t, b);
   }
   const Vec3 c = 2.0 * map.evaluate(hit) - 1.0;
-  const Vec3 mapped = c.x * t + c.y * b + c.z * n;
+  const Vec3 mapped = scale * (c.x * t + c.y * b) + c.z * n;
   const double length = glm::length(mapped);
   return length > 0 && std::isfinite(length) ? mapped / length : n;
 }
@@ -101,7 +101,7 @@ Vec3 keep_facing_viewer(const Vec3& n, const Vec3& ng, const Vec3& wo) {
 void perturb_shading_normal(Hit& hit) {
   const NormalPerturbation* perturbation = hit.material ? hit.material->normal_perturbation() : nullptr;
   if (!perturbation) return;
-  if (perturbation->normal_map) hit.ns = normal_map_normal(hit, *perturbation->normal_map);
+  if (perturbation->normal_map) hit.ns = normal_map_normal(hit, *perturbation->normal_map, perturbation->normal_scale);
   if (perturbation->bump && perturbation->bump_frame)
     hit.ns = pattern_frame_bump_normal(hit, *perturbation->bump, perturbation->bump_strength, perturbation->bump_step,
                                        *perturbation->bump_frame);

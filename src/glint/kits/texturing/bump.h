@@ -20,6 +20,7 @@ struct NormalPerturbation {
   // differenced in 3D and the normal tilted; bump_step is then in that frame's units.
   std::optional<Transform> bump_frame;
   std::shared_ptr<const Texture> normal_map;  // tangent-space normal, rgb = (n + 1) / 2
+  double normal_scale = 1;                    // multiplies the map's tangent components
 };
 
 // The shading normal of the displaced surface p + s h(u, v) n (Blinn): with h_u, h_v central
@@ -37,8 +38,9 @@ Vec3 bump_normal(const Hit& hit, const Texture& height, double strength, double 
 Vec3 pattern_frame_bump_normal(const Hit& hit, const Texture& height, double strength, double step,
                                const Transform& frame);
 // The normal a tangent-space normal map gives: the tangent from dp/du made orthogonal to the
-// shading normal, the bitangent completing a frame of the surface's handedness.
-Vec3 normal_map_normal(const Hit& hit, const Texture& map);
+// shading normal, the bitangent completing a frame of the surface's handedness; scale multiplies
+// the tangent components (glTF's normalTexture.scale).
+Vec3 normal_map_normal(const Hit& hit, const Texture& map, double scale = 1);
 // n (on ng's side, unit) bent so that, turned to face wo, it faces the viewer and stays on the
 // geometric side the viewer is on, each by at least a small margin.
 Vec3 keep_facing_viewer(const Vec3& n, const Vec3& ng, const Vec3& wo);
