@@ -221,6 +221,8 @@ def export(scene_path, mesh_dir, max_depth=None, spp=16, mi=None, glint=None):
         else:
             raise ExportError(f"light {index} of type {light['type']!r} has no Mitsuba export")
 
+    if scene.get("fog"):
+        raise ExportError("POV-Ray's fog has no Mitsuba peer")
     background = vec3(scene["background"])
     if any(background):
         out["environment"] = {"type": "constant", "radiance": {"type": "rgb", "value": background}}

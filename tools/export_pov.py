@@ -735,6 +735,19 @@ def global_light_transport(ip, features, ctx):
     return out
 
 
+def fog_text(layers):
+    """glint's fog layers as POV-Ray fog blocks (the same model: docs/povray_model.md section 8, "Fog")."""
+    out = []
+    for f in layers:
+        c = f["color"]
+        items = [f"color rgbft {vec([c[0], c[1], c[2], f['filter'], f['transmit']])}", f"distance {num(f['distance'])}"]
+        if f["type"] == "ground":
+            items += ["fog_type 2", f"fog_offset {num(f['offset'])}", f"fog_alt {num(f['altitude'])}",
+                      f"up {vec(mirror(f['up']))}"]
+        out.append("fog { " + " ".join(items) + " }")
+    return out
+
+
 def export(scene_path, width=None, height=None, glint=None, asset_dir=None):
     """The .pov text of a glint scene. Files it needs beside it (synthesized textures) are
     written into asset_dir."""
@@ -759,7 +772,7 @@ def export(scene_path, width=None, height=None, glint=None, asset_dir=None):
            "#version 3.7;",
            f"global_settings {{ assumed_gamma 1.0 max_trace_level {max_depth} adc_bailout {num(cutoff)} "
            f"ambient_light {rgb(ambient)}{transport} }}",
-           background_text(background, scene["lights"], ctx), ""]
+           background_text(background, scene["lights"], ctx)] + fog_text(scene.get("fog", [])) + [""]
     description = read_description(scene_path)
     if description:
         out.insert(1, "// " + description.replace("\n", " "))

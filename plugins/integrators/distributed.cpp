@@ -52,11 +52,11 @@ class Distributed final : public SamplingIntegrator {
     Color le;
     const Light* light = nullptr;
     if (scene.intersect_light(ray, found ? hit.t : ray.tmax, t_light, le, &light))
-      return le * arrival.weight(*light, dir);
-    if (!found) return escaped(scene, ray, arrival.pdf, arrival.from);
+      return scene.through_fog(ray, t_light, le * arrival.weight(*light, dir));
+    if (!found) return scene.through_fog(ray, kInfinity, escaped(scene, ray, arrival.pdf, arrival.from));
     record_aov(hit, ray, aov);
     const Material* m = hit.material;
-    if (!m) return Color(0.0);
+    if (!m) return scene.through_fog(ray, hit, Color(0.0));
 
     Color L = m->ambient(hit) * scene.ambient_light + emission_seen(scene, hit, arrival.pdf, arrival.from);
     const bool lobes_traced = traces_lobes(*m);
@@ -75,7 +75,7 @@ class Distributed final : public SamplingIntegrator {
     add_specular_continuations(L, hit, ray, *m, weight, limits_, [&](const Ray& next, double w) {
       return trace(scene, next, Arrival{}, depth + 1, w, budget, sampler, nullptr);
     });
-    return L;
+    return scene.through_fog(ray, hit, L);
   }
 
   // One sample of every light (delta lights at their one point), through POV-Ray's shadow rule.

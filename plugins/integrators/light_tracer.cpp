@@ -76,10 +76,10 @@ class LightTracer final : public SamplingIntegrator {
               AovSample* aov) const {
     if (!limits_.admit(depth, weight, budget)) return Color(0.0);
     Hit hit;
-    if (!scene.intersect(ray, hit)) return scene.escaped(ray);  // the environment, or the background
+    if (!scene.intersect(ray, hit)) return scene.through_fog(ray, kInfinity, scene.escaped(ray));
     record_aov(hit, ray, aov);
     const Material* m = hit.material;
-    if (!m) return Color(0.0);
+    if (!m) return scene.through_fog(ray, hit, Color(0.0));
 
     Color L = m->ambient(hit) * scene.ambient_light + m->emitted(hit);
     if (m->lobes() & (kLobeDiffuse | kLobeGlossy))
@@ -88,7 +88,7 @@ class LightTracer final : public SamplingIntegrator {
     add_specular_continuations(L, hit, ray, *m, weight, limits_, [&](const Ray& next, double w) {
       return trace(scene, next, depth + 1, w, budget, sampler, nullptr);
     });
-    return L;
+    return scene.through_fog(ray, hit, L);
   }
 
   // The photons' radiance towards wo: Material::eval includes the cosine at wi, the photons'

@@ -39,7 +39,14 @@ class PathTracer final : public SamplingIntegrator {
       double t_light = 0;
       Color le;
       const Light* light = nullptr;
-      if (scene.intersect_light(ray, found ? hit.t : ray.tmax, t_light, le, &light)) {
+      const bool met_light = scene.intersect_light(ray, found ? hit.t : ray.tmax, t_light, le, &light);
+      if (!scene.fog.empty() && !(found && !met_light && Scene::fog_free(hit))) {  // what the segment's fog adds, and what it leaves of the rest
+        const FogBlend f = scene.fog.over(ray.origin, dir, (met_light ? t_light : found ? hit.t : kInfinity) *
+                                                               glm::length(ray.direction));
+        L += beta * f.add;
+        beta *= f.multiply;
+      }
+      if (met_light) {
         L += beta * le * (delta_ray ? 1.0 : power_heuristic(bsdf_pdf, light->pdf(from, dir)));
         break;
       }

@@ -27,17 +27,17 @@ class Whitted final : public SamplingIntegrator {
               AovSample* aov) const {
     if (!limits_.admit(depth, weight, budget)) return Color(0.0);
     Hit hit;
-    if (!scene.intersect(ray, hit)) return scene.escaped(ray);  // the background or the environment
+    if (!scene.intersect(ray, hit)) return scene.through_fog(ray, kInfinity, scene.escaped(ray));
     record_aov(hit, ray, aov);
     const Material* m = hit.material;
-    if (!m) return Color(0.0);
+    if (!m) return scene.through_fog(ray, hit, Color(0.0));
 
     Color L = m->ambient(hit) * scene.ambient_light + m->emitted(hit);
     if (m->lobes() & (kLobeDiffuse | kLobeGlossy)) L += pov_direct_light(scene, hit, *m, ShadowRule::Filtered);
     add_specular_continuations(L, hit, ray, *m, weight, limits_, [&](const Ray& next, double w) {
       return trace(scene, next, depth + 1, w, budget, sampler, nullptr);
     });
-    return L;
+    return scene.through_fog(ray, hit, L);
   }
 
   RayTreeLimits limits_;

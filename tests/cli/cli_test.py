@@ -249,13 +249,14 @@ class Output(TempDirTest):
 
 
 class Commands(TempDirTest):
-    def test_describe_film(self):
-        out = glint("plugins", "--describe", "film")
-        self.assertEqual(out.returncode, 0, out.stderr)
-        self.assertIn("(scene file block)", out.stdout)
-        self.assertIn("spp", out.stdout)
+    def test_describe_film_and_fog(self):
+        for block, param in (("film", "spp"), ("fog", "altitude")):
+            out = glint("plugins", "--describe", block)
+            self.assertEqual(out.returncode, 0, out.stderr)
+            self.assertIn("(scene file block)", out.stdout)
+            self.assertIn(param, out.stdout)
         blocks = json.loads(glint("plugins", "--json").stdout)["blocks"]
-        self.assertEqual([b["name"] for b in blocks], ["film"])
+        self.assertEqual([b["name"] for b in blocks], ["film", "fog"])
 
     def test_info(self):
         path = self.write("s.json", small_scene())

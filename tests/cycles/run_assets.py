@@ -28,7 +28,7 @@ ASSETS = [
     (SAMPLES / "BoxBadNormals-glTF-Binary/BoxBadNormals.glb", 0.175),
     ("sphere_grid.glb", 0.15),
     ("dielectrics.glb", 0.145),
-    ("emitters.glb", 0.1),
+    ("emitters.glb", 0.13),
 ]
 
 

@@ -44,7 +44,7 @@ target_sources(glint_tests PRIVATE signature_test.cpp)
 add_dependencies(glint_tests integrator_auto)
 
 # Path tracing and distributed ray tracing: furnaces, convergence rates, depth limits, motion blur.
-target_sources(glint_tests PRIVATE path_test.cpp distributed_test.cpp motion_blur_test.cpp surface_emitter_test.cpp)
+target_sources(glint_tests PRIVATE path_test.cpp distributed_test.cpp motion_blur_test.cpp surface_emitter_test.cpp fog_test.cpp)
 add_dependencies(glint_tests integrator_path integrator_distributed light_rect light_sphere light_environment)
 
 # Procedural and solid textures, bump and normal maps.

@@ -59,7 +59,7 @@ TEST(Params, TopLevelAndFilmChecks) {
   EXPECT_EQ(scene_error("{\"camera\": {\"type\": \"pinhole\"},\n\"lihgts\": []}"),
             "test.json:2: unknown top-level key \"lihgts\" (did you mean \"lights\"?) (known: film, camera, integrator, "
             "materials, shapes, "
-            "lights, background, ambient_light, include, description)");
+            "lights, background, ambient_light, fog, include, description)");
   EXPECT_EQ(scene_error("{}"), "test.json:1: the scene has no \"camera\"");
   EXPECT_EQ(scene_error("{\"camera\": {\"type\": \"pinhole\"},\n\"film\": {\"width\": 0}}"),
             "test.json:2: \"width\" must be in [1, 32768], not 0");

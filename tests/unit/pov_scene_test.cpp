@@ -478,5 +478,28 @@ TEST(PovScene, MeshesKeepTheirNormals) {
   EXPECT_EQ(s["positions"][17].get<double>(), -1.0);  // the last corner's z, mirrored
 }
 
+TEST(PovScene, FogBlocksBecomeLayers) {
+  const Json root = scene(
+      "camera { location <0, 1, -5> look_at 0 }\n"
+      "fog { colour rgbft <0.3, 0.5, 0.2, 1.0, 0.1> distance 150 }\n"
+      "fog { fog_type 2 distance 50 color rgb 1 fog_offset 0.1 fog_alt 2.0 rotate -90*x }\n"
+      "fog { distance 0 color rgb 1 }\n");  // distance 0: POV-Ray's fog off
+  ASSERT_EQ(root["fog"].size(), 2u);
+  EXPECT_EQ(root["fog"][0]["color"], Json({0.3, 0.5, 0.2}));
+  EXPECT_EQ(root["fog"][0]["filter"], 1.0);
+  EXPECT_EQ(root["fog"][0]["transmit"], 0.1);
+  EXPECT_EQ(root["fog"][0]["distance"], 150);
+  EXPECT_EQ(root["fog"][1]["type"], "ground");
+  EXPECT_EQ(root["fog"][1]["offset"], 0.1);
+  EXPECT_EQ(root["fog"][1]["altitude"], 2.0);
+  // y turned -90 degrees about x is POV-Ray's -z, glint's +z (the import mirrors z).
+  EXPECT_NEAR(root["fog"][1]["up"][2].get<double>(), 1, 1e-12);
+  EXPECT_NE(refusal("fog { fog_type 2 distance 5 color rgb 1 turbulence 0.8 }").find("fog turbulence"),
+            std::string::npos);
+  EXPECT_NE(refusal("fog { distance 5 color rgb 1 } light_source { <0, 9, 0> rgb 1 media_attenuation on }")
+                .find("media_attenuation"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace glint

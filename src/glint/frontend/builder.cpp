@@ -29,8 +29,27 @@ const Schema kFilmSchema{
         {"aov_albedo", ParamType::Bool, false, "Write the surface colour as albedo.R, .G, .B"},
     }};
 
-const std::vector<std::string> kTopLevelKeys{"film",       "camera",        "integrator",  "materials", "shapes",
-                                             "lights",     "background",    "ambient_light", "include",  "description"};
+const Schema kFogSchema{
+    "fog", "fog",
+    "POV-Ray's fog: what a ray brings blended towards a colour by the distance it travels (docs/povray_model.md "
+    "section 8, \"Fog\"). \"fog\" is one layer or an array of them.",
+    {
+        {"color", ParamType::Color, Default::required(), "The fog's colour"},
+        {"distance", ParamType::Float, Default::required(),
+         "A ray this long through density 1 keeps exp(-1) of its light", Range::positive()},
+        {"filter", ParamType::Float, 0.0, "Share of the light left that the colour filters", Range::closed(0, 1)},
+        {"transmit", ParamType::Float, 0.0, "Least share of the light the fog leaves", Range::closed(0, 1)},
+        {"type", ParamType::String, "constant",
+         "constant: density 1 everywhere; ground: 1 up to offset along up, 1 / (1 + ((h - offset) / altitude)^2) above",
+         {}, {"constant", "ground"}},
+        {"offset", ParamType::Float, 0.0, "Ground fog: the height up to which the density is 1"},
+        {"altitude", ParamType::Float, 0.0, "Ground fog: the height above offset where the density is 1/2 (0: none above)",
+         Range::non_negative()},
+        {"up", ParamType::Vec3, Default::vec(0, 1, 0), "Ground fog: the direction heights are measured along"},
+    }};
+
+const std::vector<std::string> kTopLevelKeys{"film",   "camera",     "integrator",    "materials", "shapes",     "lights",
+                                             "background", "ambient_light", "fog",       "include", "description"};
 
 // The largest image the renderer agrees to hold in memory.
 constexpr double kMaxFilmPixels = 1 << 28;
@@ -49,6 +68,33 @@ Color read_color(const Node& n, const std::string& key, const Color& fallback) {
 }  // namespace
 
 const Schema& film_schema() { return kFilmSchema; }
+const Schema& fog_schema() { return kFogSchema; }
+
+Fog read_fog(const SceneDescription& d) {
+  Fog fog;
+  if (d.fog.json->is_null()) return fog;
+  const auto layer = [&](const Node& n) {
+    const Params p(kFogSchema, n, nullptr);
+    FogLayer l;
+    l.color = p.get_color("color");
+    l.distance = p.get_float("distance");
+    l.filter = p.get_float("filter");
+    l.transmit = p.get_float("transmit");
+    l.ground = p.get_string("type") == "ground";
+    l.offset = p.get_float("offset");
+    l.altitude = p.get_float("altitude");
+    const Vec3 up = p.get_vec3("up");
+    if (!(glm::length(up) > 0)) p.fail("up", "must not be zero");
+    l.up = glm::normalize(up);
+    fog.layers.push_back(l);
+  };
+  if (d.fog.json->is_array()) {
+    for (const Json& j : *d.fog.json) layer(Node{&j, d.fog.document});
+  } else {
+    layer(d.fog);
+  }
+  return fog;
+}
 
 Color read_background(const SceneDescription& d) { return read_color(d.background, "background", Color(0.0)); }
 Color read_ambient_light(const SceneDescription& d) {
@@ -149,7 +195,7 @@ void describe_into(SceneDescription& d, const std::shared_ptr<const Document>& d
   }
   for (auto [key, slot] : {std::pair{"film", &d.film}, std::pair{"camera", &d.camera},
                            std::pair{"integrator", &d.integrator}, std::pair{"background", &d.background},
-                           std::pair{"ambient_light", &d.ambient_light}}) {
+                           std::pair{"ambient_light", &d.ambient_light}, std::pair{"fog", &d.fog}}) {
     const Node n = root.member(key);
     if (n.json->is_null()) continue;
     if (!slot->json->is_null())  // the including file, or a later include, wins: say so
@@ -182,7 +228,8 @@ void describe_into(SceneDescription& d, const std::shared_ptr<const Document>& d
 SceneDescription describe_json_scene(std::shared_ptr<const Document> document) {
   static const Json null_json;
   SceneDescription d;
-  for (Node* n : {&d.film, &d.camera, &d.integrator, &d.background, &d.ambient_light}) *n = Node{&null_json, nullptr};
+  for (Node* n : {&d.film, &d.camera, &d.integrator, &d.background, &d.ambient_light, &d.fog})
+    *n = Node{&null_json, nullptr};
   std::error_code ec;
   std::vector<std::filesystem::path> chain{std::filesystem::weakly_canonical(document->name(), ec)};
   describe_into(d, document, chain);
@@ -283,6 +330,7 @@ std::unique_ptr<Scene> build_scene(const SceneDescription& d, const Registry& re
   scene->source = d.document->name();
   scene->film = read_film(d, overrides);
   scene->ambient_light = read_ambient_light(d);
+  scene->fog = read_fog(d);
 
   SceneBuildContext context(registry, scene->film);
   if (d.background.json->is_object()) scene->background_texture = context.texture(d.background);

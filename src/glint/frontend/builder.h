@@ -23,7 +23,7 @@ namespace glint {
 struct SceneDescription {
   std::shared_ptr<const Document> document;  // the scene file itself
   std::vector<std::shared_ptr<const Document>> included;  // keep every Node alive
-  Node film, camera, integrator, background, ambient_light;
+  Node film, camera, integrator, background, ambient_light, fog;
   std::vector<std::pair<std::string, Node>> materials;  // named, in file order
   std::vector<Node> shapes, lights;
   std::vector<std::string> warnings;  // a camera, film or material defined again by an include
@@ -106,6 +106,10 @@ SceneFile read_scene_file(const std::filesystem::path& file, const SceneReadOpti
 // The scene file's "film" block, described like a plugin's parameters (for the reference and
 // `glint plugins --describe film`).
 const Schema& film_schema();
+// One layer of the scene's "fog" (an object, or an array of them), described the same way.
+const Schema& fog_schema();
+// The scene's fog layers, validated (none when unwritten).
+Fog read_fog(const SceneDescription& d);
 // The scene's background and ambient light colours, validated (black and white when unwritten).
 Color read_background(const SceneDescription& d);
 Color read_ambient_light(const SceneDescription& d);

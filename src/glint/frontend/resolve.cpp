@@ -73,6 +73,13 @@ Json resolve_scene(const SceneDescription& d, const Registry& registry, const Bu
   }
   const Color ambient = read_ambient_light(d);
   out["ambient_light"] = {ambient.x, ambient.y, ambient.z};
+  if (!d.fog.json->is_null()) {
+    out["fog"] = Json::array();
+    for (const FogLayer& l : read_fog(d).layers)
+      out["fog"].push_back({{"color", {l.color.x, l.color.y, l.color.z}}, {"distance", l.distance}, {"filter", l.filter},
+                            {"transmit", l.transmit}, {"type", l.ground ? "ground" : "constant"}, {"offset", l.offset},
+                            {"altitude", l.altitude}, {"up", {l.up.x, l.up.y, l.up.z}}});
+  }
   return out;
 }
 

@@ -10,6 +10,7 @@
 #include "glint/contract/texture.h"
 #include "glint/render/accel.h"
 #include "glint/render/film.h"
+#include "glint/render/fog.h"
 
 #include <filesystem>
 #include <map>
@@ -76,6 +77,22 @@ class Scene {
   // nothing directly.
   std::shared_ptr<const Texture> background_texture;
   Color ambient_light{1.0};
+  Fog fog;  // POV-Ray's fog layers, if any
+  // L, the radiance the ray brings from its hit at t (kInfinity: from outside the scene), as it
+  // arrives through the fog.
+  Color through_fog(const Ray& ray, double t, const Color& L) const {
+    if (fog.empty()) return L;
+    const double speed = glm::length(ray.direction);
+    return fog.over(ray.origin, ray.direction / speed, t * speed).apply(L);
+  }
+  // The same from a surface hit. A ray that ran inside a transparent solid met no fog there:
+  // POV-Ray's objects are solid unless declared hollow (glint has no hollow objects).
+  Color through_fog(const Ray& ray, const Hit& hit, const Color& L) const {
+    return fog_free(hit) ? L : through_fog(ray, hit.t, L);
+  }
+  static bool fog_free(const Hit& hit) {
+    return !hit.front_face && hit.material && (hit.material->lobes() & kLobeTransmission);
+  }
   std::string source;  // the scene file
   std::string hash;    // of the scene's text after --set, and of every file it includes
   std::vector<std::filesystem::path> inputs;  // the files it was built from, for --resume

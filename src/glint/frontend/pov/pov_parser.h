@@ -42,6 +42,16 @@ class Unsupported : public SceneError {
   bool deferrable_;
 };
 
+// One fog block (docs/povray_model.md section 8, "Fog").
+struct FogBlock {
+  Color5 color{0, 0, 0, 0, 0};
+  double distance = 0;  // 0: POV-Ray treats the fog as off
+  bool ground = false;  // fog_type 2
+  double offset = 0, altitude = 0;
+  Vec3 up{0, 1, 0};
+  SourceLocation where;
+};
+
 // What a scene file says, once run.
 struct ParsedScene {
   std::optional<Camera> camera;
@@ -49,6 +59,7 @@ struct ParsedScene {
   std::vector<std::shared_ptr<const Object>> objects;
   Color5 background{0, 0, 0, 0, 0};
   std::optional<SourceLocation> sky_sphere;  // given
+  std::vector<FogBlock> fogs;
   std::shared_ptr<const Pigment> sky_pigment;  // a sky_sphere's patterned pigment, or null
   Mat4 sky_transform{1.0};                     // the sky_sphere's own transforms
   std::optional<double> assumed_gamma;
@@ -233,6 +244,7 @@ class Parser {
   bool optional_switch();
   void global_settings();
   void background();
+  void fog();
   void sky_sphere();
   SkySphere sky_sphere_block();  // at '{'; ends after '}'
   void top_level_item();

@@ -43,7 +43,10 @@ void Parser::top_level_item() {
     } else if (w == "sky_sphere") {
       next();
       sky_sphere();
-    } else if (w == "fog" || w == "rainbow" || w == "media" || w == "photons" || w == "radiosity") {
+    } else if (w == "fog") {
+      next();
+      fog();
+    } else if (w == "rainbow" || w == "media" || w == "photons" || w == "radiosity") {
       unsupported(w);
     } else if (lookup(w)) {
       fail_at(t, "\"" + w + "\" cannot stand alone at the top level; use object { " + w + " } (or camera, light_source...)");
@@ -183,7 +186,9 @@ std::shared_ptr<const Light> Parser::light_block() {
       l->fade_distance = float_expr();
     } else if (w == "fade_power") {
       l->fade_power = float_expr();
-    } else if (w == "media_interaction" || w == "media_attenuation") {
+    } else if (w == "media_attenuation") {
+      l->media_attenuation = optional_switch();
+    } else if (w == "media_interaction") {
       optional_switch();
     } else if (w == "photons") {
       skip_block();
@@ -274,6 +279,52 @@ void Parser::global_settings() {
       fail_at(k, "expected a global setting or '}', found " + k.describe());
     }
   }
+}
+
+// fog { fog_type, distance, COLOR, fog_offset, fog_alt, up, transformations (which turn up) }.
+// Turbulence stirs the fog with POV-Ray's own noise, which glint does not repeat: refused.
+void Parser::fog() {
+  FogBlock f;
+  f.where = here();
+  expect("{");
+  for (;;) {
+    const Token k = peek();
+    if (k.is("}")) break;
+    Mat4 m(1.0);
+    if (transform_modifier(m)) {  // translations do not move heights (the up vector only turns)
+      f.up = Vec3(m * glm::dvec4(f.up, 0.0));
+      continue;
+    }
+    const std::string& w = k.text;
+    if (k.kind == TokenKind::Identifier && (w == "fog_type" || w == "distance" || w == "fog_offset" || w == "fog_alt" ||
+                                            w == "up" || w == "turbulence" || w == "turb_depth" || w == "omega" ||
+                                            w == "lambda" || w == "octaves")) {
+      next();
+      if (w == "fog_type") {
+        const double type = float_expr();
+        if (type != 1 && type != 2) fail_at(k, "fog_type must be 1 (constant) or 2 (ground)");
+        f.ground = type == 2;
+      } else if (w == "distance") {
+        f.distance = float_expr();
+      } else if (w == "fog_offset") {
+        f.offset = float_expr();
+      } else if (w == "fog_alt") {
+        f.altitude = float_expr();
+      } else if (w == "up") {
+        f.up = vector_expr();
+      } else if (w == "turbulence") {
+        if (vector_expr() != Vec3(0.0)) unsupported("fog turbulence");
+      } else {
+        float_expr();  // turbulence's own parameters, which change nothing without it
+      }
+    } else {
+      f.color = color_expr();
+    }
+  }
+  expect("}");
+  if (f.distance < 0 || f.altitude < 0) fail_at(peek(), "a fog's distance and fog_alt must not be negative");
+  if (!(glm::length(f.up) > 0)) fail_at(peek(), "a fog's up vector must not be zero");
+  if (f.distance > 0) scene_.fogs.push_back(f);
 }
 
 void Parser::background() {

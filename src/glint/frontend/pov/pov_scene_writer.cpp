@@ -113,6 +113,17 @@ class Writer {
     if (scene_.sky_pigment)
       or_drop([&] { root["background"] = pigment(scene_.sky_pigment.get(), scene_.sky_transform, scene_.sky_pigment->where); });
     root["ambient_light"] = rgb(scene_.ambient_light);
+    if (!scene_.fogs.empty()) {
+      root["fog"] = Json::array();
+      for (const pov::FogBlock& f : scene_.fogs) {
+        Json layer{{"color", rgb(f.color)}, {"distance", f.distance}};
+        if (f.color[3] != 0) layer["filter"] = f.color[3];
+        if (f.color[4] != 0) layer["transmit"] = f.color[4];
+        if (f.ground)
+          layer.update({{"type", "ground"}, {"offset", f.offset}, {"altitude", f.altitude}, {"up", vec(mirror(f.up))}});
+        root["fog"].push_back(layer);
+      }
+    }
     root["camera"] = camera();
     locate("/camera", scene_.camera ? scene_.camera->where : SourceLocation{});
     lights_ = Json::array();
@@ -233,6 +244,8 @@ class Writer {
     const Vec3 target = pov::apply_point(m, l.point_at);
     if (l.fade_power > 0 && l.fade_distance != 0)
       throw Unsupported(l.where, "light fade_distance and fade_power are not supported yet");
+    if (l.media_attenuation && !scene_.fogs.empty())
+      throw Unsupported(l.where, "media_attenuation (light dimmed by the fog) is not supported yet");
     Json j;
     const Json color = rgb(pov::Color5{l.color[0], l.color[1], l.color[2], 0, 0});
     if (l.parallel) {

@@ -122,6 +122,7 @@ struct Light {
   Vec3 point_at{0, 0, 1};
   double radius = 30, falloff = 45, tightness = 0;
   bool shadowless = false, parallel = false;
+  bool media_attenuation = false;  // dimmed by the fog on its way (refused with a fog)
   double fade_distance = 0, fade_power = 0;
   // area_light: a grid of size1 x size2 points spanning axis1 and axis2 (size 1 x 1: none).
   Vec3 axis1{0.0}, axis2{0.0};
