@@ -19,9 +19,9 @@ usage:
                        [--set KEY=VALUE]... [--integrator NAME] [--display D] [--view V]
                        [--format LIST] [--tile I/N] [--spp-range A:B] [--resume] [--quiet]
                        [--texture-cache-mb MB] [--texture-stats] [--stats] [--time-limit SECONDS]
-                       [--pov-include DIR]... [--pov-lenient]
+                       [--pov-include DIR]... [--pov-lenient] [--camera C]
   glint convert SCENE -o OUT.json [--set KEY=VALUE]... [--integrator NAME] [--pov-include DIR]...
-                                  [--pov-lenient]
+                                  [--pov-lenient] [--camera C]
   glint merge PARTS... -o OUT [--format LIST]
   glint farm DIR|SCENE... [--tiles N | --passes N] [--local WORKERS | --scheduler ADDRESS]
                           [-o OUTDIR] [--format LIST] [--retries N] [--emit-commands]
@@ -30,7 +30,7 @@ usage:
   glint info SCENE|IMAGE
   glint info --json PATH... [--resolve] [--geometry] [-o OUTDIR] [--tiles N | --passes N]
                             [--spp N] [--resolution WxH] [--seed S] [--set KEY=VALUE]...
-                            [--integrator NAME]
+                            [--integrator NAME] [--camera C]
   glint compare A B [--diff OUT] [--threshold RMSE] [--mixed]
   glint plugins [--describe NAME] [--markdown] [--json]
   glint synth EXAMPLE -o OUT --size WxH [--seed S] [--tileable] [--levels N] [--iterations N]

@@ -104,6 +104,10 @@ SceneReadOptions parse_read_options(Args& args) {
     options.assignments.push_back("integrator={\"type\": \"" + *name + "\"}");
   }
   for (auto& a : args.values("--set")) options.assignments.push_back(std::move(a));
+  if (const auto camera = args.value("--camera")) {
+    if (camera->empty()) throw UsageError("--camera needs a camera's index or name");
+    options.camera = *camera;
+  }
   for (const auto& dir : args.values("--pov-include")) options.pov.include_dirs.emplace_back(dir);
   for (const auto& dir : args.values("--allow-path")) {
     std::error_code ec;
@@ -132,6 +136,7 @@ std::string describe_read_options(const SceneReadOptions& options) {
   for (const auto& a : options.assignments) s += "--set " + a + " ";
   for (const auto& d : options.pov.include_dirs) s += "--pov-include " + d.string() + " ";
   if (options.pov.lenient) s += "--pov-lenient ";
+  if (!options.camera.empty()) s += "--camera " + options.camera + " ";
   return s;
 }
 

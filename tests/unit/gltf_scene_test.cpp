@@ -128,6 +128,29 @@ TEST_F(GltfSceneTest, CameraFromANodeHierarchy) {
   EXPECT_EQ(root["film"]["height"], 480);
 }
 
+TEST_F(GltfSceneTest, CameraChosenByIndexOrName) {
+  // Two cameras, "near" (0) at z = 5 and "far" (1) at z = 20; the first is the default.
+  Json g = gltf({{{"camera", 0}, {"translation", {0, 0, 5}}}, {{"camera", 1}, {"translation", {0, 0, 20}}}}, {0, 1});
+  g["cameras"][0]["name"] = "near";
+  g["cameras"].push_back({{"type", "perspective"}, {"name", "far"}, {"perspective", {{"yfov", 0.3}, {"znear", 0.1}}}});
+  const fs::path file = write(g);
+  const auto z = [&](const std::string& camera) {
+    return translate_gltf_scene(file, camera).document->root()["camera"]["position"][2].get<double>();
+  };
+  EXPECT_EQ(z(""), 5);
+  EXPECT_EQ(z("1"), 20);
+  EXPECT_EQ(z("far"), 20);
+  EXPECT_EQ(z("near"), 5);
+  try {
+    translate_gltf_scene(file, "side");
+    ADD_FAILURE() << "a camera the file lacks must be an error";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find(R"(--camera side: no perspective camera of the default scene has that index or name (cameras: camera 0 "near", camera 1 "far"))"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST_F(GltfSceneTest, TheBuiltCameraLooksWhereTheNodeLooks) {
   const Json nodes = {{{"camera", 0}, {"translation", {0, 1, 4}}}};
   auto scene = load_scene(write(gltf(nodes, {0})), plugins(), {}, {}, nullptr);

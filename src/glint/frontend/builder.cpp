@@ -465,13 +465,16 @@ SceneFile read_scene_file(const std::filesystem::path& file, const SceneReadOpti
     out.warnings = std::move(scene.warnings);
     out.inputs = std::move(scene.inputs);
   } else if (is_gltf_path(file)) {
-    GltfScene gltf = translate_gltf_scene(file);
+    GltfScene gltf = translate_gltf_scene(file, options.camera);
     document = gltf.document;
     out.warnings = std::move(gltf.warnings);
     out.model = std::move(gltf.model);
   } else {
     document = Document::parse_file(file);
   }
+  if (!options.camera.empty() && !is_gltf_path(file))
+    out.warnings.push_back(file.string() + ": warning: --camera chooses among a glTF file's cameras; this scene has "
+                                           "one, which it keeps");
   for (const auto& a : assignments) document->apply_override(a);
   out.description = describe_json_scene(std::move(document));
   out.warnings.insert(out.warnings.end(), out.description.warnings.begin(), out.description.warnings.end());

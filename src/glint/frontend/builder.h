@@ -87,6 +87,7 @@ struct SceneReadOptions {
   std::vector<std::string> assignments;  // --set KEY=VALUE, in order
   std::string integrator;                // --integrator NAME (also the first assignment), or ""
   PovImportOptions pov;
+  std::string camera;  // --camera: a glTF file's camera by index or name ("": its first)
   // Folders a scene may read besides its own folder tree (--allow-path DIR; GLINT_ALLOW_PATH adds
   // more, separated by ':').
   std::vector<std::filesystem::path> allow_paths;

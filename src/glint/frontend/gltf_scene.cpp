@@ -48,7 +48,8 @@ double extension_number(const tinygltf::ExtensionMap& extensions, const std::str
 
 class Translator {
  public:
-  Translator(const tinygltf::Model& model, const fs::path& path) : model_(model), path_(path), name_(path.string()) {}
+  Translator(const tinygltf::Model& model, const fs::path& path, std::string chosen_camera)
+      : model_(model), path_(path), name_(path.string()), chosen_camera_(std::move(chosen_camera)) {}
 
   std::shared_ptr<Document> translate() {
     if (model_.scenes.empty()) fail("", "has no scene, so no camera to render from");
@@ -64,6 +65,13 @@ class Translator {
       return n.mesh >= 0 || n.camera >= 0 || n.extensions.count("KHR_lights_punctual") > 0;
     });
     for (int n : roots) visit(n, Mat4(1.0), 0);
+    if (!chosen_camera_.empty() && !camera_found_) {
+      std::string known;
+      for (size_t i = 0; i < model_.cameras.size(); ++i)
+        known += (known.empty() ? "" : ", ") + label("camera", i, model_.cameras[i].name);
+      fail("", "--camera " + chosen_camera_ + ": no perspective camera of the default scene has that index or name" +
+                   (known.empty() ? " (the file has no cameras)" : " (cameras: " + known + ")"));
+    }
     if (!camera_found_) frame_bounds();
     if (lights_.empty()) {
       lights_.push_back({{"type", "environment"}, {"color", 1.0}});
@@ -177,8 +185,10 @@ class Translator {
       warn_once("orthographic", node_label, "orthographic cameras are not supported; skipped");
       return;
     }
+    if (!chosen_camera_.empty() && chosen_camera_ != cam.name && chosen_camera_ != std::to_string(index)) return;
     if (camera_found_) {
-      warn_once("cameras", node_label, "glint renders from the first perspective camera; the others are ignored");
+      warn_once("cameras", node_label,
+                "glint renders from the first perspective camera (--camera chooses another); the others are ignored");
       return;
     }
     camera_found_ = true;
@@ -442,6 +452,7 @@ class Translator {
   const tinygltf::Model& model_;
   fs::path path_;
   std::string name_;
+  std::string chosen_camera_;  // --camera: an index or a name; "" for the first
   bool camera_found_ = false, orthographic_seen_ = false;
   std::string camera_label_;
   Json film_ = {{"spp", kDefaultSpp}}, camera_;
@@ -454,7 +465,8 @@ class Translator {
   std::vector<bool> holds_something_;
 };
 
-GltfScene translate_parsed(const std::function<std::shared_ptr<const tinygltf::Model>()>& parse, const fs::path& path) {
+GltfScene translate_parsed(const std::function<std::shared_ptr<const tinygltf::Model>()>& parse, const fs::path& path,
+                           const std::string& camera) {
   std::shared_ptr<const tinygltf::Model> model;
   try {
     model = parse();
@@ -463,7 +475,7 @@ GltfScene translate_parsed(const std::function<std::shared_ptr<const tinygltf::M
     if (message.rfind(path.string() + ": ", 0) == 0) message.erase(0, path.string().size() + 2);
     throw SceneError({path.string(), 0}, message);
   }
-  Translator translator(*model, path);
+  Translator translator(*model, path, camera);
   GltfScene scene;
   scene.document = translator.translate();
   scene.warnings = std::move(translator.warnings);
@@ -473,12 +485,12 @@ GltfScene translate_parsed(const std::function<std::shared_ptr<const tinygltf::M
 
 }  // namespace
 
-GltfScene translate_gltf_scene(const fs::path& path) {
-  return translate_parsed([&] { return load_gltf_model(path); }, path);
+GltfScene translate_gltf_scene(const fs::path& path, const std::string& camera) {
+  return translate_parsed([&] { return load_gltf_model(path); }, path, camera);
 }
 
 GltfScene translate_gltf_bytes(const uint8_t* data, size_t size, const fs::path& path) {
-  return translate_parsed([&] { return parse_gltf_model(data, size, path.string(), path.parent_path()); }, path);
+  return translate_parsed([&] { return parse_gltf_model(data, size, path.string(), path.parent_path()); }, path, "");
 }
 
 }  // namespace glint

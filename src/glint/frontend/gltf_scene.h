@@ -23,8 +23,9 @@ struct GltfScene {
 };
 
 // Throws SceneError naming the file (and the glTF element) when the file cannot be read or a
-// value in it cannot be mapped.
-GltfScene translate_gltf_scene(const std::filesystem::path& path);
+// value in it cannot be mapped. camera chooses the file's camera by index or name ("": the first
+// perspective camera the default scene places).
+GltfScene translate_gltf_scene(const std::filesystem::path& path, const std::string& camera = "");
 // The same for a file's bytes already in memory (the fuzzer's entry); `path` names it.
 GltfScene translate_gltf_bytes(const uint8_t* data, size_t size, const std::filesystem::path& path);
 
