@@ -94,7 +94,10 @@ class Distributed final : public SamplingIntegrator {
       const Color f = m.eval(hit, hit.wo, ls.wi, shadows ? kLobeAll : unsigned(kLobeDiffuse));
       if (is_black(f)) continue;
       const double w = (!delta && lobes_traced) ? power_heuristic(ls.pdf, m.pdf(hit, hit.wo, ls.wi)) : 1.0;
-      L += f * ls.irradiance * w * light_shadow(scene, hit, *light, ls, ShadowRule::Filtered);
+      // Delta lights are POV-Ray's, whose shadow rays see no fog; a sampled light's light is
+      // dimmed as a lobe ray meeting it would be.
+      const Color fogged = delta ? Color(1.0) : scene.fog_on_light_sample(hit.p, ls);
+      L += f * ls.irradiance * w * fogged * light_shadow(scene, hit, *light, ls, ShadowRule::Filtered);
     }
     return L;
   }

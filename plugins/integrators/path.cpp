@@ -40,9 +40,10 @@ class PathTracer final : public SamplingIntegrator {
       Color le;
       const Light* light = nullptr;
       const bool met_light = scene.intersect_light(ray, found ? hit.t : ray.tmax, t_light, le, &light);
-      if (!scene.fog.empty() && !(found && !met_light && Scene::fog_free(hit))) {  // what the segment's fog adds, and what it leaves of the rest
-        const FogBlend f = scene.fog.over(ray.origin, dir, (met_light ? t_light : found ? hit.t : kInfinity) *
-                                                               glm::length(ray.direction));
+      // What the segment's fog adds, and what it leaves of the rest.
+      if (!scene.fog.empty() && !(found && !met_light && Scene::fog_free(hit))) {
+        const double t = met_light ? t_light : found ? hit.t : kInfinity;
+        const FogBlend f = scene.fog.over(ray.origin, dir, t * glm::length(ray.direction));
         L += beta * f.add;
         beta *= f.multiply;
       }
@@ -137,7 +138,7 @@ class PathTracer final : public SamplingIntegrator {
       if (is_black(f)) continue;
       if (shadows && scene.occluded(ls.infinite ? hit.spawn(ls.wi) : hit.spawn_to(ls.position))) continue;
       const double w = light->is_delta() ? 1.0 : power_heuristic(ls.pdf, p_sampled * m.pdf(hit, hit.wo, ls.wi));
-      L += f * ls.irradiance * w;
+      L += f * ls.irradiance * w * scene.fog_on_light_sample(hit.p, ls);
     }
     return L;
   }

@@ -125,5 +125,22 @@ TEST(Fog, WhittedSeesTheSceneThroughItsFogAndGlassKeepsItsInsideClear) {
   EXPECT_FALSE(Scene::fog_free(inside_glass));
 }
 
+TEST(Fog, PathTracerSeesTheSameFogAsWhitted) {
+  // A black quad emitting 2, 10 units in front of an orthographic camera, through a fog of
+  // distance 10: exp(-1) 2 + (1 - exp(-1)) C in every pixel, whichever integrator.
+  for (const std::string integrator : {"path", "whitted", "distributed"}) {
+    auto scene = scene_from_json(R"({"film": {"width": 2, "height": 2, "filter": "box"},
+      "camera": {"type": "orthographic", "position": [0, 0, -10], "look_at": [0, 0, 0],
+                 "image_right": [1, 0, 0], "image_up": [0, 1, 0]},
+      "integrator": {"type": ")" + integrator + R"("},
+      "shapes": [{"type": "mesh", "positions": [-2,-2,0, 2,-2,0, 2,2,0, -2,2,0], "indices": [0,1,2, 0,2,3],
+                  "material": {"type": "diffuse", "reflectance": 0, "emission": 2}}],
+      "fog": {"color": [0.5, 0.25, 1], "distance": 10}})");
+    const Film film = render_film(*scene, 4);
+    const double k = std::exp(-1.0);
+    expect_color(film.at(1, 1).rgb, k * Color(2.0) + (1 - k) * Color(0.5, 0.25, 1), 1e-6);
+  }
+}
+
 }  // namespace
 }  // namespace glint::test

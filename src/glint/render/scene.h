@@ -93,6 +93,12 @@ class Scene {
   static bool fog_free(const Hit& hit) {
     return !hit.front_face && hit.material && (hit.material->lobes() & kLobeTransmission);
   }
+  // What the fog leaves of a light sample's light on its way from the light to p: the factor a
+  // ray meeting the same light would get, so that estimators combined by MIS agree.
+  Color fog_on_light_sample(const Vec3& p, const LightSample& ls) const {
+    if (fog.empty()) return Color(1.0);
+    return fog.over(p, ls.wi, ls.infinite ? kInfinity : glm::length(ls.position - p)).multiply;
+  }
   std::string source;  // the scene file
   std::string hash;    // of the scene's text after --set, and of every file it includes
   std::vector<std::filesystem::path> inputs;  // the files it was built from, for --resume
