@@ -63,6 +63,13 @@ def describe_scenes(args, render_args):
     return json.loads(out.stdout)["scenes"]
 
 
+def log_args(args):
+    """A task's log options: quiet on the worker's stderr unless asked, everything in the log file."""
+    if args.log_file:
+        return ["--log-file", str(Path(args.log_file).absolute())] + (["--verbose"] if args.verbose else [])
+    return ["--verbose"] if args.verbose else ["--quiet"]
+
+
 def plan(args, render_args):
     """The task list: [(key, command, [keys it waits for])], parts before their merge."""
     tasks = []
@@ -70,7 +77,7 @@ def plan(args, render_args):
     for described in describe_scenes(args, render_args):
         scene, stem = str(Path(described["scene"]).absolute()), Path(described["output_stem"])
         name = stem.as_posix()
-        base = [args.glint, "render", scene, "--quiet", "--resume", *render_args]
+        base = [args.glint, "render", scene, *log_args(args), "--resume", *render_args]
         # A scene that does not build renders alone, so that its error is reported as a render's.
         if (not args.tiles and not args.passes) or "error" in described:
             tasks.append((f"render:{name}", base + ["-o", str(out / stem.parent), "--format", args.format], []))
@@ -82,7 +89,8 @@ def plan(args, render_args):
         for i, split in enumerate(splits):
             keys.append(f"part:{name}:{i}")
             tasks.append((keys[-1], base + ["-o", str(parts_dir)] + split, []))
-        merge = [args.glint, "merge", *map(str, files), "-o", str(out / stem), "--format", args.format]
+        merge = [args.glint, "merge", *map(str, files), "-o", str(out / stem), "--format", args.format,
+                 *log_args(args)]
         tasks.append((f"merge:{name}", merge, keys))
     return tasks
 
@@ -114,8 +122,9 @@ def run_on_dask(args, tasks):
             state = "FAILED"
         else:
             state = "done"
-        print(f"glint farm: [{done}/{len(futures)}] {state} {names[future.key]} "
-              f"(elapsed {elapsed:.1f}s, ETA {eta:.1f}s)", flush=True)
+        if not args.quiet or state == "FAILED":
+            print(f"glint farm: [{done}/{len(futures)}] {state} {names[future.key]} "
+                  f"(elapsed {elapsed:.1f}s, ETA {eta:.1f}s)", flush=True)
     client.close()
     for key, err in failed:
         print(f"glint farm: error: {key}: {err}", file=sys.stderr)
@@ -145,6 +154,11 @@ def main(argv=None):
     p.add_argument("--plugin-path", action="append", default=[], metavar="DIR", help="passed to glint render")
     p.add_argument("--pov-include", action="append", default=[], metavar="DIR", help="passed to glint render")
     p.add_argument("--allow-path", action="append", default=[], metavar="DIR", help="passed to glint render")
+    p.add_argument("--log-file", metavar="FILE",
+                   help="every task appends its messages and progress there (made absolute for the workers)")
+    level = p.add_mutually_exclusive_group()
+    level.add_argument("-q", "--quiet", action="store_true", help="print failures only")
+    level.add_argument("-v", "--verbose", action="store_true", help="tasks report their details too")
     args = p.parse_args(argv)
     args.glint = str(Path(args.glint).absolute()) if os.sep in args.glint else args.glint
     render_args = []

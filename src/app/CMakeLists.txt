@@ -1,7 +1,7 @@
 add_executable(glint_app main.cpp cli.cpp render_command.cpp info_command.cpp compare_command.cpp
                plugins_command.cpp
                merge_command.cpp farm_command.cpp synth_command.cpp maketx_command.cpp convert_command.cpp
-               render_plan.cpp version_command.cpp interrupt.cpp interrupted_render.cpp)
+               render_plan.cpp version_command.cpp interrupt.cpp interrupted_render.cpp log.cpp)
 set_target_properties(glint_app PROPERTIES OUTPUT_NAME glint INSTALL_RPATH "$ORIGIN/../lib")
 target_link_libraries(glint_app PRIVATE glint TBB::tbb)
 add_dependencies(glint_app glint_oiio)  # loaded at run time, not linked

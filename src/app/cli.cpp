@@ -1,10 +1,23 @@
 #include "cli.h"
 
 #include <charconv>
+#include <cstdarg>
 #include <cstdio>
 #include <new>
 
 namespace glint::cli {
+
+std::string format(const char* fmt, ...) {
+  va_list args, again;
+  va_start(args, fmt);
+  va_copy(again, args);
+  const int n = std::vsnprintf(nullptr, 0, fmt, args);
+  va_end(args);
+  std::string out(size_t(std::max(n, 0)), '\0');
+  std::vsnprintf(out.data(), out.size() + 1, fmt, again);
+  va_end(again);
+  return out;
+}
 
 Args::Args(int argc, char** argv, int first) : args_(argv + first, argv + argc) {}
 

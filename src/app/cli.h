@@ -32,6 +32,9 @@ class Args {
 
 int parse_int(const std::string& flag, const std::string& text, long lo, long hi);
 
+// printf into a string, for log lines.
+std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
+
 // A message as a terminal may show it: control characters (terminal escapes) written as \xNN,
 // and a line of over 1000 characters cut in the middle, saying how much was left out.
 std::string printable(const std::string& message);

@@ -1,4 +1,5 @@
-// glint compare: RMSE and PSNR in linear light between two images, and a difference image.
+// glint compare: RMSE and PSNR in linear light between two images, and a difference image; with
+// --metric flip also LDR-FLIP, the difference a viewer sees (render/flip.h).
 // Display images (png, jpg, ...) hold sRGB-encoded values: they are decoded before comparing, so
 // that a difference means the same at every brightness. A linear image and a display image are not
 // the same picture (the display one went through a view transform and was clipped), so comparing
@@ -6,11 +7,15 @@
 #include "cli.h"
 
 #include "glint/math/srgb.h"
+#include "glint/render/flip.h"
 #include "glint/render/image_io.h"
+#include "glint/render/rgb_image.h"
 
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <optional>
+#include <string>
 #include <tuple>
 #include <utility>
 
@@ -20,16 +25,28 @@ int compare(int argc, char** argv) {
   Args args(argc, argv, 2);
   const auto diff_path = args.value("--diff");
   const auto threshold_text = args.value("--threshold");
+  const auto metric = args.value("--metric").value_or("rmse");
+  const auto ppd_text = args.value("--ppd");
   const bool mixed = args.flag("--mixed");
   const auto paths = args.positional();
   if (paths.size() != 2) throw UsageError("compare needs two images");
-  double threshold = INFINITY;
-  if (threshold_text) {
+  if (metric != "rmse" && metric != "flip")
+    throw UsageError("--metric is rmse or flip, not \"" + metric + "\"");
+  const bool flip = metric == "flip";
+  auto number = [](const std::optional<std::string>& text, const char* option, const char* what) {
     char* end = nullptr;
-    threshold = std::strtod(threshold_text->c_str(), &end);
-    if (threshold_text->empty() || *end || !(threshold >= 0))
-      throw UsageError("--threshold needs an RMSE of 0 or more, not \"" + *threshold_text + "\"");
-  }
+    const double v = std::strtod(text->c_str(), &end);
+    if (text->empty() || *end || !(v >= 0) || !std::isfinite(v))
+      throw UsageError(std::string(option) + " needs " + what + ", not \"" + *text + "\"");
+    return v;
+  };
+  const double threshold = threshold_text ? number(threshold_text, "--threshold", flip ? "a mean FLIP of 0 or more"
+                                                                                          : "an RMSE of 0 or more")
+                                          : INFINITY;
+  if (ppd_text && !flip) throw UsageError("--ppd sets FLIP's viewing distance: it needs --metric flip");
+  const double ppd = ppd_text ? number(ppd_text, "--ppd", "a positive number of pixels per degree")
+                              : kFlipDefaultPixelsPerDegree;
+  if (!(ppd > 0)) throw UsageError("--ppd needs a positive number of pixels per degree, not \"" + *ppd_text + "\"");
   const bool linear_a = is_linear_format(paths[0]), linear_b = is_linear_format(paths[1]);
   if (linear_a != linear_b && !mixed) {
     const auto& [lin, disp] = linear_a ? std::pair(paths[0], paths[1]) : std::pair(paths[1], paths[0]);
@@ -81,13 +98,22 @@ int compare(int argc, char** argv) {
       differing += std::memcmp(&a.pixels[i], &b.pixels[i], sizeof(float)) != 0;
     std::printf("channels %d\nvalues_differing %zu\n", a.channels, differing);
   }
+  double score = rmse;
+  if (flip) {
+    // FLIP's error map replaces |A - B| as the difference image (grey, 0 to 1).
+    const FlipResult f = ldr_flip(rgb_image(a), rgb_image(b), ppd);
+    score = f.mean;
+    std::printf("flip %.6g (LDR-FLIP, mean; %g pixels per degree; values clipped to [0, 1])\n", f.mean, ppd);
+    for (size_t i = 0; i < f.error.size(); ++i)
+      for (int c = 0; c < 3; ++c) diff.pixels[i * 3 + c] = f.error[i];
+  }
   if (diff_path) write_image(diff, *diff_path);
   if (threshold_text && nonfinite) {
     std::printf("FAIL: %zu values are NaN or infinite\n", nonfinite);
     return kExitFailed;
   }
-  if (threshold_text && !(rmse <= threshold)) {
-    std::printf("FAIL: rmse %.6g > threshold %.6g\n", rmse, threshold);
+  if (threshold_text && !(score <= threshold)) {
+    std::printf("FAIL: %s %.6g > threshold %.6g\n", metric.c_str(), score, threshold);
     return kExitFailed;
   }
   return kExitOk;

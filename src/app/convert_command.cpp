@@ -2,6 +2,7 @@
 // scene its front end makes of it, so a POV-Ray user can migrate and anyone can see what an
 // import produced.
 #include "cli.h"
+#include "log.h"
 #include "render_plan.h"
 
 #include "glint/contract/files.h"
@@ -25,17 +26,17 @@ int convert(int argc, char** argv) {
   try {
     scene = read_scene_file(paths[0], read);
   } catch (const SceneError& e) {
-    std::fprintf(stderr, "%s\n", printable(describe(e)).c_str());
+    log_error(printable(describe(e)));
     return kExitFailed;
   }
-  for (const auto& w : scene.warnings) std::fprintf(stderr, "%s\n", printable(w).c_str());
+  for (const auto& w : scene.warnings) log_warning(printable(w));
   const Json& root = scene.description.document->root();
 
   // Atomically, like every output; bytes that are not UTF-8 (a .pov string) become U+FFFD.
   try {
     write_file_atomically(*output, root.dump(2, ' ', false, Json::error_handler_t::replace) + "\n");
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "glint convert: %s\n", printable(e.what()).c_str());
+    log_error("glint convert: " + printable(e.what()));
     return kExitFailed;
   }
   return kExitOk;

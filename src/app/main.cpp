@@ -1,5 +1,6 @@
 // glint: the command line.
 #include "cli.h"
+#include "log.h"
 
 #include "glint/contract/files.h"
 
@@ -17,7 +18,7 @@ usage:
   glint COMMAND --help
   glint render PATH... [-o OUTDIR] [--spp N] [--threads N] [--seed S] [--resolution WxH]
                        [--set KEY=VALUE]... [--integrator NAME] [--display D] [--view V]
-                       [--format LIST] [--tile I/N] [--spp-range A:B] [--resume] [--quiet]
+                       [--format LIST] [--tile I/N] [--spp-range A:B] [--resume]
                        [--texture-cache-mb MB] [--texture-stats] [--stats] [--time-limit SECONDS]
                        [--pov-include DIR]... [--pov-lenient] [--camera C]
   glint convert SCENE -o OUT.json [--set KEY=VALUE]... [--integrator NAME] [--pov-include DIR]...
@@ -26,17 +27,19 @@ usage:
   glint farm DIR|SCENE... [--tiles N | --passes N] [--local WORKERS | --scheduler ADDRESS]
                           [-o OUTDIR] [--format LIST] [--retries N] [--emit-commands]
                           [--spp N] [--resolution WxH] [--seed S] [--set KEY=VALUE]... [--threads N]
-                          [--integrator NAME] [--pov-include DIR]...
+                          [--integrator NAME] [--pov-include DIR]... [--log-file FILE]
   glint info SCENE|IMAGE
   glint info --json PATH... [--resolve] [--geometry] [-o OUTDIR] [--tiles N | --passes N]
                             [--spp N] [--resolution WxH] [--seed S] [--set KEY=VALUE]...
                             [--integrator NAME] [--camera C]
-  glint compare A B [--diff OUT] [--threshold RMSE] [--mixed]
+  glint compare A B [--diff OUT] [--threshold T] [--metric rmse|flip] [--ppd N] [--mixed]
   glint plugins [--describe NAME] [--markdown] [--json]
   glint synth EXAMPLE -o OUT --size WxH [--seed S] [--tileable] [--levels N] [--iterations N]
   glint maketx IN OUT [--colorspace auto|sRGB|linear|raw|NAME] [--environment]
 
-every command takes --plugin-path DIR (repeatable); GLINT_PLUGIN_PATH adds folders too.
+every command takes --plugin-path DIR (repeatable; GLINT_PLUGIN_PATH adds folders too), -q/--quiet
+  (errors and warnings only), -v/--verbose (details too) and --log-file FILE (appends every message
+  shown, with its UTC time, and plain progress lines).
 scenes: glint JSON (.json), glTF with a camera (.gltf, .glb), POV-Ray 3.7 (.pov; --set clock=T,
   standard includes from --pov-include, GLINT_POV_INCLUDE or POV-Ray's install).
 files a scene names: inside the scene's folder; --allow-path DIR (repeatable) or GLINT_ALLOW_PATH
@@ -87,6 +90,7 @@ int main(int argc, char** argv) {
     }
   }
   try {
+    if (command != "farm") glint::cli::configure_log(argc, argv);  // the farm hands them to its tasks
     if (command == "render") return glint::cli::render(argc, argv);
     if (command == "info") return glint::cli::info(argc, argv);
     if (command == "compare") return glint::cli::compare(argc, argv);
@@ -96,14 +100,15 @@ int main(int argc, char** argv) {
     if (command == "synth") return glint::cli::synth(argc, argv);
     if (command == "maketx") return glint::cli::maketx(argc, argv);
     if (command == "convert") return glint::cli::convert(argc, argv);
-    std::fprintf(stderr, "glint: unknown command \"%s\"\n\n%s", glint::cli::printable(command).c_str(), kUsage);
+    const std::string usage = kUsage;
+    glint::cli::log_error("glint: unknown command \"" + glint::cli::printable(command) + "\"\n\n" +
+                          usage.substr(0, usage.size() - 1));
     return glint::cli::kExitUsage;
   } catch (const glint::cli::UsageError& e) {
-    std::fprintf(stderr, "glint %s: %s\n", command.c_str(), glint::cli::printable(e.what()).c_str());
+    glint::cli::log_error("glint " + command + ": " + glint::cli::printable(e.what()));
     return glint::cli::kExitUsage;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "glint %s: %s\n", command.c_str(),
-                 glint::cli::printable(glint::cli::describe(e)).c_str());
+    glint::cli::log_error("glint " + command + ": " + glint::cli::printable(glint::cli::describe(e)));
     return glint::cli::kExitFailed;
   }
 }

@@ -1,6 +1,7 @@
 // glint maketx IN OUT: a tiled, MIP-mapped, linear OpenEXR texture of any image, which the
 // texture system then reads without converting or building MIP levels at render time.
 #include "cli.h"
+#include "log.h"
 
 #include "glint/kits/texturing/texture_system.h"
 
@@ -15,8 +16,8 @@ int maketx(int argc, char** argv) {
   const auto paths = args.positional();
   if (paths.size() != 2) throw UsageError("maketx needs an input image and an output file (IN OUT)");
   make_texture_file(paths[0], paths[1], colorspace, environment);
-  std::fprintf(stderr, "glint: %s -> %s (%s, tiled, MIP-mapped, linear half float)\n", paths[0].c_str(),
-               paths[1].c_str(), environment ? "lat-long environment" : "texture");
+  log_info(format("glint: %s -> %s (%s, tiled, MIP-mapped, linear half float)", paths[0].c_str(), paths[1].c_str(),
+                  environment ? "lat-long environment" : "texture"));
   return kExitOk;
 }
 

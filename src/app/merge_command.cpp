@@ -1,6 +1,7 @@
 // glint merge: partial renders (--tile, --spp-range) of one scene into the whole image, bit for
 // bit what a single render gives.
 #include "cli.h"
+#include "log.h"
 
 #include "glint/render/color.h"
 #include "glint/render/film_parts.h"
@@ -47,7 +48,7 @@ int merge(int argc, char** argv) {
   for (const auto& out : outputs) {
     if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
     write_film(film, out, colors, display, view, {{"glint:version", version_string()}});
-    std::fprintf(stderr, "glint: merged %zu parts -> %s\n", parts.size(), out.c_str());
+    log_info(format("glint: merged %zu parts -> %s", parts.size(), out.c_str()));
   }
   return kExitOk;
 }

@@ -3,6 +3,7 @@
 #include "cli.h"
 #include "interrupt.h"
 #include "interrupted_render.h"
+#include "log.h"
 #include "progress.h"
 #include "render_plan.h"
 
@@ -88,7 +89,7 @@ int render(int argc, char** argv) {
   const std::string display = args.value("--display").value_or("");
   const std::string view = args.value("--view").value_or("");
   const auto formats = split(args.value("--format").value_or("exr,png"), ',');
-  const bool quiet = args.flag("--quiet");
+  const bool quiet = log_level() == LogLevel::Quiet;
   const bool resume = args.flag("--resume");
   const bool texture_stats = args.flag("--texture-stats");
   const bool stats = args.flag("--stats");
@@ -104,9 +105,9 @@ int render(int argc, char** argv) {
   if (threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, size_t(threads));
 
   Registry& reg = registry(plugin_paths);
-  for (const auto& e : reg.load_errors()) std::fprintf(stderr, "glint: warning: plugin %s\n", e.c_str());
+  for (const auto& e : reg.load_errors()) log_warning("glint: warning: plugin " + e);
   const ColorManager colors;
-  if (!quiet) std::fprintf(stderr, "glint: colour: %s\n", colors.description().c_str());
+  log_info("glint: colour: " + colors.description());
   check_output_options(formats, display, view, colors);
   check_integrator_choice(read, reg);
 
@@ -134,14 +135,14 @@ int render(int argc, char** argv) {
     const fs::path interrupted(job.output_stem.string() + part.suffix() + ".interrupted.exr");
     if (resume && up_to_date(outputs, settings)) {
       ++skipped;
-      if (!quiet) std::fprintf(stderr, "glint: %s: up to date, skipped\n", job.scene.c_str());
+      log_info("glint: " + job.scene.string() + ": up to date, skipped");
       continue;
     }
     try {
       const auto secs = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
       std::vector<std::string> warnings;
       auto scene = load_scene(job.scene, reg, read, overrides, &warnings);
-      for (const auto& w : warnings) std::fprintf(stderr, "%s\n", printable(w).c_str());
+      for (const auto& w : warnings) log_warning(printable(w));
       const auto loaded = Clock::now();
       const FilmRegion region = part.region(scene->film);
       const double samples = double(region.width()) * region.height() * (region.sample_end - region.sample_begin);
@@ -150,10 +151,10 @@ int render(int argc, char** argv) {
       if (resume) {
         if (auto saved = load_interrupted(interrupted, scene->hash, scene->film.seed, region, settings, why_not)) {
           earlier = std::move(*saved);
-          if (!quiet) std::fprintf(stderr, "glint: %s: going on from %s\n", job.scene.c_str(), interrupted.c_str());
+          log_info("glint: " + job.scene.string() + ": going on from " + interrupted.string());
         } else if (!why_not.empty()) {
-          std::fprintf(stderr, "glint: %s: warning: not going on from %s (%s); rendering it all\n", job.scene.c_str(),
-                       printable(interrupted.string()).c_str(), printable(why_not).c_str());
+          log_warning("glint: " + job.scene.string() + ": warning: not going on from " + printable(interrupted.string()) +
+                      " (" + printable(why_not) + "); rendering it all");
         }
       }
       Film& film = earlier.film;
@@ -171,7 +172,7 @@ int render(int argc, char** argv) {
       }
       progress.finish();
       if (const auto nan = film.nonfinite_summary(); !nan.empty())
-        std::fprintf(stderr, "%s: warning: %s\n", job.scene.c_str(), nan.c_str());
+        log_warning(job.scene.string() + ": warning: " + nan);
       const auto rendered = Clock::now();
       fs::create_directories(job.output_stem.parent_path());
       std::string inputs;
@@ -189,8 +190,8 @@ int render(int argc, char** argv) {
                   interrupted.string() + "; the same command with --resume goes on from there";
         }
         if (sig) {
-          std::fprintf(stderr, "glint: %s: interrupted by %s; %s\n", job.scene.c_str(), StopOnSignal::name(sig),
-                       printable(saved).c_str());
+          log_warning("glint: " + job.scene.string() + ": interrupted by " + StopOnSignal::name(sig) + "; " +
+                      printable(saved));
           break;
         }
         // Over its time: this scene failed, the batch goes on.
@@ -207,37 +208,37 @@ int render(int argc, char** argv) {
       std::error_code no_file;
       fs::remove(interrupted, no_file);  // finished: what it saved is in the outputs now
       ++finished;
-      if (stats) std::fprintf(stderr, "glint: stats: %s, write %.3fs\n", render_stats.text().c_str(),
-                              secs(rendered, Clock::now()));
-      if (!quiet)
-        std::fprintf(stderr, "glint: %s -> %s (%dx%d, %d spp, %s; load %.2fs, render %.2fs)\n",
-                     job.scene.c_str(), written.c_str(), scene->film.width, scene->film.height, scene->film.spp,
-                     scene->integrator().name().c_str(), secs(start, loaded), secs(loaded, rendered));
-      if (texture_stats) {
+      const bool verbose = log_level() == LogLevel::Verbose;
+      if (stats || verbose)
+        (stats ? log_warning : log_detail)(format("glint: stats: %s, write %.3fs", render_stats.text().c_str(),
+                                                  secs(rendered, Clock::now())));
+      log_info(format("glint: %s -> %s (%dx%d, %d spp, %s; load %.2fs, render %.2fs)", job.scene.c_str(),
+                      written.c_str(), scene->film.width, scene->film.height, scene->film.spp,
+                      scene->integrator().name().c_str(), secs(start, loaded), secs(loaded, rendered)));
+      if (texture_stats || verbose) {
         const TextureStats t = TextureSystem::shared().stats();
-        std::fprintf(stderr, "glint: textures: %d files, %d tiles, %.1f MiB read, cache %.2f MiB in use (limit %.0f MiB)\n",
-                     t.files, t.tiles, double(t.bytes_read) / (1024.0 * 1024.0), t.memory_mb, t.max_memory_mb);
+        (texture_stats ? log_warning : log_detail)(
+            format("glint: textures: %d files, %d tiles, %.1f MiB read, cache %.2f MiB in use (limit %.0f MiB)", t.files,
+                   t.tiles, double(t.bytes_read) / (1024.0 * 1024.0), t.memory_mb, t.max_memory_mb));
       }
     } catch (const std::exception& e) {
       std::string message = printable(describe(e));
       if (!dynamic_cast<const SceneError*>(&e)) message = printable(job.scene.string()) + ": " + message;
-      std::fprintf(stderr, "glint: error: %s\n", message.c_str());
+      log_error("glint: error: " + message);
       failures.emplace_back(job.scene, message);
     }
   }
 
   if (jobs.size() > 1 || !failures.empty()) {
-    std::fprintf(stderr, "glint: rendered %zu of %zu scenes", finished, jobs.size());
-    if (skipped) std::fprintf(stderr, " (%zu up to date)", skipped);
-    if (failures.empty()) std::fprintf(stderr, "\n");
-    else {
-      std::fprintf(stderr, "; failed:\n");
-      for (const auto& [scene, why] : failures) std::fprintf(stderr, "  %s\n", why.c_str());
-    }
+    std::string summary = format("glint: rendered %zu of %zu scenes", finished, jobs.size());
+    if (skipped) summary += format(" (%zu up to date)", skipped);
+    if (!failures.empty()) summary += "; failed:";
+    for (const auto& [scene, why] : failures) summary += "\n  " + why;
+    (failures.empty() ? log_info : log_error)(summary);
   }
   // Stopped by a signal: the shell's convention, 128 + its number (130 for SIGINT, 143 SIGTERM).
   if (const int sig = stop.signal_number()) {
-    std::fprintf(stderr, "glint: stopped by %s\n", StopOnSignal::name(sig));
+    log_warning(std::string("glint: stopped by ") + StopOnSignal::name(sig));
     return 128 + sig;
   }
   return failures.empty() ? kExitOk : kExitFailed;

@@ -2,6 +2,7 @@
 // optimisation (Kwatra et al. 2005), written atomically. Values keep the example's encoding: an
 // 8-bit PNG example gives a PNG of the same kind; an EXR output holds the same numbers as floats.
 #include "cli.h"
+#include "log.h"
 
 #include "glint/kits/texturing/texture_synthesis.h"
 #include "glint/render/image_io.h"
@@ -29,7 +30,7 @@ int synth(int argc, char** argv) {
   const auto levels = args.value("--levels");
   const auto iterations = args.value("--iterations");
   const bool tileable = args.flag("--tileable");
-  const bool quiet = args.flag("--quiet");
+  const bool quiet = log_level() == LogLevel::Quiet;
   const auto paths = args.positional();
   if (paths.size() != 1) throw UsageError("synth needs one example image (synth EXAMPLE -o OUT --size WxH)");
   if (!out) throw UsageError("synth needs an output file (-o OUT)");
@@ -60,10 +61,9 @@ int synth(int argc, char** argv) {
   if (tty) std::fprintf(stderr, "\r\033[K");
   write_image(to_image(result.image), *out);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!quiet)
-    std::fprintf(stderr, "glint: %s (%dx%d) -> %s (%dx%d%s), %d levels, final energy %.6g, %.2fs\n", paths[0].c_str(),
-                 example.width, example.height, out->c_str(), options.width, options.height,
-                 tileable ? ", tileable" : "", options.levels, result.steps.back().energy, seconds);
+  log_info(format("glint: %s (%dx%d) -> %s (%dx%d%s), %d levels, final energy %.6g, %.2fs", paths[0].c_str(),
+                  example.width, example.height, out->c_str(), options.width, options.height,
+                  tileable ? ", tileable" : "", options.levels, result.steps.back().energy, seconds));
   return kExitOk;
 }
 

@@ -6,6 +6,7 @@ import os
 import re
 import shutil
 import subprocess
+import sys
 import tempfile
 import unittest
 from pathlib import Path
@@ -13,6 +14,7 @@ from pathlib import Path
 GLINT = os.environ.get("GLINT", "glint")
 SOURCE = Path(os.environ.get("GLINT_SOURCE_DIR", Path(__file__).resolve().parents[2]))
 BUILD = Path(os.environ.get("GLINT_BUILD_DIR", SOURCE / "build"))
+sys.path.insert(0, str(SOURCE / "tools"))
 
 
 def glint(*args, cwd=None, env=None):
@@ -221,6 +223,40 @@ class Output(TempDirTest):
         self.assertEqual(mixed.returncode, 0, mixed.stdout + mixed.stderr)
         self.assertEqual(glint("compare", exr, png, "--threshold", "much").returncode, 1)
 
+    def test_compare_flip_agrees_with_the_reference_implementation(self):
+        # Renders that differ in light, in colour and by a shift of the camera, compared by glint
+        # and by FLIP's authors' own implementation, means to 5e-4 and maps to 2e-3 a pixel.
+        import numpy as np
+        import flip_evaluator as flip
+        from exr import read_exr
+        film = {"width": 64, "height": 48}
+        variants = {
+            "base": small_scene(film=film),
+            "light": small_scene(film=film, lights=[{"type": "point", "position": [-2, 4, 3], "color": 0.7}]),
+            "colour": small_scene(film=film, materials={"red": {"type": "phong", "color": [0.6, 0.3, 0.1]}}),
+            "shift": small_scene(film=film, camera={"type": "pinhole", "position": [0.02, 1, 4], "look_at": [0.02, 0.5, 0]}),
+        }
+        for name, scene in variants.items():
+            path = self.write(f"{name}.json", scene)
+            self.assertEqual(glint("render", path, "-o", self.dir, "--quiet", "--format", "png").returncode, 0)
+        for name in ("light", "colour", "shift"):
+            a, b = self.dir / "base.png", self.dir / f"{name}.png"
+            out = glint("compare", a, b, "--metric", "flip", "--diff", self.dir / f"{name}_flip.exr")
+            self.assertEqual(out.returncode, 0, out.stderr)
+            ours = float(re.search(r"^flip (\S+) \(LDR-FLIP", out.stdout, re.M).group(1))
+            error_map, theirs, _ = flip.evaluate(str(a), str(b), "LDR", applyMagma=False)
+            self.assertAlmostEqual(ours, theirs, delta=5e-4, msg=name)
+            self.assertGreater(theirs, 0.005, name)  # the variants differ visibly
+            ours_map = read_exr(self.dir / f"{name}_flip.exr")[..., 0]
+            self.assertLess(np.abs(ours_map - np.squeeze(error_map)).max(), 2e-3, name)
+        self.assertEqual(glint("compare", a, a, "--metric", "flip", "--threshold", "0").returncode, 0)
+        failed = glint("compare", a, b, "--metric", "flip", "--threshold", "0.001")
+        self.assertEqual(failed.returncode, 2)
+        self.assertIn("FAIL: flip ", failed.stdout)
+        self.assertEqual(glint("compare", a, b, "--metric", "psnr").returncode, 1)
+        self.assertEqual(glint("compare", a, b, "--ppd", "30").returncode, 1)  # --ppd is FLIP's
+        self.assertEqual(glint("compare", a, b, "--metric", "flip", "--ppd", "0").returncode, 1)
+
     def test_stats_are_printed_and_recorded(self):
         path = self.write("s.json", small_scene(film={"width": 32, "height": 16, "spp": 3}))
         out = glint("render", path, "-o", self.dir, "--format", "exr", "--stats", "--quiet")
@@ -246,6 +282,53 @@ class Output(TempDirTest):
         self.assertEqual(percents, sorted(set(percents)))
         self.assertLess(percents[-1], 100)
         self.assertNotIn("\r", out.stderr)
+
+    def test_log_levels_and_log_file(self):
+        path = self.write("s.json", small_scene(film={"width": 96, "height": 64, "spp": 2}))
+        env = dict(os.environ, GLINT_PROGRESS_SECONDS="0")
+        args = ["render", path, "-o", self.dir / "out", "--format", "exr"]
+        quiet = glint(*args, "-q", env=env)
+        self.assertEqual((quiet.returncode, quiet.stderr), (0, ""))
+        normal = glint(*args, env=env)
+        self.assertIn("glint: colour: ", normal.stderr)
+        self.assertNotIn("glint: stats: ", normal.stderr)
+        verbose = glint(*args, "--verbose", env=env)
+        self.assertRegex(verbose.stderr, r"glint: stats: load .* samples/s\), peak memory [\d.]+ MiB, write")
+        self.assertIn("glint: textures: ", verbose.stderr)
+
+        # The file gets what stderr shows, each line stamped, and appends across runs.
+        log = self.dir / "logs" / "glint.log"
+        log.parent.mkdir()
+        for extra in ([], ["-q"]):
+            out = glint(*args, "--log-file", log, *extra, env=env)
+            self.assertEqual(out.returncode, 0, out.stderr)
+        lines = log.read_text().splitlines()
+        stamp = r"\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ "
+        self.assertTrue(all(re.match(stamp, l) for l in lines), lines)
+        text = "\n".join(l[21:] for l in lines)
+        self.assertIn("glint: colour: ", text)
+        self.assertRegex(text, rf"glint: {re.escape(str(path))}: \d+%, ")
+        self.assertIn(f"glint: {path} -> ", text)
+        self.assertEqual(text.count("glint: colour: "), 1)  # the quiet run added nothing
+        bad = glint("render", self.write("bad.json", {"film": {}}), "-o", self.dir / "out", "--log-file", log, "-q")
+        self.assertEqual(bad.returncode, 2)
+        failed = log.read_text().splitlines()[len(lines):]
+        self.assertTrue(all(re.match(stamp, l) for l in failed), failed)
+        self.assertTrue(any("glint: error: " in l for l in failed), failed)
+        self.assertIn("rendered 0 of 1 scenes; failed:", failed[-2])
+
+        # What cannot be a log is refused before anything renders.
+        fifo = self.dir / "fifo"
+        os.mkfifo(fifo)
+        link = self.dir / "link.log"
+        link.symlink_to(log)
+        for target, message in ((fifo, "is not a regular file"), (link, "cannot open the log file"),
+                                (self.dir / "missing" / "x.log", "cannot open the log file")):
+            out = glint(*args, "--log-file", target)
+            self.assertEqual(out.returncode, 1, out.stderr)
+            self.assertIn(message, out.stderr)
+        self.assertEqual(glint(*args, "--log-file").returncode, 1)
+        self.assertEqual(glint("compare", "--log-file").returncode, 1)
 
 
 class Commands(TempDirTest):

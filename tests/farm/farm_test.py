@@ -340,6 +340,18 @@ class Farm(TempDir):
         glint("render", self.dir / "scenes" / "a.json", "-o", self.dir / "plain", "--format", "exr")
         identical(self, self.dir / "plain" / "a.exr", self.dir / "o" / "a.exr")
 
+    def test_tasks_share_one_log_file(self):
+        """--log-file reaches every task, absolute, and the tasks then log at the normal level."""
+        self.write("scenes/a.json", scene(spp=1, width=8, height=6))
+        out = subprocess.run([GLINT, "farm", "scenes", "-o", "o", "--tiles", "2", "--log-file", "farm.log",
+                              "--emit-commands"], capture_output=True, text=True, cwd=self.dir)
+        self.assertEqual(out.returncode, 0, out.stderr)
+        tasks = [l for l in out.stdout.splitlines() if not l.startswith("#")]
+        self.assertEqual(len(tasks), 3)  # two parts and their merge
+        for task in tasks:
+            self.assertIn(f" --log-file {self.dir / 'farm.log'}", task)
+            self.assertNotIn("--quiet", task)
+
     def test_emit_commands_finds_scenes_as_render_does(self):
         """glTF scenes with a camera are scenes, as `glint render DIR` takes them; the farm asks
         glint (`glint info --json`) instead of globbing itself."""

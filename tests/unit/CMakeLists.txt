@@ -3,7 +3,8 @@ add_executable(glint_tests
   test_util.cpp document_test.cpp params_test.cpp plugin_test.cpp intersection_test.cpp
   optics_test.cpp acne_test.cpp render_test.cpp image_test.cpp sampling_test.cpp flat_shapes_test.cpp
   robustness_test.cpp torus_test.cpp polynomial_surface_test.cpp gltf_scene_test.cpp csg_test.cpp normals_test.cpp edge_cases_test.cpp subdiv_test.cpp
-  differentials_test.cpp texture_test.cpp native_image_test.cpp camera_test.cpp shadow_grid_test.cpp)
+  differentials_test.cpp texture_test.cpp native_image_test.cpp camera_test.cpp shadow_grid_test.cpp
+  flip_test.cpp)
 add_dependencies(glint_tests glint_oiio)  # read_image loads it at run time
 target_link_libraries(glint_tests PRIVATE glint GTest::gtest_main TBB::tbb)
 add_dependencies(glint_tests camera_pinhole camera_thin_lens camera_orthographic shape_sphere shape_quadric shape_polynomial shape_mesh shape_plane shape_disc shape_box shape_torus shape_cylinder shape_cone shape_csg shape_polygon shape_instance shape_subdiv

@@ -5,6 +5,7 @@
 #include "glint/render/exr_file.h"
 #include "glint/render/image_library.h"
 #include "glint/render/png_file.h"
+#include "glint/render/rgb_image.h"
 
 #include <algorithm>
 #include <cmath>
@@ -126,6 +127,19 @@ std::string read_image_attribute(const std::filesystem::path& path, const std::s
   } catch (const std::runtime_error&) {
     return "";  // unreadable: as if the attribute were absent
   }
+}
+
+RgbImage rgb_image(const Image& image) {
+  if (image.width <= 0 || image.height <= 0 || image.channels <= 0) throw std::runtime_error("the image is empty");
+  RgbImage out{image.width, image.height, std::vector<float>(size_t(image.width) * image.height * 3)};
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x)
+      for (int c = 0; c < 3; ++c) out.pixel(x, y)[c] = image.at(x, y, image.channels >= 3 ? c : 0);
+  return out;
+}
+
+Image to_image(const RgbImage& image) {
+  return Image{image.width, image.height, 3, {"R", "G", "B"}, image.rgb};
 }
 
 }  // namespace glint

@@ -213,19 +213,6 @@ class Stage {
 
 }  // namespace
 
-RgbImage rgb_image(const Image& image) {
-  if (image.width <= 0 || image.height <= 0 || image.channels <= 0) throw std::runtime_error("the image is empty");
-  RgbImage out{image.width, image.height, std::vector<float>(size_t(image.width) * image.height * 3)};
-  for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x)
-      for (int c = 0; c < 3; ++c) out.pixel(x, y)[c] = image.at(x, y, image.channels >= 3 ? c : 0);
-  return out;
-}
-
-Image to_image(const RgbImage& image) {
-  return Image{image.width, image.height, 3, {"R", "G", "B"}, image.rgb};
-}
-
 void copy_patch(const RgbImage& image, int x, int y, int size, bool wrap, float* out) {
   for (int v = 0; v < size; ++v) {
     const int row = wrap ? wrap_index(y + v, image.height) : y + v;

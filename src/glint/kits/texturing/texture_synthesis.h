@@ -13,24 +13,13 @@
 // one (level, size) stage up to float rounding. Deterministic in the seed at any thread count.
 #pragma once
 
+#include "glint/render/rgb_image.h"
+
 #include <cstdint>
 #include <functional>
 #include <vector>
 
 namespace glint {
-
-struct Image;
-
-struct RgbImage {
-  int width = 0, height = 0;
-  std::vector<float> rgb;  // 3 floats a pixel, top row first
-  const float* pixel(int x, int y) const { return &rgb[(size_t(y) * width + x) * 3]; }
-  float* pixel(int x, int y) { return &rgb[(size_t(y) * width + x) * 3]; }
-};
-
-// The colour of an image read by image_io: RGB as it is, grey (with or without alpha) repeated.
-RgbImage rgb_image(const Image& image);
-Image to_image(const RgbImage& image);
 
 struct SynthesisOptions {
   int width = 256, height = 256;
