@@ -37,26 +37,40 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
-// What --stats reports of one scene: time per phase, sample rate, peak memory, texture cache.
+// What --stats reports of one scene: time per phase, sample and ray rates, peak memory, texture
+// cache.
 struct RenderStats {
   double load_s, render_s, samples;
+  Scene::LoadTimes load;
+  RayCounts rays;  // traced by the render
 
   static double peak_mib() {
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     return double(usage.ru_maxrss) / 1024.0;  // Linux gives KiB
   }
+  double per_second(double n) const { return render_s > 0 ? n / render_s : 0.0; }
   Json json() const {
     const TextureStats t = TextureSystem::shared().stats();
-    return {{"load_seconds", load_s}, {"render_seconds", render_s}, {"samples", samples},
-            {"samples_per_second", render_s > 0 ? samples / render_s : 0.0}, {"peak_memory_mib", peak_mib()},
+    return {{"load_seconds", load_s}, {"parse_seconds", load.parse}, {"build_seconds", load.build},
+            {"bvh_seconds", load.bvh}, {"prepass_seconds", load.prepass}, {"prepass_rays", load.prepass_rays.total()},
+            {"render_seconds", render_s}, {"samples", samples}, {"samples_per_second", per_second(samples)},
+            {"closest_hit_rays", rays.closest}, {"shadow_rays", rays.shadow},
+            {"rays_per_second", per_second(double(rays.total()))},
+            {"rays_per_sample", samples > 0 ? double(rays.total()) / samples : 0.0}, {"peak_memory_mib", peak_mib()},
             {"texture_files", t.files}, {"texture_tiles", t.tiles}, {"texture_mib_read", double(t.bytes_read) / (1 << 20)}};
   }
   std::string text() const {
-    char line[256];
-    std::snprintf(line, sizeof line, "load (parse, build, BVH) %.3fs, render %.3fs, %.0f samples (%.0f samples/s), "
-                  "peak memory %.1f MiB", load_s, render_s, samples, render_s > 0 ? samples / render_s : 0.0, peak_mib());
-    return line;
+    std::string prepass;
+    if (load.prepass_rays.total() > 0)
+      prepass = format(" (%llu rays)", static_cast<unsigned long long>(load.prepass_rays.total()));
+    return format("load %.3fs (parse %.3fs, build %.3fs, BVH %.3fs, pre-pass %.3fs%s), render %.3fs, %.0f samples "
+                  "(%.0f samples/s), %llu closest-hit and %llu shadow rays (%.0f rays/s, %.2f a sample), "
+                  "peak memory %.1f MiB",
+                  load_s, load.parse, load.build, load.bvh, load.prepass, prepass.c_str(), render_s, samples,
+                  per_second(samples), static_cast<unsigned long long>(rays.closest),
+                  static_cast<unsigned long long>(rays.shadow), per_second(double(rays.total())),
+                  samples > 0 ? double(rays.total()) / samples : 0.0, peak_mib());
   }
 };
 
@@ -164,10 +178,13 @@ int render(int argc, char** argv) {
       options.progress = [&](double f) { progress.update(f); };
       options.tiles = &tiles;
       bool timed_out = false;
+      RayCounts rays;
       {
         const RenderWatch watch(stop, time_limit);
         options.cancel = &watch.cancel();
+        const RayCounts before = ray_counts();
         render_into(*scene, film, options);
+        rays = ray_counts() - before;
         timed_out = watch.timed_out();
       }
       progress.finish();
@@ -197,7 +214,7 @@ int render(int argc, char** argv) {
         // Over its time: this scene failed, the batch goes on.
         throw std::runtime_error("stopped at its --time-limit of " + std::to_string(*time_limit) + " s; " + saved);
       }
-      const RenderStats render_stats{secs(start, loaded), secs(loaded, rendered), samples};
+      const RenderStats render_stats{secs(start, loaded), secs(loaded, rendered), samples, scene->load_times, rays};
       if (stats) metadata.emplace_back("glint:stats", render_stats.json().dump());
       std::string written;
       for (const auto& out : outputs) {

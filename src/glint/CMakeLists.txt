@@ -9,7 +9,7 @@ add_library(glint SHARED
   contract/plugin.cpp contract/ray.cpp contract/shape.cpp contract/suggestion.cpp
   # Rendering: scene, Embree acceleration, film and parts, the tile loop, image output, colour.
   render/accel.cpp render/color.cpp render/exr_file.cpp render/film.cpp render/film_parts.cpp
-  render/flip.cpp render/image_io.cpp render/image_library.cpp render/png_file.cpp render/render.cpp render/fog.cpp render/scene.cpp render/signature.cpp
+  render/flip.cpp render/image_io.cpp render/image_library.cpp render/png_file.cpp render/ray_counts.cpp render/render.cpp render/fog.cpp render/scene.cpp render/signature.cpp
   # Kits for families of plugins.
   kits/shading/area_light.cpp kits/shading/photon_map.cpp kits/shading/photon_tracing.cpp
   kits/shading/shadow_grid.cpp kits/shading/surface_emitter.cpp kits/shading/whitted_shading.cpp

@@ -258,16 +258,30 @@ class Output(TempDirTest):
         self.assertEqual(glint("compare", a, b, "--metric", "flip", "--ppd", "0").returncode, 1)
 
     def test_stats_are_printed_and_recorded(self):
-        path = self.write("s.json", small_scene(film={"width": 32, "height": 16, "spp": 3}))
+        # Whitted over a plane that fills the view, one point light above, no reflection: every
+        # sample is one camera ray and one shadow ray, exactly.
+        scene = {"film": {"width": 32, "height": 16, "spp": 3},
+                 "camera": {"type": "pinhole", "position": [0, 1, 0], "look_at": [0, 0, 0.001]},
+                 "integrator": {"type": "whitted"},
+                 "materials": {"m": {"type": "phong", "color": 0.5}},
+                 "shapes": [{"type": "plane", "normal": [0, 1, 0], "material": "m"}],
+                 "lights": [{"type": "point", "position": [0, 3, 0]}]}
+        path = self.write("s.json", scene)
         out = glint("render", path, "-o", self.dir, "--format", "exr", "--stats", "--quiet")
         self.assertEqual(out.returncode, 0, out.stderr)
-        self.assertRegex(out.stderr, r"glint: stats: load \(parse, build, BVH\) [\d.]+s, render [\d.]+s, 1536 samples "
-                                     r"\(\d+ samples/s\), peak memory [\d.]+ MiB, write [\d.]+s\n")
+        self.assertRegex(out.stderr, r"glint: stats: load [\d.]+s \(parse [\d.]+s, build [\d.]+s, BVH [\d.]+s, "
+                                     r"pre-pass [\d.]+s\), render [\d.]+s, 1536 samples \(\d+ samples/s\), "
+                                     r"1536 closest-hit and 1536 shadow rays \(\d+ rays/s, 2.00 a sample\), "
+                                     r"peak memory [\d.]+ MiB, write [\d.]+s\n")
         header = (self.dir / "s.exr").read_bytes()
         start = header.index(b"glint:stats\0string\0") + len(b"glint:stats\0string\0")
         size = int.from_bytes(header[start:start + 4], "little")
         recorded = json.loads(header[start + 4:start + 4 + size])
-        self.assertEqual(recorded["samples"], 1536)
+        self.assertEqual((recorded["samples"], recorded["closest_hit_rays"], recorded["shadow_rays"]), (1536, 1536, 1536))
+        self.assertEqual(recorded["rays_per_sample"], 2.0)
+        for phase in ("parse", "build", "bvh", "prepass", "load", "render"):
+            self.assertGreaterEqual(recorded[f"{phase}_seconds"], 0)
+        self.assertGreaterEqual(recorded["load_seconds"], recorded["parse_seconds"] + recorded["build_seconds"])
         self.assertGreater(recorded["peak_memory_mib"], 1)
 
     def test_progress_off_a_terminal_is_plain_lines(self):
@@ -293,7 +307,7 @@ class Output(TempDirTest):
         self.assertIn("glint: colour: ", normal.stderr)
         self.assertNotIn("glint: stats: ", normal.stderr)
         verbose = glint(*args, "--verbose", env=env)
-        self.assertRegex(verbose.stderr, r"glint: stats: load .* samples/s\), peak memory [\d.]+ MiB, write")
+        self.assertRegex(verbose.stderr, r"glint: stats: load .* rays/s, [\d.]+ a sample\), peak memory [\d.]+ MiB, write")
         self.assertIn("glint: textures: ", verbose.stderr)
 
         # The file gets what stderr shows, each line stamped, and appends across runs.

@@ -8,6 +8,7 @@
 #include "glint/render/signature.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
@@ -326,6 +327,9 @@ std::vector<std::string> summarize_warnings(const std::vector<std::string>& warn
 
 std::unique_ptr<Scene> build_scene(const SceneDescription& d, const Registry& registry,
                                    const BuildOverrides& overrides, std::vector<std::string>* warnings) {
+  using Clock = std::chrono::steady_clock;
+  const auto seconds_since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+  const auto start = Clock::now();
   auto scene = std::make_unique<Scene>();
   scene->source = d.document->name();
   scene->film = read_film(d, overrides);
@@ -377,10 +381,17 @@ std::unique_ptr<Scene> build_scene(const SceneDescription& d, const Registry& re
   for (auto& emitter : emitters) scene->add_light(std::move(emitter));
   if (scene->lights().empty()) context.warn(d.camera.location(), "the scene has no lights");
 
+  scene->load_times.build = seconds_since(start);
+  const auto bvh_start = Clock::now();
   scene->finalize();
+  scene->load_times.bvh = seconds_since(bvh_start);
   const SourceLocation integrator_at =
       integrator.document ? integrator.location() : SourceLocation{d.document->name(), 0};
+  const auto prepass_start = Clock::now();
+  const RayCounts rays_before = ray_counts();
   integrator_object->prepare(*scene, context);
+  scene->load_times.prepass = seconds_since(prepass_start);
+  scene->load_times.prepass_rays = ray_counts() - rays_before;
   // One warning when the chosen method lacks paths the scene has (Whitted on a caustic scene).
   const TransportSignature signature = transport_signature(*scene);
   const std::string missed = missing_paths(signature, integrator_object->transport());
@@ -485,8 +496,11 @@ std::unique_ptr<Scene> load_scene(const std::filesystem::path& file, const Regis
                                   const SceneReadOptions& options,
                                   const BuildOverrides& overrides, std::vector<std::string>* warnings) {
   const ReadScope scope(scene_read_roots(file, options));
+  const auto start = std::chrono::steady_clock::now();
   const SceneFile parsed = read_scene_file(file, options);  // holds a glTF model while its meshes build
+  const double parse = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   auto scene = build_scene(parsed.description, registry, overrides, warnings);
+  scene->load_times.parse = parse;
   // A .pov file's includes are inputs too (--resume redoes the image when one changes).
   for (const auto& input : parsed.inputs)
     if (std::find(scene->inputs.begin(), scene->inputs.end(), input) == scene->inputs.end())

@@ -1,6 +1,7 @@
 #include "glint/render/accel.h"
 
 #include "glint/contract/shape.h"
+#include "glint/render/ray_counts.h"
 
 #include <embree3/rtcore.h>
 #include <pmmintrin.h>
@@ -240,6 +241,7 @@ bool Accel::intersect(const Ray& ray, RawHit& out, bool shadow) const {
   if (!traceable(rh.ray)) return false;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  shadow ? count_shadow_ray() : count_closest_ray();
   rtcIntersect1(impl_->scene, &ctx.embree, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
   out.geometry = rh.hit.geomID;
@@ -266,6 +268,7 @@ bool Accel::occluded(const Ray& ray) const {
   Context ctx(ray, impl_->transforms);
   RTCRay r = to_embree(ray, kBlocksLight);
   if (!traceable(r)) return false;
+  count_shadow_ray();
   rtcOccluded1(impl_->scene, &ctx.embree, &r);
   return r.tfar == -std::numeric_limits<float>::infinity();
 }

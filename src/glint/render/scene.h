@@ -11,6 +11,7 @@
 #include "glint/render/accel.h"
 #include "glint/render/film.h"
 #include "glint/render/fog.h"
+#include "glint/render/ray_counts.h"
 
 #include <filesystem>
 #include <map>
@@ -102,6 +103,13 @@ class Scene {
   std::string source;  // the scene file
   std::string hash;    // of the scene's text after --set, and of every file it includes
   std::vector<std::filesystem::path> inputs;  // the files it was built from, for --resume
+  // How long each step of loading took, in seconds, and the rays the integrator's pre-pass
+  // (photons, light paths) traced: --stats reports them.
+  struct LoadTimes {
+    double parse = 0, build = 0, bvh = 0, prepass = 0;
+    RayCounts prepass_rays;
+  };
+  LoadTimes load_times;
 
   void set_camera(std::shared_ptr<const Camera> c) { camera_ = std::move(c); }
   void set_integrator(std::shared_ptr<const Integrator> i) { integrator_ = std::move(i); }
