@@ -185,7 +185,7 @@ GLINT_PLUGIN(registry) {
              "colour; importance-sampled by brightness.",
              {
                  {"file", ParamType::Path, Default::none(), "Lat-long (equirectangular) image, any format OpenImageIO reads"},
-                 {"colorspace", ParamType::String, "auto", "How the file's values are read: auto (8/16-bit sRGB, float linear), sRGB, linear, raw or an OCIO colour space"},
+                 {"colorspace", ParamType::String, "auto", "How the file's values are read: auto (8/16-bit sRGB, float linear), sRGB, linear, raw or a colour space of the OpenColorIO config in use ($OCIO or glint's own)"},
                  {"color", ParamType::Color, 1.0, "Radiance without a file; a tint of the image with one", Range::non_negative()},
                  {"scale", ParamType::Float, 1.0, "Radiance multiplier", Range::non_negative()},
                  {"transform", ParamType::Transform, Json::array(), "A rotation of the environment"},

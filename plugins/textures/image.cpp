@@ -41,7 +41,7 @@ GLINT_PLUGIN(registry) {
                  {"file", ParamType::Path, Default::required(), "The image; a maketx texture (glint maketx) loads fastest"},
                  {"colorspace", ParamType::String, "auto",
                   "What the pixels are: auto (integer images sRGB, float images linear), sRGB, linear, raw (data, "
-                  "as stored) or a colour space of glint's OpenColorIO config"},
+                  "as stored) or a colour space of the OpenColorIO config in use ($OCIO or glint's own)"},
                  {"scale", ParamType::Color, 1.0, "Multiplies every texel (glTF's factors)", Range::non_negative()},
                  {"gltf_image", ParamType::Int, Default::none(),
                   "file is a glTF file: read its image of this index (stored inside it or beside it)",

@@ -76,7 +76,7 @@ GLINT_PLUGIN(registry) {
                   Range::closed(1, 50)},
                  {"colorspace", ParamType::String, "auto",
                   "What the example's pixels are: auto (integer images sRGB, float images linear), sRGB, linear, raw "
-                  "or a colour space of glint's OpenColorIO config"},
+                  "or a colour space of the OpenColorIO config in use ($OCIO or glint's own)"},
              }, ImageMapping::params())},
       [](const Params& p) { return std::make_unique<SynthesizedTexture>(p); });
 }

@@ -8,6 +8,7 @@ import os
 import shutil
 import struct
 import subprocess
+import sys
 import tempfile
 import unittest
 import zlib
@@ -170,6 +171,43 @@ class StudioConfig(unittest.TestCase):
 
     def test_a_config_with_only_interchange_roles(self):
         self.check(False, "CIE-XYZ-D65", "glint's linear Rec.709 enters it as CIE XYZ D65")
+
+    def test_textures_come_in_through_the_same_config(self):
+        # A flat ACEScg texture, shown by an ambient-only material: the EXR (linear Rec.709) holds
+        # OpenColorIO's own conversion of its texels, to half-float rounding (textures are half).
+        sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
+        from exr import read_exr, write_exr
+        acescg = np.array([0.6, 0.2, 0.05], dtype=np.float32)
+        write_exr(self.dir / "acescg.exr", np.tile(acescg, (4, 4, 1)))
+        scene = {"film": {"width": 8, "height": 6}, "ambient_light": 1, "background": 0,
+                 "camera": {"type": "pinhole", "position": [0, 0, 1], "look_at": [0, 0, 0]},
+                 "materials": {"m": {"type": "phong", "ambient": 1, "diffuse": 0, "specular": 0,
+                                     "color": {"type": "image", "file": "acescg.exr", "colorspace": "ACEScg"}}},
+                 "shapes": [{"type": "plane", "normal": [0, 0, 1], "material": "m"}]}
+        (self.dir / "t.json").write_text(json.dumps(scene))
+        for with_rec709_space in (True, False):
+            config = self.dir / ("named.ocio" if with_rec709_space else "interchange.ocio")
+            c = studio_config(config, with_rec709_space)
+            env = dict(os.environ, OCIO=str(config), GLINT_TEXTURE_CACHE=str(self.dir / "cache"))
+            out = subprocess.run([GLINT, "render", self.dir / "t.json", "-o", self.dir / config.stem, "--format", "exr"],
+                                 capture_output=True, text=True, env=env, timeout=120)
+            self.assertEqual(out.returncode, 0, out.stderr)
+            pixels = read_exr(self.dir / config.stem / "t.exr").reshape(-1, 3)
+            target = "Linear Rec.709 (sRGB)" if with_rec709_space else "CIE-XYZ-D65"
+            expected = acescg.copy().reshape(1, 3)
+            c.getProcessor("ACEScg", target).getDefaultCPUProcessor().applyRGB(expected)
+            if not with_rec709_space:
+                expected = expected @ np.linalg.inv(REC709_TO_XYZ).T
+            self.assertLess(np.abs(pixels / expected - 1).max(), 1e-3, (pixels[0], expected))
+            self.assertGreater(np.abs(pixels[0] - acescg).max(), 0.05)  # taken as Rec.709 it would be far off
+        # A name the config lacks is refused, listing what it has.
+        scene["materials"]["m"]["color"]["colorspace"] = "ACEScc"
+        (self.dir / "t.json").write_text(json.dumps(scene))
+        out = subprocess.run([GLINT, "render", self.dir / "t.json", "-o", self.dir / "bad"], capture_output=True,
+                             text=True, env=dict(os.environ, OCIO=str(config)), timeout=120)
+        self.assertEqual(out.returncode, 2)
+        self.assertIn('unknown colour space "ACEScc"', out.stderr)
+        self.assertIn("ACEScg, CIE-XYZ-D65", out.stderr)
 
     def test_builtin_config_uris_need_a_newer_opencolorio(self):
         out = subprocess.run([GLINT, "render", self.dir / "s.json", "-o", self.dir / "o"], capture_output=True,

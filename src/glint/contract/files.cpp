@@ -294,15 +294,19 @@ void TemporaryFile::commit() {
   slot_ = -1;
 }
 
-void write_file_atomically(const fs::path& path, std::string_view bytes) {
-  TemporaryFile tmp(path);
+void write_all(int fd, std::string_view bytes, const fs::path& target) {
   size_t done = 0;
   while (done < bytes.size()) {
-    const ssize_t n = ::write(tmp.fd(), bytes.data() + done, bytes.size() - done);
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw std::runtime_error("cannot write " + path.string() + ": " + error_text(n < 0 ? errno : EIO));
+    if (n <= 0) throw std::runtime_error("cannot write " + target.string() + ": " + error_text(n < 0 ? errno : EIO));
     done += size_t(n);
   }
+}
+
+void write_file_atomically(const fs::path& path, std::string_view bytes) {
+  TemporaryFile tmp(path);
+  write_all(tmp.fd(), bytes, path);
   tmp.commit();
 }
 

@@ -56,6 +56,8 @@ std::string read_scope_problem(const std::filesystem::path& path);
 // unpredictable temporary in the same folder (never following a link planted there), every
 // write and the flush to disk checked, then a rename. Throws std::runtime_error naming path.
 void write_file_atomically(const std::filesystem::path& path, std::string_view bytes);
+// Every byte to fd, retried on EINTR; throws std::runtime_error naming `target` (a full disk).
+void write_all(int fd, std::string_view bytes, const std::filesystem::path& target);
 
 // A temporary beside path, created exclusively and removed if the process is interrupted
 // (SIGINT, SIGTERM) before commit() renames it into place; removed on destruction otherwise.

@@ -166,4 +166,39 @@ void ColorManager::to_display(std::vector<float>& rgb, const std::string& displa
   }
 }
 
+bool ColorManager::has_color_space(const std::string& name) const {
+  return !name.empty() && impl_->config->getColorSpace(name.c_str()) != nullptr;
+}
+
+std::vector<std::string> ColorManager::color_spaces() const {
+  std::vector<std::string> out;
+  for (int i = 0; i < impl_->config->getNumColorSpaces(); ++i) out.emplace_back(impl_->config->getColorSpaceNameByIndex(i));
+  return out;
+}
+
+void ColorManager::to_working_space(float* pixels, size_t count, int channels, const std::string& space) const {
+  if (!has_color_space(space)) throw std::runtime_error("the OpenColorIO config has no colour space \"" + space + "\"");
+  try {
+    auto group = OCIO::GroupTransform::Create();
+    auto cs = OCIO::ColorSpaceTransform::Create();
+    cs->setSrc(space.c_str());
+    cs->setDst(impl_->space.empty() ? OCIO::ROLE_SCENE_LINEAR : impl_->space.c_str());
+    group->appendTransform(cs);
+    if (impl_->matrix) {  // out of the interchange space, back to Rec.709
+      auto back = impl_->to_space();
+      back->setDirection(OCIO::TRANSFORM_DIR_INVERSE);
+      group->appendTransform(back);
+    }
+    auto processor = impl_->config->getProcessor(group)->getDefaultCPUProcessor();
+    const long bytes_per_pixel = long(sizeof(float)) * channels;
+    OCIO::PackedImageDesc image(pixels, long(count), 1, 3, OCIO::BIT_DEPTH_F32, sizeof(float), bytes_per_pixel,
+                                bytes_per_pixel * long(count));
+    processor->apply(image);
+  } catch (const OCIO::Exception& e) {
+    throw std::runtime_error("colour transform from " + space + " failed: " + e.what());
+  }
+}
+
+std::string ColorManager::config_identity() const { return impl_->source + "|" + impl_->config->getCacheID(); }
+
 }  // namespace glint

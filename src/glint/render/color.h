@@ -26,6 +26,16 @@ class ColorManager {
   // does.
   void to_display(std::vector<float>& rgb, const std::string& display, const std::string& view) const;
 
+  // Whether the config has a colour space of that name, and the names it has.
+  bool has_color_space(const std::string& name) const;
+  std::vector<std::string> color_spaces() const;
+  // In place: the first three of every `channels` floats, from the config's colour space `space`
+  // into glint's working space (linear Rec.709), the way the description names. Images read as
+  // a studio's colour spaces come in through the same config the output goes out through.
+  void to_working_space(float* pixels, size_t count, int channels, const std::string& space) const;
+  // What such converted pixels depend on besides the space: the config's file and contents.
+  std::string config_identity() const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

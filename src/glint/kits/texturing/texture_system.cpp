@@ -3,9 +3,9 @@
 #include "glint/contract/files.h"
 #include "glint/contract/plugin.h"
 #include "glint/kits/texturing/file_cache.h"
+#include "glint/render/color.h"
+#include "glint/render/exr_file.h"
 #include "glint/render/image_io.h"
-
-#include <OpenColorIO/OpenColorIO.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -20,6 +20,28 @@ namespace {
 constexpr const char* kLinear = "lin_srgb";  // glint's scene-linear space in its OCIO config
 
 std::filesystem::path ocio_config() { return data_directory() / "ocio" / "config.ocio"; }
+
+// The config the output goes out through ($OCIO, or glint's own): a texture that names one of
+// its colour spaces comes in through it.
+const ColorManager& active_colors() {
+  static const ColorManager colors;
+  return colors;
+}
+bool is_glint_space(const std::string& space) { return space.empty() || space == kLinear || space == "srgb_display"; }
+
+// A texture of an image in a colour space of the active config: its pixels converted into
+// glint's working space first, then made a texture as they are.
+void make_texture_through_config(const std::filesystem::path& in, const std::filesystem::path& out,
+                                 const std::string& space, bool environment) {
+  Image image = read_image(in);
+  active_colors().to_working_space(image.pixels.data(), size_t(image.width) * image.height, image.channels, space);
+  ExrLayout layout{image.width, image.height, 0, 0, 0, 0, {}};
+  for (const auto& name : image.channel_names) layout.channels.push_back({name, false});
+  const std::string bytes = encode_exr(layout, image.pixels.data(), {});
+  TemporaryFile linear(out.string() + ".linear.exr");
+  write_all(linear.fd(), bytes, linear.path());
+  image_library().make_texture(linear.path(), out, "", kLinear, ocio_config(), environment);
+}
 
 // The header, checked against glint's limits; a missing file is refused before OpenImageIO loads.
 ImageInfo read_info(const std::filesystem::path& path) {
@@ -54,19 +76,17 @@ std::string resolve_texture_colorspace(const std::filesystem::path& path, const 
   if (colorspace == "auto") {
     return read_info(path).floating_point ? kLinear : "srgb_display";
   }
-  const auto config = OCIO_NAMESPACE::Config::CreateFromFile(ocio_config().c_str());
+  if (active_colors().has_color_space(colorspace)) return colorspace;
   std::string known = "auto, sRGB, linear, raw";
-  for (int i = 0; i < config->getNumColorSpaces(); ++i) {
-    const std::string name = config->getColorSpaceNameByIndex(i);
-    if (name == colorspace) return name;
-    known += ", " + name;
-  }
-  throw std::runtime_error("unknown colour space \"" + colorspace + "\" for " + path.string() + " (known: " + known + ")");
+  for (const auto& name : active_colors().color_spaces()) known += ", " + name;
+  throw std::runtime_error("unknown colour space \"" + colorspace + "\" for " + path.string() +
+                           " (known: " + known + ", from the OpenColorIO config of the output)");
 }
 
 void make_texture_file(const std::filesystem::path& in, const std::filesystem::path& out,
                        const std::string& colorspace, bool environment) {
   const std::string space = resolve_texture_colorspace(in, colorspace);
+  if (!is_glint_space(space)) return make_texture_through_config(in, out, space, environment);
   const bool convert = !space.empty() && space != kLinear;
   image_library().make_texture(in, out, convert ? space : "", kLinear, ocio_config(), environment);
 }
@@ -113,6 +133,7 @@ const TextureFile& TextureSystem::open(const std::filesystem::path& path, const 
     std::ostringstream key;
     key << absolute.string() << '|' << std::filesystem::file_size(path) << '|'
         << std::filesystem::last_write_time(path).time_since_epoch().count() << '|' << space << "|1";
+    if (!is_glint_space(space)) key << '|' << active_colors().config_identity();
     const auto folder = file_cache_folder("GLINT_TEXTURE_CACHE", "textures");
     char name[40];
     std::snprintf(name, sizeof name, "%016zx.exr", std::hash<std::string>()(key.str()));
