@@ -115,6 +115,9 @@ def colour_map(p):
     for i, e in enumerate(p.raw("color_map")):
         if not isinstance(e, list) or len(e) != 2:
             fail(f"{p.at('color_map')}[{i}]", "must be [value, colour]")
+        if isinstance(e[1], dict):
+            fail(f"{p.at('color_map')}[{i}]", "a texture as a colour map stop (POV-Ray's pigment_map) is not "
+                 "exported yet")
         entries.append((float(e[0]), as_color(e[1], f"{p.at('color_map')}[{i}]")))
     return entries
 

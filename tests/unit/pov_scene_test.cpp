@@ -282,9 +282,37 @@ TEST(PovScene, CheckerKeepsPovRaysParity) {
   EXPECT_EQ(c["color2"], 0.0);
   EXPECT_EQ(c["size"], 2.0);
   EXPECT_NEAR(c["offset"][2].get<double>(), 1.0, 1e-9);
-  // A checker of patterns is refused by name.
-  EXPECT_NE(refusal("plane { y, 0 pigment { checker pigment { bozo color_map { [0 rgb 0] [1 rgb 1] } }, rgb 0 } }")
-                .find("a checker of patterns"),
+}
+
+// A block pattern's pigments and a pigment_map's entries are textures nested in glint's pattern;
+// the outer pigment's transforms move them too, wherever they are written (measured with
+// POV-Ray: a scale before the pigment_map scales its checker entry as one after it does).
+TEST(PovScene, PigmentsInsidePatterns) {
+  const Json checker = scene("plane { y, 0 pigment { checker pigment { gradient x }, rgb 0 scale 2 } }");
+  const Json& c = checker["materials"]["m0"]["color"];
+  EXPECT_EQ(c["color1"]["type"], "gradient");
+  EXPECT_EQ(c["color2"], 0.0);
+  const std::string gradient = "plane { y, 0 pigment { gradient x ";
+  const std::string map = "pigment_map { [0.5 checker rgb 0, rgb 1 scale 3] [0.5, rgb <1, 0, 0>] } ";
+  for (const std::string& text : {gradient + "scale 4 " + map + "} }", gradient + map + "scale 4 } }"}) {
+    const Json root = scene(text);
+    const Json& g = root["materials"]["m0"]["color"];
+    EXPECT_EQ(g["type"], "gradient");
+    ASSERT_EQ(g["color_map"].size(), 2u);
+    EXPECT_EQ(g["color_map"][0][0], 0.5);
+    const Json& inner = g["color_map"][0][1];
+    EXPECT_EQ(inner["type"], "checker");
+    EXPECT_EQ(inner["size"], 12.0) << text;  // its own scale 3 times the outer 4
+    expect_vec(g["color_map"][1][1], 1, 0, 0);
+  }
+  // Patterns without a built-in colour map are grey without one, as POV-Ray renders them.
+  const Json grey = scene("plane { y, 0 pigment { gradient x } }");
+  EXPECT_EQ(grey["materials"]["m0"]["color"]["color_map"], Json::parse("[[0.0, 0.0], [1.0, 1.0]]"));
+  const Json radial = scene("plane { y, 0 pigment { radial } }")["materials"]["m0"]["color"]["color_map"];
+  ASSERT_EQ(radial.size(), 5u);
+  expect_vec(radial[2][1], 0, 1, 1);  // cyan at 1/2
+  EXPECT_NE(refusal("#declare M = pigment_map { [0 rgb 1] }\nplane { y, 0 pigment { bozo pigment_map { M } } }")
+                .find("pigment_map"),
             std::string::npos);
 }
 
@@ -347,8 +375,10 @@ TEST(PovScene, NoisePatternsKeepTheirMapWaveAndPlace) {
   EXPECT_EQ(scene("plane { y, 0\n pigment { granite turbulence 0.2 color_map { [0 rgb 0] [1 rgb 1] } } }")["materials"]
                  ["m0"]["color"]["turbulence"],
             0.2);
-  EXPECT_EQ(refusal("plane { y, 0\n pigment { marble } }"),
-            "test.pov:2: a marble pigment without a color_map is not supported yet");
+  // Without a map, marble has its built-in one (measured from POV-Ray: docs/povray_model.md).
+  const Json marble = scene("plane { y, 0\n pigment { marble } }")["materials"]["m0"]["color"]["color_map"];
+  ASSERT_EQ(marble.size(), 4u);
+  EXPECT_EQ(marble[2], Json::parse("[0.9, 0.0]"));
   const Json steps = scene("plane { y, 0 pigment { bozo color_map { [0.5, rgb 0] [0.2 rgb 1] } } }")["materials"]["m0"]
                                 ["color"]["color_map"];
   EXPECT_EQ(steps[1][0], 0.5);  // a value that goes back is a step where it is

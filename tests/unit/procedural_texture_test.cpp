@@ -213,6 +213,33 @@ TEST(ProceduralTexture, ShapePatternsFollowPovRaysDefinitions) {
   EXPECT_NEAR(value("radial", Vec3(0, 0, 1)), 0.75, 1e-12);
 }
 
+
+// A colour map's stop may be a texture (POV-Ray's pigment_map): between two stops the pattern
+// blends the two textures' colours at the same point, as it blends colours.
+TEST(ProceduralTexture, ColourMapStopsMayBeTextures) {
+  const auto t = make_texture(R"({"type": "gradient", "color_map": [
+      [0.2, {"type": "checker", "color1": [1, 0, 0], "color2": [0, 0, 1]}],
+      [0.6, [0, 1, 0]],
+      [0.6, {"type": "gradient", "direction": [0, 1, 0], "color_map": [[0, 0], [1, 4]]}]]})");
+  auto at = [&](const Vec3& q) {
+    Hit hit;
+    hit.p_object = q;
+    return t->evaluate(hit);
+  };
+  // Below the first stop: the checker itself (even cell red, odd cell blue).
+  EXPECT_EQ(at(Vec3(0.1, 0.5, 0.5)), Color(1, 0, 0));
+  EXPECT_EQ(at(Vec3(0.1, 1.5, 0.5)), Color(0, 0, 1));
+  // Halfway from the checker to green: half of each.
+  const Color mid = at(Vec3(0.4, 1.5, 0.5));
+  EXPECT_NEAR(mid.x, 0.0, 1e-12);
+  EXPECT_NEAR(mid.y, 0.5, 1e-12);
+  EXPECT_NEAR(mid.z, 0.5, 1e-12);
+  // Past the sharp step at 0.6: the nested gradient along y, its value 0.25 * 4.
+  EXPECT_NEAR(at(Vec3(0.8, 0.25, 0)).x, 1.0, 1e-12);
+  // A texture stop that is not a texture is refused by its own schema.
+  EXPECT_THROW(make_texture(R"({"type": "gradient", "color_map": [[0, {"type": "nothing"}]]})"), SceneError);
+  EXPECT_THROW(make_texture(R"({"type": "gradient", "color_map": [[0, "red"]]})"), SceneError);
+}
 TEST(ProceduralTexture, BrickAveragesItsPointSamplesOverTheObjectSpaceBox) {
   const std::string params = R"("color1": 0, "color2": 1, "brick_size": [2, 0.7, 1.3], "mortar": 0.1)";
   const auto filtered = make_texture(R"({"type": "brick", )" + params + "}");

@@ -267,11 +267,12 @@ void Params::validate_color_map(const std::string& key, const Node& v) const {
   for (const auto& e : j) {
     const Node stop{&e, v.document};
     const bool colour_ok = e.is_array() && e.size() == 2 &&
-                           (is_number(e[1]) || (e[1].is_array() && e[1].size() == 3 &&
-                                                std::all_of(e[1].begin(), e[1].end(), is_number)));
+                           (is_number(e[1]) || e[1].is_object() ||
+                            (e[1].is_array() && e[1].size() == 3 && std::all_of(e[1].begin(), e[1].end(), is_number)));
     if (!e.is_array() || e.size() != 2 || !is_number(e[0]))
       stop.fail(key + " stops are [value, colour], not " + describe_value(e));
-    if (!colour_ok) stop.fail(key + " stop colours are a number or [r, g, b], not " + describe_value(e[1]));
+    if (!colour_ok)
+      stop.fail(key + " stop colours are a number, [r, g, b] or a texture object, not " + describe_value(e[1]));
     const Node value{&e[0], v.document};
     require_finite(value, key);
     const double x = number(value);
@@ -281,6 +282,7 @@ void Params::validate_color_map(const std::string& key, const Node& v) const {
                  format_number(previous));
     previous = x;
     const Json& c = e[1];
+    if (c.is_object()) continue;  // a texture, checked by its own schema when it is made
     for (const auto& channel : c.is_array() ? c : Json::array({c})) {
       const Node n{&channel, v.document};
       require_finite(n, key);
@@ -327,6 +329,14 @@ Json Params::resolved(const std::function<Json(const ParamSpec&, const Node&)>& 
       case ParamType::Shape:
       case ParamType::Shapes: out[p.name] = nested(p, v); break;
       case ParamType::Transform: out[p.name] = matrix_json(parse_transform(v)); break;
+      case ParamType::ColorMap: {  // a stop that is a texture resolves as a texture parameter does
+        const ParamSpec stop{p.name, ParamType::Texture, Default::none(), ""};
+        Json map = *v.json;
+        for (size_t i = 0; i < map.size(); ++i)
+          if (map[i][1].is_object()) map[i][1] = nested(stop, Node{&(*v.json)[i][1], v.document});
+        out[p.name] = map;
+        break;
+      }
       case ParamType::Transforms: {
         Json list = Json::array();
         for (const Transform& t : get_transforms(p.name)) list.push_back(matrix_json(t));
@@ -434,10 +444,24 @@ ColorMap Params::get_color_map(std::string_view name) const {
   std::vector<ColorStop> stops;
   for (const auto& e : *value(name).json) {
     const Json& c = e[1];
-    stops.push_back({e[0].get<double>(), c.is_array() ? Color(c[0].get<double>(), c[1].get<double>(), c[2].get<double>())
-                                                      : Color(c.get<double>())});
+    stops.push_back({e[0].get<double>(), c.is_array()    ? Color(c[0].get<double>(), c[1].get<double>(), c[2].get<double>())
+                                         : c.is_number() ? Color(c.get<double>())
+                                                         : Color(0.0)});  // a texture: get_color_map_textures
   }
   return ColorMap(std::move(stops));
+}
+
+std::vector<std::shared_ptr<const Texture>> Params::get_color_map_textures(std::string_view name) const {
+  const Node map = value(name);
+  std::vector<std::shared_ptr<const Texture>> textures;
+  bool any = false;
+  for (const auto& e : *map.json) {
+    const bool texture = e[1].is_object();
+    textures.push_back(texture ? context_->texture(Node{&e[1], map.document}) : nullptr);
+    any = any || texture;
+  }
+  if (!any) textures.clear();
+  return textures;
 }
 
 Transform parse_transform(const Node& node) {

@@ -39,7 +39,7 @@ enum class ParamType {
   Shape,      // a shape object {"type": ...}, e.g. what an instance places
   Shapes,     // an array of shape objects, e.g. the operands of a CSG
   Transforms, // an array of transforms
-  ColorMap,   // an array of [value, colour] stops, values in [0, 1] and non-decreasing
+  ColorMap,   // an array of [value, colour or texture] stops, values in [0, 1] and non-decreasing
 };
 
 std::string_view to_string(ParamType type);
@@ -140,7 +140,9 @@ class Params {
   std::shared_ptr<Shape> get_shape(std::string_view name) const;
   std::vector<std::shared_ptr<Shape>> get_shapes(std::string_view name) const;
   std::vector<Transform> get_transforms(std::string_view name) const;
-  ColorMap get_color_map(std::string_view name) const;
+  ColorMap get_color_map(std::string_view name) const;  // a texture stop's colour reads 0
+  // The stops that are textures, null where a stop is a colour; empty when none is.
+  std::vector<std::shared_ptr<const Texture>> get_color_map_textures(std::string_view name) const;
 
   bool has(std::string_view name) const;  // written in the scene (not defaulted)
   // Every parameter as written or defaulted (optional ones left unwritten are left out), in

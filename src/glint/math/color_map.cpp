@@ -6,18 +6,23 @@
 
 namespace glint {
 
+ColorMap::Blend ColorMap::blend(double v) const {
+  const size_t last = stops_.size() - 1;
+  if (v <= stops_.front().value) return {0, 0, 0};
+  if (v >= stops_.back().value) return {last, last, 0};
+  // The first stop above v; the stops are sorted, so the one before it is at or below v.
+  const auto hi = size_t(std::upper_bound(stops_.begin(), stops_.end(), v,
+                                          [](double x, const ColorStop& s) { return x < s.value; }) -
+                         stops_.begin());
+  const double span = stops_[hi].value - stops_[hi - 1].value;
+  if (!(span > 0)) return {hi, hi, 0};
+  return {hi - 1, hi, (v - stops_[hi - 1].value) / span};
+}
+
 Color ColorMap::operator()(double v) const {
   if (stops_.empty()) return Color(v);
-  if (v <= stops_.front().value) return stops_.front().color;
-  if (v >= stops_.back().value) return stops_.back().color;
-  // The first stop above v; the stops are sorted, so the one before it is at or below v.
-  const auto hi = std::upper_bound(stops_.begin(), stops_.end(), v,
-                                   [](double x, const ColorStop& s) { return x < s.value; });
-  const auto lo = hi - 1;
-  const double span = hi->value - lo->value;
-  if (!(span > 0)) return hi->color;
-  const double f = (v - lo->value) / span;
-  return lo->color + f * (hi->color - lo->color);
+  const Blend b = blend(v);
+  return stops_[b.lo].color + b.weight * (stops_[b.hi].color - stops_[b.lo].color);
 }
 
 Wave wave_from_name(const std::string& name) {

@@ -22,6 +22,13 @@ class ColorMap {
   explicit ColorMap(std::vector<ColorStop> stops) : stops_(std::move(stops)) {}
   Color operator()(double v) const;
   const std::vector<ColorStop>& stops() const { return stops_; }
+  // Where v falls: the stops below and above it and the weight of the upper one (the same stop
+  // twice, weight 0, outside the map). The map must not be empty.
+  struct Blend {
+    size_t lo = 0, hi = 0;
+    double weight = 0;
+  };
+  Blend blend(double v) const;
 
  private:
   std::vector<ColorStop> stops_;

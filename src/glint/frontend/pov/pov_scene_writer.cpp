@@ -474,6 +474,8 @@ class Writer {
     if (p->color[3] != 0 || p->color[4] != 0) return true;
     for (const auto& e : p->entries)
       if (is_clear(e.get())) return true;
+    for (const auto& [at, e] : p->pigment_map)
+      if (is_clear(e.get())) return true;
     if (p->color_map)
       for (const auto& [at, c] : *p->color_map)
         if (c[3] != 0 || c[4] != 0) return true;
@@ -487,13 +489,15 @@ class Writer {
       check_colour(Vec3(e->color[0], e->color[1], e->color[2]), p->where);
     if (!p || p->pattern.empty()) return rgb(channel(p ? p->color : pov::Color5{0, 0, 0, 0, 0}, ch));
     const Mat4 to_object = space * p->transform;
-    if (p->pattern != "checker" && p->pattern != "hexagon") return noise_pattern(*p, to_object, ch);
-    for (const auto& e : p->entries)
-      if (!e->pattern.empty()) throw Unsupported(p->where, "a " + p->pattern + " of patterns is not supported yet");
+    if (p->pattern != "checker" && p->pattern != "hexagon") return mapped_pattern(*p, to_object, ch);
+    // A block's colours, or its pigments, which the block's transforms move too.
+    auto entry = [&](size_t i) {
+      const auto& e = p->entries[i];
+      return e->pattern.empty() ? rgb(channel(e->color, ch)) : pigment(e.get(), to_object, where, ch);
+    };
     if (p->pattern == "hexagon") {
       // The pattern's frame as a transform that glint inverts at its own mirrored object point.
-      return {{"type", "hexagon"}, {"color1", rgb(channel(p->entries[0]->color, ch))},
-              {"color2", rgb(channel(p->entries[1]->color, ch))}, {"color3", rgb(channel(p->entries[2]->color, ch))},
+      return {{"type", "hexagon"}, {"color1", entry(0)}, {"color2", entry(1)}, {"color3", entry(2)},
               {"transform", matrix_steps(pov::scaling({1, 1, -1}) * to_object)}};
     }
     Mat4 linear = to_object;
@@ -502,16 +506,14 @@ class Writer {
     if (size == 0) {
       // Turned or stretched: the cells' frame as a transform, which glint inverts at its own,
       // mirrored, object point: T = S to_object gives back POV-Ray's pattern point exactly.
-      return {{"type", "checker"}, {"color1", rgb(channel(p->entries[0]->color, ch))},
-              {"color2", rgb(channel(p->entries[1]->color, ch))},
+      return {{"type", "checker"}, {"color1", entry(0)}, {"color2", entry(1)},
               {"transform", matrix_steps(pov::scaling({1, 1, -1}) * to_object)}};
     }
     const Vec3 move = Vec3(to_object[3]) / size;
     // POV-Ray counts floor(a), a = (z - move) + 1e-10, where glint sees -z. Shifted by one cell
     // less 2e-10, glint counts floor(1 - a) = -floor(a): the same parity, on the cell walls (z
     // whole) too. x and y just take the move back.
-    return {{"type", "checker"}, {"color1", rgb(channel(p->entries[0]->color, ch))},
-            {"color2", rgb(channel(p->entries[1]->color, ch))}, {"size", size},
+    return {{"type", "checker"}, {"color1", entry(0)}, {"color2", entry(1)}, {"size", size},
             {"offset", Json::array({-move.x, -move.y, move.z + 1 - 2e-10})}};
   }
 
@@ -538,20 +540,50 @@ class Writer {
     return out;
   }
 
+  // The colour map a pattern has when the scene gives none: grey from black to white, or the
+  // pattern's own built-in one, which POV-Ray's documentation only names (wood "light and dark
+  // brown", radial "yellow, magenta and cyan"): these stops are measured from POV-Ray renders
+  // (docs/povray_model.md, section 5).
+  static const pov::ColorMap& default_color_map(const std::string& pattern) {
+    using M = pov::ColorMap;
+    static const M grey{{0.0, {0, 0, 0, 0, 0}}, {1.0, {1, 1, 1, 0, 0}}};
+    static const M radial{{0.0, {1, 0.5, 0.5, 0, 0}},     {1 / 6.0, {1, 1, 0, 0, 0}}, {0.5, {0, 1, 1, 0, 0}},
+                          {5 / 6.0, {1, 0, 1, 0, 0}}, {1.0, {1, 0.5, 0.5, 0, 0}}};
+    static const M marble{{0.0, {0.9, 0.8, 0.8, 0, 0}}, {0.9, {0.9, 0.08, 0.08, 0, 0}}, {0.9, {0, 0, 0, 0, 0}},
+                          {1.0, {0, 0, 0, 0, 0}}};
+    static const M wood{{0.0, {0.666, 0.312, 0.2, 0, 0}}, {0.6, {0.666, 0.312, 0.2, 0, 0}},
+                        {0.6, {0.4, 0.133, 0.066, 0, 0}}, {1.0, {0.4, 0.133, 0.066, 0, 0}}};
+    static const M bozo{{0.0, {1, 1, 1, 0, 0}}, {0.4, {1, 1, 1, 0, 0}}, {0.4, {0, 1, 0, 0, 0}}, {0.6, {0, 1, 0, 0, 0}},
+                        {0.6, {0, 0, 1, 0, 0}}, {0.8, {0, 0, 1, 0, 0}}, {0.8, {1, 0, 0, 0, 0}}, {1.0, {1, 0, 0, 0, 0}}};
+    if (pattern == "bozo") return bozo;
+    if (pattern == "radial") return radial;
+    if (pattern == "marble") return marble;
+    if (pattern == "wood") return wood;
+    return grey;
+  }
+
   // gradient, wood, marble, granite and bozo are glint's gradient, wood, marble, granite and noise,
   // defined as POV-Ray defines them (its noise is glint's own: the noise patterns match in
   // distribution, not point by point; gradient without turbulence matches exactly). glint
   // evaluates them at T^-1 of its object point, which is POV-Ray's mirrored: T = S to_object.
-  static Json noise_pattern(const pov::Pigment& p, const Mat4& to_object, Channel ch) {
-    if (!p.color_map) throw Unsupported(p.where, "a " + p.pattern + " pigment without a color_map is not supported yet");
+  Json mapped_pattern(const pov::Pigment& p, const Mat4& to_object, Channel ch) {
     const bool turbulent = p.wave.turbulence != Vec3(0) || p.pattern == "wood" || p.pattern == "marble" ||
                            p.pattern == "gradient";
     Json map = Json::array();
     // The map interpolates C·filter + transmit between stops linearly, where POV-Ray interpolates
     // C and filter and multiplies: the same at the stops and wherever filter or C is constant.
-    for (const auto& [at, c] : clipped(*p.color_map)) {
-      check_colour(Vec3(c[0], c[1], c[2]), p.where);
-      map.push_back(Json::array({at, rgb(channel(c, ch))}));
+    if (!p.pigment_map.empty()) {
+      // Its pigments blend between stops as a colour map's colours do, moved by this pigment's
+      // transforms as well as their own.
+      for (const auto& [at, e] : p.pigment_map) {
+        if (at < 0 || at > 1) throw Unsupported(e->where, "pigment_map values outside [0, 1] are not supported yet");
+        map.push_back(Json::array({at, pigment(e.get(), to_object, p.where, ch)}));
+      }
+    } else {
+      for (const auto& [at, c] : clipped(p.color_map ? *p.color_map : default_color_map(p.pattern))) {
+        check_colour(Vec3(c[0], c[1], c[2]), p.where);
+        map.push_back(Json::array({at, rgb(channel(c, ch))}));
+      }
     }
     Json t = {{"type", p.pattern == "bozo" ? "noise" : p.pattern}, {"color_map", map},
               {"frequency", p.wave.frequency}, {"phase", p.wave.phase},

@@ -186,7 +186,7 @@ void Parser::pigment_body(Pigment& p) {
   }
   for (;;) {
     const Token k = peek();
-    if (k.is("}")) return;
+    if (k.is("}") || k.is("]")) return;  // the end of a pigment block or of a pigment_map entry
     Mat4 m(1.0);
     if (transform_modifier(m)) {
       p.transform = m * p.transform;
@@ -199,6 +199,10 @@ void Parser::pigment_body(Pigment& p) {
     } else if (noise && wave_modifier(p, k)) {
     } else if (noise && (k.is_word("color_map") || k.is_word("colour_map"))) {
       p.color_map = color_map_block();
+      p.pigment_map.clear();
+    } else if (noise && k.is_word("pigment_map")) {
+      p.pigment_map = pigment_map_block();
+      p.color_map = nullptr;
     } else if (k.is_word("turbulence") || k.is_word("warp") || k.is_word("octaves") || k.is_word("omega") ||
                k.is_word("lambda") || k.is_word("frequency") || k.is_word("phase") || k.is_word("noise_generator") ||
                k.is_word("poly_wave")) {
@@ -209,6 +213,27 @@ void Parser::pigment_body(Pigment& p) {
       fail_at(k, "expected a pigment modifier or '}', found " + k.describe());
     }
   }
+}
+
+// At `{` after `pigment_map`: `[value pigment]` entries, the pigment as inside `pigment { }`,
+// the comma after the value optional.
+std::vector<std::pair<double, std::shared_ptr<const Pigment>>> Parser::pigment_map_block() {
+  expect("{");
+  if (peek().kind == TokenKind::Identifier) unsupported("a declared pigment_map");
+  std::vector<std::pair<double, std::shared_ptr<const Pigment>>> map;
+  while (!accept("}")) {
+    expect("[");
+    const double at = float_expr();
+    accept(",");
+    auto entry = std::make_shared<Pigment>();
+    entry->where = here();
+    pigment_body(*entry);
+    expect("]");
+    // A value below the one before it makes a sharp step there, as in a color_map.
+    map.emplace_back(map.empty() ? at : std::max(at, map.back().first), entry);
+  }
+  if (map.empty()) fail_at(peek(), "a pigment_map needs at least one entry");
+  return map;
 }
 
 // At `{` after `color_map`: `[value colour]` entries, the older `[a, b colour1 colour2]` (a blend

@@ -35,6 +35,8 @@ struct Pigment {
   Color5 color{0, 0, 0, 0, 0};
   std::vector<std::shared_ptr<const Pigment>> entries;  // the pattern's colours, in order
   std::shared_ptr<const ColorMap> color_map;  // mapped patterns (gradient and the noise patterns)
+  // Or pigments in place of the colours (pigment_map); the pigment's transforms move them too.
+  std::vector<std::pair<double, std::shared_ptr<const Pigment>>> pigment_map;
   Vec3 gradient{1, 0, 0};                     // gradient's direction
   PatternWave wave;
   Vec3 brick_size{8, 3, 4.5};

@@ -25,7 +25,8 @@ UvTransform get_uv_transform(const Params& p) {
 std::vector<ParamSpec> color_pipeline_params(const char* default_wave, double default_frequency) {
   return {
       {"color_map", ParamType::ColorMap, Json::array({Json::array({0.0, 0.0}), Json::array({1.0, 1.0})}),
-       "[value, colour] stops in increasing order (POV-Ray's color_map); black to white by default"},
+       "[value, colour] stops in increasing order (POV-Ray's color_map); a stop's colour may be a texture "
+       "(POV-Ray's pigment_map); black to white by default"},
       {"wave", ParamType::String, default_wave, "How the value is shaped before the map (POV-Ray's wave types)",
        Range{}, kWaveNames},
       {"frequency", ParamType::Float, default_frequency, "Repeats of the colour map per unit of the value (0: no wrapping)"},
@@ -36,6 +37,7 @@ std::vector<ParamSpec> color_pipeline_params(const char* default_wave, double de
 ColorPipeline get_color_pipeline(const Params& p) {
   ColorPipeline c;
   c.map = p.get_color_map("color_map");
+  c.textures = p.get_color_map_textures("color_map");
   c.wave = wave_from_name(p.get_string("wave"));
   c.frequency = p.get_float("frequency");
   c.phase = p.get_float("phase");

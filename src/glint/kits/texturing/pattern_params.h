@@ -3,10 +3,12 @@
 #pragma once
 
 #include "glint/contract/params.h"
+#include "glint/contract/texture.h"
 #include "glint/kits/texturing/filtered_pattern.h"
 #include "glint/math/color_map.h"
 #include "glint/math/noise.h"
 
+#include <memory>
 #include <vector>
 
 namespace glint {
@@ -19,9 +21,23 @@ UvTransform get_uv_transform(const Params& p);
 std::vector<ParamSpec> color_pipeline_params(const char* default_wave, double default_frequency = 1.0);
 struct ColorPipeline {
   ColorMap map;
+  // The stops that are textures (POV-Ray's pigment_map), null where a stop is a colour; empty
+  // when none is.
+  std::vector<std::shared_ptr<const Texture>> textures;
   Wave wave = Wave::Ramp;
   double frequency = 1, phase = 0;
-  Color operator()(double v) const { return map(shape_wave(v, wave, frequency, phase)); }
+  Color operator()(double v, const Hit& hit) const {
+    const double s = shape_wave(v, wave, frequency, phase);
+    if (textures.empty()) return map(s);
+    const ColorMap::Blend b = map.blend(s);
+    const Color lo = stop_colour(b.lo, hit);
+    return b.weight == 0 ? lo : lo + b.weight * (stop_colour(b.hi, hit) - lo);
+  }
+
+ private:
+  Color stop_colour(size_t i, const Hit& hit) const {
+    return textures[i] ? textures[i]->evaluate(hit) : map.stops()[i].color;
+  }
 };
 ColorPipeline get_color_pipeline(const Params& p);
 

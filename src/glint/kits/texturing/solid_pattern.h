@@ -15,7 +15,7 @@ class SolidPattern : public Texture {
  public:
   explicit SolidPattern(const Params& p);
   Color evaluate(const Hit& hit) const override {
-    return colours_(value(transform_.inverse_point(hit.p_object) / scale_));
+    return colours_(value(transform_.inverse_point(hit.p_object) / scale_), hit);
   }
 
  protected:
