@@ -30,7 +30,7 @@ if(POVRAY)
                  tests/pov/scenes/teapot_grid scenes/csg_box_minus_sphere scenes/csg_lens
                  scenes/csg_hollow_glass scenes/torus tests/pov/scenes/csg_operations tests/pov/scenes/brick
                  tests/pov/scenes/no_shadow tests/pov/scenes/spot_instances_uv
-                 tests/pov/scenes/gradient tests/pov/scenes/sky_gradient)
+                 tests/pov/scenes/gradient tests/pov/scenes/sky_gradient tests/pov/scenes/csg_clip)
     get_filename_component(_name ${_scene} NAME)
     add_test(NAME pov.${_name}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/pov/compare_pov.py --glint $<TARGET_FILE:glint_app>
@@ -51,6 +51,12 @@ if(POVRAY)
                    --scenes ${_examples} --check ${CMAKE_CURRENT_SOURCE_DIR}/pov/corpus_thresholds.json
                    -o ${CMAKE_CURRENT_BINARY_DIR}/pov_corpus_subset)
   set_tests_properties(pov.corpus_subset PROPERTIES LABELS pov TIMEOUT 900)
+  # .pov scenes written to check one feature of the importer against POV-Ray, exactly.
+  add_test(NAME pov.imports
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/pov_corpus.py --glint $<TARGET_FILE:glint_app>
+                   --scenes ${CMAKE_CURRENT_SOURCE_DIR}/pov/imports --check ${CMAKE_CURRENT_SOURCE_DIR}/pov/imports/thresholds.json
+                   -o ${CMAKE_CURRENT_BINARY_DIR}/pov_imports)
+  set_tests_properties(pov.imports PROPERTIES LABELS pov TIMEOUT 300)
   add_test(NAME pov.corpus_all
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/pov_corpus.py --glint $<TARGET_FILE:glint_app>
                    --scenes ${_examples} -o ${CMAKE_CURRENT_BINARY_DIR}/pov_corpus_all)

@@ -350,8 +350,8 @@ def csg_parts_have_materials(obj):
 def csg_text(p, header, mat, tail, scene_dir, ctx):
     """POV-Ray's CSG has glint's semantics; operands without a material take the csg's."""
     op = p.string("operation")
-    if op not in ("union", "merge", "intersection", "difference"):
-        fail(p.at("operation"), f"must be one of union, merge, intersection, difference, not \"{op}\"")
+    if op not in ("union", "merge", "intersection", "difference", "clip"):
+        fail(p.at("operation"), f"must be one of union, merge, intersection, difference, clip, not \"{op}\"")
     shapes = p.raw("shapes")
     if not isinstance(shapes, list) or not shapes:
         fail(p.at("shapes"), "must be a non-empty array of shape objects")
@@ -363,8 +363,12 @@ def csg_text(p, header, mat, tail, scene_dir, ctx):
         text = shape_text(o, w, scene_dir, ctx, operand=True)
         parts.append("\n".join("  " + line for line in text.split("\n") if line.strip()))
     inverse = "\n  inverse" if p.bool("inverse") else ""
-    body = "\n".join(parts)
     mat_line = f"\n  {mat}" if mat else ""
+    if op == "clip":  # the first operand's surface, clipped_by the others
+        clippers = "\n".join("  " + line for part in parts[1:] for line in part.split("\n"))
+        body = parts[0] + (f"\n  clipped_by {{\n{clippers}\n  }}" if clippers else "")
+        return f"{header}\nobject {{\n{body}{inverse}{mat_line}{tail}\n}}"
+    body = "\n".join(parts)
     return f"{header}\n{op} {{\n{body}{inverse}{mat_line}{tail}\n}}"
 
 

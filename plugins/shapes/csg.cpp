@@ -31,12 +31,13 @@ constexpr double kExtent = 1e7;
 // origin) are one event: far above the rounding of coplanar faces, far below any real feature.
 constexpr double kCoplanar = 1e-9;
 
-enum class Operation { Union, Merge, Intersection, Difference };
+enum class Operation { Union, Merge, Intersection, Difference, Clip };
 
 Operation parse_operation(const std::string& s) {
   if (s == "union") return Operation::Union;
   if (s == "merge") return Operation::Merge;
   if (s == "intersection") return Operation::Intersection;
+  if (s == "clip") return Operation::Clip;
   return Operation::Difference;
 }
 
@@ -46,6 +47,7 @@ const char* operation_name(Operation op) {
     case Operation::Merge: return "merge";
     case Operation::Intersection: return "intersection";
     case Operation::Difference: return "difference";
+    case Operation::Clip: return "clip";
   }
   return "";
 }
@@ -76,12 +78,14 @@ class Csg final : public AnalyticShape {
 
   Bounds3 object_bounds() const override {
     if (inverse_) return extent_box();
-    Bounds3 surfaces;  // every surface of the composite is a surface of an operand
-    for (const auto& o : operands_) surfaces.extend(o->bounds());
+    Bounds3 surfaces;  // every surface of the composite is a surface of an operand (a clip's: the first's)
+    for (size_t k = 0; k < (op_ == Operation::Clip ? 1 : operands_.size()); ++k) surfaces.extend(operands_[k]->bounds());
     // ...and lies in every solid it is intersected with.
     Bounds3 b = surfaces;
     for (size_t k = 0; k < operands_.size(); ++k)
-      if (op_ == Operation::Intersection || (op_ == Operation::Difference && k == 0)) b = overlap(b, solid_bounds(k));
+      if (op_ == Operation::Intersection || (op_ == Operation::Clip && k > 0) ||
+          (op_ == Operation::Difference && k == 0))
+        b = overlap(b, solid_bounds(k));
     for (int a = 0; a < 3; ++a)  // an empty overlap: no surface at all, any small box will do
       if (b.lo[a] > b.hi[a]) b.lo[a] = b.hi[a] = 0.5 * (b.lo[a] + b.hi[a]);
     return b;
@@ -153,7 +157,8 @@ class Csg final : public AnalyticShape {
     switch (op_) {
       case Operation::Union:
       case Operation::Merge: return inside > 0;
-      case Operation::Intersection: return inside == operands_.size();
+      case Operation::Intersection:
+      case Operation::Clip: return inside == operands_.size();
       case Operation::Difference: return first_inside && inside == 1;
     }
     return false;
@@ -221,7 +226,9 @@ void Csg::crossings_object(const Ray& ray, std::vector<Crossing>& out) const {
       inside_count += int(now) - int(was);
       inside[k] = now;
       const bool after = state();
-      const bool keep = keep_inner || (relevant && (!inner || subtracted(k) == inverse_));
+      // A clip keeps the first operand's surface only, where the clippers hold it.
+      const bool keep = op_ == Operation::Clip ? k == 0 && relevant
+                                               : keep_inner || (relevant && (!inner || subtracted(k) == inverse_));
       if (keep && (before || after)) emit(g, after);
     } else {
       // One event of several coplanar crossings: it counts where the composite's state changes,
@@ -230,7 +237,7 @@ void Csg::crossings_object(const Ray& ray, std::vector<Crossing>& out) const {
       bool found = false;
       for (size_t j = g; j < e && !found; ++j) {
         const auto [i, k] = events[j];
-        if (state_with(k, all[i].entering) != before) chosen = j, found = true;
+        if (state_with(k, all[i].entering) != before && (op_ != Operation::Clip || k == 0)) chosen = j, found = true;
       }
       for (size_t j = g; j < e; ++j) {
         const auto [i, k] = events[j];
@@ -241,7 +248,7 @@ void Csg::crossings_object(const Ray& ray, std::vector<Crossing>& out) const {
       if (keep_inner) {
         if (before || after)
           for (size_t j = g; j < e; ++j) emit(j, after);
-      } else if (after != before) {
+      } else if (after != before && (found || op_ != Operation::Clip)) {
         emit(chosen, after);
       }
     }
@@ -259,13 +266,15 @@ GLINT_PLUGIN(registry) {
   using namespace glint;
   registry.add<Shape>(
       Schema{"shape", "csg",
-             "Constructive solid geometry of closed shapes (POV-Ray's union, merge, intersection, difference).",
+             "Constructive solid geometry of closed shapes (POV-Ray's union, merge, intersection, difference, "
+             "and clipped_by).",
              {
                  {"operation", ParamType::String, Default::required(),
                   "union (every surface), merge (outer surfaces only), intersection, or difference (the first "
-                  "minus all the others)",
+                  "minus all the others), or clip (the first's surface where it lies inside all the others, "
+                  "POV-Ray's clipped_by)",
                   {},
-                  {"union", "merge", "intersection", "difference"}},
+                  {"union", "merge", "intersection", "difference", "clip"}},
                  {"shapes", ParamType::Shapes, Default::required(),
                   "The operands: closed shapes (sphere, box, torus, plane, cylinder, cone, csg)"},
                  {"inverse", ParamType::Bool, false, "Swap inside and outside (POV-Ray's inverse)"},

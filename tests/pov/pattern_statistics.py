@@ -28,6 +28,8 @@ PATTERNS = {
     "marble": ({"turbulence": 1}, "marble turbulence 1"),
     "wood": ({"turbulence": 0.1, "scale": 0.2}, "wood turbulence 0.1 scale 0.2"),
     "noise": ({}, "bozo"),
+    "wrinkles": ({}, "wrinkles"),
+    "wrinkles_turbulent": ({"type": "wrinkles", "turbulence": 0.5}, "wrinkles turbulence 0.5"),
     # The pattern's own transform: rings stretched along z, then turned to lie along x.
     "wood_turned": ({"type": "wood", "turbulence": 0.1, "scale": 0.2,
                      "transform": [{"scale": [1, 1, 4]}, {"rotate": {"axis": [0, 1, 0], "angle": 90}}]},

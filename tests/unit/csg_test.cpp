@@ -435,3 +435,33 @@ TEST(Csg, BadOperandsAreErrorsThatNameTheirLine) {
 
 }  // namespace
 }  // namespace glint::test
+
+namespace glint::test {
+namespace {
+
+// clip (POV-Ray's clipped_by): the first operand's surface where it lies inside the others, and
+// nothing of theirs, so a cut sphere is hollow to look into.
+TEST(CsgClip, KeepsTheFirstSurfaceInsideTheOthersAndNoneOfTheirs) {
+  auto scene = single_shape(R"({"type": "csg", "operation": "clip", "shapes": [
+      {"type": "sphere", "radius": 1}, {"type": "plane", "normal": [1, 0, 0]}]})");
+  // Inside the half-space x < 0 the front of the sphere is there...
+  auto hits = all_hits(*scene, ray(Vec3(-0.5, 0, 5), Vec3(0, 0, -1)));
+  ASSERT_EQ(hits.size(), 2u);
+  EXPECT_NEAR(hits[0].t, 5 - std::sqrt(0.75), 1e-9);
+  EXPECT_NEAR(hits[1].p.z, -std::sqrt(0.75), 1e-9);
+  // ...outside it nothing, and along x the cut has no cap: the ray meets the far inside.
+  EXPECT_TRUE(all_hits(*scene, ray(Vec3(0.5, 0, 5), Vec3(0, 0, -1))).empty());
+  hits = all_hits(*scene, ray(Vec3(5, 0, 0), Vec3(-1, 0, 0)));
+  ASSERT_EQ(hits.size(), 1u);
+  EXPECT_NEAR(hits[0].p.x, -1, 1e-9);
+  EXPECT_FALSE(hits[0].front_face);  // its inside, seen through the cut
+  // Several clippers: the surface must lie inside all of them.
+  auto two = single_shape(R"({"type": "csg", "operation": "clip", "shapes": [
+      {"type": "sphere", "radius": 1}, {"type": "plane", "normal": [1, 0, 0]},
+      {"type": "plane", "normal": [0, 1, 0], "offset": -0.5}]})");
+  EXPECT_EQ(all_hits(*two, ray(Vec3(-0.5, 0, 5), Vec3(0, 0, -1))).size(), 0u);
+  EXPECT_EQ(all_hits(*two, ray(Vec3(-0.5, -0.6, 5), Vec3(0, 0, -1))).size(), 2u);
+}
+
+}  // namespace
+}  // namespace glint::test

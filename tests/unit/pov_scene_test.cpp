@@ -305,6 +305,8 @@ TEST(PovScene, PigmentsInsidePatterns) {
     EXPECT_EQ(inner["size"], 12.0) << text;  // its own scale 3 times the outer 4
     expect_vec(g["color_map"][1][1], 1, 0, 0);
   }
+  // A light that takes light away is refused, not handed to glint's lights.
+  EXPECT_NE(refusal("light_source { 0 color -0.9 }").find("a light of negative colour"), std::string::npos);
   // Patterns without a built-in colour map are grey without one, as POV-Ray renders them.
   const Json grey = scene("plane { y, 0 pigment { gradient x } }");
   EXPECT_EQ(grey["materials"]["m0"]["color"]["color_map"], Json::parse("[[0.0, 0.0], [1.0, 1.0]]"));

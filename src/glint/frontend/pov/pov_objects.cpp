@@ -470,6 +470,7 @@ void Parser::object_modifiers(Object& o) {
     const Token t = peek();
     if (t.is("}")) {
       next();
+      apply_clipping(o);
       return;
     }
     if (t.kind != TokenKind::Identifier) fail_at(t, "expected an object modifier or '}', found " + t.describe());
@@ -642,16 +643,60 @@ void Parser::text_body(Object& o) {
   o.params["offset"] = json_vec(vector_expr());
 }
 
+// A box around a quadric becomes the quadric's own bounds (exact); anything else is kept as
+// clippers in the object's space as it is now, so that the object's later transforms move them
+// too and its earlier ones do not, and becomes a clip CSG when the object ends.
 void Parser::clipped_by(Object& o) {
   expect("{");
-  if (o.type != "quadric" && o.type != "polynomial") unsupported("clipped_by (except a box around a quadric)");
-  const Token t = peek();
-  if (!t.is_word("box")) unsupported("clipped_by with anything but a box");
-  auto b = object_item();
-  expect("}");
-  if (b->transform != Mat4(1.0) || b->texture) unsupported("a clipping box with its own transform or texture");
-  o.params["bounds_min"] = b->params["min"];  // both in the quadric's own space
-  o.params["bounds_max"] = b->params["max"];
+  std::vector<std::shared_ptr<const Object>> clippers;
+  while (!accept("}")) {
+    const Token t = peek();
+    if (t.kind != TokenKind::Identifier || !is_object_keyword(t.text))
+      fail_at(t, "expected an object in clipped_by, found " + t.describe());
+    clippers.push_back(object_item());
+  }
+  if (clippers.empty()) return;
+  const auto& b = clippers.front();
+  if ((o.type == "quadric" || o.type == "polynomial") && clippers.size() == 1 && o.clipped_by.empty() &&
+      b->type == "box" && b->transform == Mat4(1.0) && !b->texture && o.transform == Mat4(1.0)) {
+    o.params["bounds_min"] = b->params["min"];  // both in the quadric's own space
+    o.params["bounds_max"] = b->params["max"];
+    return;
+  }
+  const Mat4 to_object = glm::inverse(o.transform);
+  for (const auto& c : clippers) {
+    auto placed = std::make_shared<Object>(*c);
+    placed->transform = to_object * c->transform;
+    o.clipped_by.push_back(placed);
+  }
+}
+
+// At the end of an object clipped by others: the object becomes a clip CSG of itself and its
+// clippers, which takes over its transform, texture and interior.
+void Parser::apply_clipping(Object& o) {
+  if (o.clipped_by.empty()) return;
+  auto inner = std::make_shared<Object>(o);
+  inner->clipped_by.clear();
+  inner->transform = Mat4(1.0);
+  inner->texture = nullptr;
+  inner->interior.reset();
+  inner->inverse = inner->no_shadow = false;
+  inner->lights.clear();
+  Object clip;
+  clip.type = "clip";
+  clip.where = o.where;
+  clip.children.push_back(inner);
+  for (const auto& c : o.clipped_by) clip.children.push_back(c);
+  clip.lights = o.lights;
+  clip.transform = o.transform;
+  clip.texture = o.texture;
+  clip.texture_to_object = o.texture_to_object;
+  clip.interior = o.interior;
+  clip.inverse = o.inverse;
+  clip.no_shadow = o.no_shadow;
+  clip.no_image = o.no_image;
+  clip.no_reflection = o.no_reflection;
+  o = std::move(clip);
 }
 
 void Parser::skip_block() {

@@ -246,6 +246,8 @@ class Writer {
       throw Unsupported(l.where, "light fade_distance and fade_power are not supported yet");
     if (l.media_attenuation && !scene_.fogs.empty())
       throw Unsupported(l.where, "media_attenuation (light dimmed by the fog) is not supported yet");
+    if (l.color[0] < 0 || l.color[1] < 0 || l.color[2] < 0)
+      throw Unsupported(l.where, "a light of negative colour (light taken away) is not supported yet");
     Json j;
     const Json color = rgb(pov::Color5{l.color[0], l.color[1], l.color[2], 0, 0});
     if (l.parallel) {
@@ -407,7 +409,7 @@ class Writer {
       const Vec3 b = mirror(p.contains("bounds_max") ? vec_of(p["bounds_max"]) : far);
       j["bounds_min"] = vec(glm::min(a, b));
       j["bounds_max"] = vec(glm::max(a, b));
-    } else {  // merge, intersection, difference, and a union inside one of them or inverted
+    } else {  // merge, intersection, difference, clip, and a union inside one of them or inverted
       j["type"] = "csg";
       j["operation"] = o.type;
       if (o.inverse) j["inverse"] = true;
@@ -416,6 +418,11 @@ class Writer {
         // POV-Ray gives the flat shapes a plane's inside in CSG; glint's CSG takes closed solids.
         if (c->type == "disc" || c->type == "polygon")
           throw Unsupported(c->where, "a " + c->type + " inside a CSG (POV-Ray takes its plane's inside) is not supported yet");
+        if (c->params.contains("open") && c->params["open"] == true)
+          throw Unsupported(c->where, "an open " + c->type + " inside a CSG or clipped_by is not supported yet");
+        if (c->type == "mesh" || c->type == "text" || c->type == "bezier_patch")
+          throw Unsupported(c->where, std::string(o.type == "clip" ? "clipped_by on" : "CSG of") + " a " + c->type +
+                                          " (a triangle mesh in glint) is not supported yet");
         const pov::Texture* ct = c->texture ? c->texture.get() : tex;
         const Mat4 cs = c->texture ? c->texture_to_object : glm::inverse(c->transform) * tex_space;
         const std::optional<pov::Interior> ci = c->interior ? c->interior : interior;
@@ -562,8 +569,8 @@ class Writer {
     return grey;
   }
 
-  // gradient, wood, marble, granite and bozo are glint's gradient, wood, marble, granite and noise,
-  // defined as POV-Ray defines them (its noise is glint's own: the noise patterns match in
+  // gradient, wood, marble, granite, wrinkles and bozo are glint's gradient, wood, marble, granite,
+  // wrinkles and noise, defined as POV-Ray defines them (wrinkles by its measured distribution; its noise is glint's own: the noise patterns match in
   // distribution, not point by point; gradient without turbulence matches exactly). glint
   // evaluates them at T^-1 of its object point, which is POV-Ray's mirrored: T = S to_object.
   Json mapped_pattern(const pov::Pigment& p, const Mat4& to_object, Channel ch) {

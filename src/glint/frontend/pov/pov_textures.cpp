@@ -18,12 +18,13 @@ bool is_color_start(const Token& t) {
 // The patterns glint takes with a colour map and the wave modifiers: gradient and the noise
 // patterns (spotted is bozo under another name, in POV-Ray 3.7).
 bool is_mapped_pattern(const std::string& w) {
-  static const std::set<std::string> s = {"gradient", "wood",   "marble", "granite", "bozo",  "spotted",
-                                          "onion",    "planar", "boxed",  "radial",  "spherical", "cylindrical"};
+  static const std::set<std::string> s = {"gradient", "wood",   "marble", "granite", "bozo",      "spotted",
+                                          "onion",    "planar", "boxed",  "radial",  "spherical", "cylindrical",
+                                          "wrinkles"};
   return s.count(w) > 0;
 }
 const char* const kMappedPatterns = "gradient, wood, marble, granite, bozo, onion, spherical, cylindrical, planar, "
-                                    "boxed, radial";
+                                    "boxed, radial, wrinkles";
 
 // Patterns POV-Ray has and glint does not translate yet.
 const std::set<std::string>& later_patterns() {
@@ -32,7 +33,7 @@ const std::set<std::string>& later_patterns() {
       "dents", "facets", "function", "granite", "image_map", "image_pattern", "leopard",
       "marble", "mandel", "julia", "magnet", "object", "pavement", "quilted",
       "ripples", "spiral1", "spiral2", "spotted", "square", "tiling", "triangular", "waves", "wood",
-      "wrinkles", "cubic", "slope", "pigment_pattern", "color_map", "colour_map", "pigment_map", "brick"};
+      "cubic", "slope", "pigment_pattern", "color_map", "colour_map", "pigment_map", "brick"};
   return s;
 }
 

@@ -104,7 +104,7 @@ struct Light;
 
 struct Object {
   // A glint shape type ("sphere", "box", "mesh", ...) or a CSG operation ("union", "merge",
-  // "intersection", "difference").
+  // "intersection", "difference", "clip").
   std::string type;
   Json params = Json::object();  // the shape's parameters in POV-Ray object space
   std::vector<std::shared_ptr<const Object>> children;
@@ -114,6 +114,9 @@ struct Object {
   Mat4 texture_to_object{1.0};                        // where the texture's space sits in object space
   std::optional<Interior> interior;
   bool inverse = false, no_shadow = false, no_image = false, no_reflection = false;
+  // Objects whose inside keeps this one's surface (clipped_by), in this object's space; the
+  // object becomes a "clip" CSG of itself and them when its block ends.
+  std::vector<std::shared_ptr<const Object>> clipped_by;
   SourceLocation where;
 };
 
