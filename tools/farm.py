@@ -52,8 +52,8 @@ def describe_scenes(args, render_args):
         if not target.exists():
             sys.exit(f"glint farm: {target}: no such scene file or folder")
     split = ["--tiles", str(args.tiles)] if args.tiles else ["--passes", str(args.passes)] if args.passes else []
-    read_flags = ("--set", "--spp", "--resolution", "--seed", "--integrator", "--plugin-path", "--pov-include",
-                  "--allow-path")
+    read_flags = ("--set", "--spp", "--resolution", "--seed", "--integrator", "--camera", "--plugin-path",
+                  "--pov-include", "--allow-path")
     film_args = [a for i, a in enumerate(render_args)
                  if a in read_flags or (i > 0 and render_args[i - 1] in read_flags)]
     out = subprocess.run([args.glint, "info", "--json", *args.targets, "-o", "", *split, *film_args],
@@ -151,6 +151,7 @@ def main(argv=None):
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="passed to glint render")
     p.add_argument("--threads", type=int, help="threads per task (passed to glint render)")
     p.add_argument("--integrator", help="passed to glint render")
+    p.add_argument("--camera", help="a glTF scene's camera, by index or name (passed to glint render)")
     p.add_argument("--plugin-path", action="append", default=[], metavar="DIR", help="passed to glint render")
     p.add_argument("--pov-include", action="append", default=[], metavar="DIR", help="passed to glint render")
     p.add_argument("--allow-path", action="append", default=[], metavar="DIR", help="passed to glint render")
@@ -162,7 +163,7 @@ def main(argv=None):
     args = p.parse_args(argv)
     args.glint = str(Path(args.glint).absolute()) if os.sep in args.glint else args.glint
     render_args = []
-    for flag in ("spp", "resolution", "seed", "threads", "integrator"):
+    for flag in ("spp", "resolution", "seed", "threads", "integrator", "camera"):
         if getattr(args, flag) is not None:
             render_args += [f"--{flag}", str(getattr(args, flag))]
     for assignment in args.set:

@@ -27,7 +27,8 @@ usage:
   glint farm DIR|SCENE... [--tiles N | --passes N] [--local WORKERS | --scheduler ADDRESS]
                           [-o OUTDIR] [--format LIST] [--retries N] [--emit-commands]
                           [--spp N] [--resolution WxH] [--seed S] [--set KEY=VALUE]... [--threads N]
-                          [--integrator NAME] [--pov-include DIR]... [--log-file FILE]
+                          [--integrator NAME] [--camera C] [--pov-include DIR]...
+                          [--log-file FILE]
   glint info SCENE|IMAGE
   glint info --json PATH... [--resolve] [--geometry] [-o OUTDIR] [--tiles N | --passes N]
                             [--spp N] [--resolution WxH] [--seed S] [--set KEY=VALUE]...

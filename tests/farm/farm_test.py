@@ -352,6 +352,13 @@ class Farm(TempDir):
             self.assertIn(f" --log-file {self.dir / 'farm.log'}", task)
             self.assertNotIn("--quiet", task)
 
+    def test_camera_reaches_every_task(self):
+        shutil.copy(Path(SOURCE_DIR) / "scenes" / "gltf_scene.gltf", self.dir / "c.gltf")
+        out = subprocess.run([GLINT, "farm", self.dir / "c.gltf", "-o", self.dir / "o", "--camera", "0",
+                              "--emit-commands"], capture_output=True, text=True)
+        self.assertEqual(out.returncode, 0, out.stderr)
+        self.assertIn(" --camera 0 ", out.stdout)
+
     def test_emit_commands_finds_scenes_as_render_does(self):
         """glTF scenes with a camera are scenes, as `glint render DIR` takes them; the farm asks
         glint (`glint info --json`) instead of globbing itself."""
