@@ -76,6 +76,9 @@ TEST(PovScene, OrthographicObliqueAndMirroredCameras) {
   c = scene("camera { up <0, 1, 0.5> }")["camera"];
   expect_vec(c["image_up"], 0, 1, -0.5);
   EXPECT_NE(refusal("camera { right x up 2*x }").find("right and up are parallel"), std::string::npos);
+  // up along the direction leaves no handedness to read; POV-Ray then mirrors (objects/prism3a.pov).
+  c = scene("camera { location <0, 0, -10> up z right x look_at 0 }")["camera"];
+  EXPECT_LT(c["image_right"][0].get<double>(), 0);
 }
 
 TEST(PovScene, GeometryIsMirroredInZ) {
@@ -282,6 +285,29 @@ TEST(PovScene, CheckerKeepsPovRaysParity) {
   EXPECT_EQ(c["color2"], 0.0);
   EXPECT_EQ(c["size"], 2.0);
   EXPECT_NEAR(c["offset"][2].get<double>(), 1.0, 1e-9);
+}
+
+// A linear prism becomes its walls (a mesh) and its caps (polygons, the inner loop a hole); open
+// leaves the caps out; curved splines are refused by name.
+TEST(PovScene, PrismsBecomeWallsAndCaps) {
+  const Json root = scene("prism { 0, 2, 10, <0,0>, <3,0>, <3,2>, <0,2>, <0,0>, <1,1>, <2,1>, <2,1.5>, <1,1.5>, <1,1> }");
+  ASSERT_EQ(root["shapes"].size(), 3u);  // a top-level union becomes its parts
+  EXPECT_EQ(root["shapes"][0]["type"], "mesh");
+  EXPECT_EQ(root["shapes"][0]["indices"].size(), 8u * 6u);  // two loops of four edges, two triangles each
+  for (int i : {1, 2}) {
+    EXPECT_EQ(root["shapes"][i]["type"], "polygon");
+    EXPECT_EQ(root["shapes"][i]["hole_sizes"], Json::parse("[4]"));
+  }
+  EXPECT_EQ(scene("prism { 0, 1, 4, <0,0>, <1,0>, <0,1>, <0,0> open }")["shapes"].size(), 1u);
+  EXPECT_NE(refusal("prism { quadratic_spline 0, 1, 5, <0,0>, <1,0>, <1,1>, <0,1>, <0,0> }").find("a prism of quadratic_splines"),
+            std::string::npos);
+  // A Bezier prism: 32 pieces a segment, smooth normals on its walls.
+  const Json round = scene("prism { bezier_spline 0, 1, 8, <1,0>, <1,1>, <-1,1>, <-1,0>, <-1,0>, <-1,-1>, <1,-1>, <1,0> }");
+  EXPECT_EQ(round["shapes"][0]["indices"].size(), 64u * 6u);
+  EXPECT_EQ(round["shapes"][0]["smooth"], true);
+  EXPECT_NE(refusal("prism { bezier_spline 0, 1, 5, <1,0>, <1,1>, <-1,1>, <-1,0>, <1,0> }").find("four points a segment"),
+            std::string::npos);
+  EXPECT_NE(refusal("prism { 0, 1, 4, <0,0>, <1,1>, <2,2>, <0,0> }").find("enclose no area"), std::string::npos);
 }
 
 // A block pattern's pigments and a pigment_map's entries are textures nested in glint's pattern;

@@ -216,6 +216,7 @@ class Parser {
   std::filesystem::path find_file(const std::string& name, bool* standard = nullptr) const;
   void object_modifiers(Object& o);
   void clipped_by(Object& o);
+  void prism_body(Object& o);
   void apply_clipping(Object& o);
   bool transform_modifier(Mat4& m);
   Mat4 transform_block();

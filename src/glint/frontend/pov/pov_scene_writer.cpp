@@ -177,7 +177,9 @@ class Writer {
       d = glm::normalize(d) * glm::length(r) / (2 * std::tan(radians(*c.angle) / 2));
     }
     if (c.look_at) {
-      const double h = glm::dot(glm::cross(u, d), r) < 0 ? -1.0 : 1.0;
+      // Left-handed only where U x D points along R: with U along D (up z and the default
+      // direction z) POV-Ray mirrors the image (measured: objects/prism3a.pov).
+      const double h = glm::dot(glm::cross(u, d), r) > 0 ? 1.0 : -1.0;
       const Vec3 view = *c.look_at - c.location;
       if (glm::length(view) == 0) throw SceneError(c.where, "the camera's look_at is its location");
       const Vec3 dh = glm::normalize(view);
