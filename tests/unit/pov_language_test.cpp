@@ -160,6 +160,45 @@ TEST(PovDirectives, IncludesRunInOrderAndDeclarationsWaitForUse) {
   fs::remove_all(dir);
 }
 
+// #fopen/#write/#read/#fclose (POV-Ray's documentation, "File I/O Directives"): what a scene
+// writes stays in memory and reads back, literal by literal; past the end the handle is undefined.
+TEST(PovDirectives, FileInputAndOutputStayInMemory) {
+  const fs::path dir = fs::temp_directory_path() / "glint_pov_fileio_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  EXPECT_DOUBLE_EQ(probe("#fopen F \"data.txt\" write\n"
+                         "#write (F, \"\\\"a\\\",\", 2.5, \",\", <1, 2, 3>, \",\", -1e-3, \"\\n\")\n"
+                         "#fclose F\n"
+                         "#fopen F \"data.txt\" read\n"
+                         "#read (F, S, X, V, Y)\n"
+                         "#declare Probe = X + V.y + Y + strlen(S);"),
+                   2.5 + 2 - 1e-3 + 1);
+  EXPECT_FALSE(fs::exists(dir / "data.txt"));  // nothing reached the disk
+  EXPECT_FALSE(fs::exists(fs::temp_directory_path() / "data.txt"));
+  // Reading to the end: #while (defined(F)) is how scenes loop over a file.
+  std::ofstream(dir / "list.txt") << "1, 2,\n3 ,4\n";
+  const PovScene looped = run("#declare Sum = 0; #fopen F \"list.txt\" read\n"
+                              "#while (defined(F)) #read (F, A) #ifdef (F) #declare Sum = Sum + A; #end #end\n"
+                              "sphere { 0, Sum }\n", dir);
+  EXPECT_DOUBLE_EQ(looped.document->root()["shapes"][0]["radius"].get<double>(), 10.0);
+  // A written file can be included, as POV-Ray scenes that write their own include files do.
+  const PovScene included = run("#fopen G \"made.inc\" write #write (G, \"sphere { 0, 7 }\") #fclose G\n"
+                                "#include \"made.inc\"\n", dir);
+  EXPECT_DOUBLE_EQ(included.document->root()["shapes"][0]["radius"].get<double>(), 7.0);
+  // Errors name what is wrong.
+  std::ofstream(dir / "bad.txt") << "1, oops\n";
+  try {
+    run("#fopen F \"bad.txt\" read #read (F, A, B)\n", dir);
+    FAIL() << "bad data was read";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("which is not a string, float or vector literal"), std::string::npos) << e.what();
+  }
+  EXPECT_NE(error_of("#fopen F \"nowhere.txt\" read\n").find("cannot find \"nowhere.txt\""), std::string::npos);
+  EXPECT_NE(error_of("#write (Nope, 1)\n").find("needs a file opened by #fopen"), std::string::npos);
+  EXPECT_NE(error_of("#fopen F \"x.txt\" write #write (F, uint8 1)\n").find("binary #write"), std::string::npos);
+  fs::remove_all(dir);
+}
+
 TEST(PovDirectives, UntranslatableDeclarationsAreSkippedWhole) {
   // Each form ends where POV-Ray's does: a function's body, a call, layered textures, an expression.
   EXPECT_DOUBLE_EQ(probe("#declare F = function (x) { sin(radians(x)) }\n#declare G = function { x * y }\n"

@@ -24,16 +24,6 @@ std::string read_text(const std::filesystem::path& path, const SourceLocation& w
   }
 }
 
-// While a directive reads its own arguments, a directive that follows them in the same file must
-// wait: it is the next statement, not part of the argument (`#include "a.inc" #include "b.inc"`
-// would otherwise run b.inc first). Directives inside macros the arguments call still run.
-struct DirectiveGuard {
-  size_t& guard;
-  size_t saved;
-  DirectiveGuard(size_t& g, size_t frames) : guard(g), saved(g) { guard = frames; }
-  ~DirectiveGuard() { guard = saved; }
-};
-
 bool opens_block(const std::string& d) {
   return d == "if" || d == "ifdef" || d == "ifndef" || d == "while" || d == "for" || d == "switch" || d == "macro";
 }
@@ -388,8 +378,7 @@ void Parser::directive(const Token& t) {
   if (d == "warning" || d == "debug" || d == "error" || d == "render" || d == "statistics")
     return message_directive(d);
   if (d == "default") return default_directive();
-  if (d == "fopen" || d == "fclose" || d == "read" || d == "write")
-    throw Unsupported({frames_.back().file->file, t.line}, "file input and output (#" + d + ") is not supported yet");
+  if (d == "fopen" || d == "fclose" || d == "read" || d == "write") return file_directive(d);
   fail_at(t, "unknown directive #" + d);
 }
 
@@ -516,6 +505,12 @@ std::filesystem::path Parser::find_file(const std::string& name, bool* standard)
 }
 
 void Parser::include(const std::string& name, const SourceLocation& where) {
+  if (const auto w = written_.find(name); w != written_.end()) {  // a file this scene wrote
+    auto& cached = include_cache_["written:" + name];
+    if (!cached) cached = tokenize(w->second, name);
+    push_file(cached, scene_dir_, false);
+    return;
+  }
   bool standard = false;
   const std::filesystem::path found = find_file(name, &standard);
   if (found.empty())

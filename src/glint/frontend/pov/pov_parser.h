@@ -72,6 +72,16 @@ struct ParsedScene {
   std::vector<std::filesystem::path> inputs;  // every file read
 };
 
+// While a directive reads its own arguments, a directive that follows them in the same file must
+// wait: it is the next statement, not part of the argument (`#include "a.inc" #include "b.inc"`
+// would otherwise run b.inc first). Directives inside macros the arguments call still run.
+struct DirectiveGuard {
+  size_t& guard;
+  size_t saved;
+  DirectiveGuard(size_t& g, size_t frames) : guard(g), saved(g) { guard = frames; }
+  ~DirectiveGuard() { guard = saved; }
+};
+
 class Parser {
  public:
   explicit Parser(Options options) : options_(std::move(options)) {}
@@ -149,6 +159,7 @@ class Parser {
   void store(const Token& name, const std::vector<int>& index, Value value, bool local);
   double condition();  // a directive's (condition), not running the directives after it
   void include(const std::string& name, const SourceLocation& where);
+  void file_directive(const std::string& d);  // #fopen, #fclose, #read, #write (pov_file_io.cpp)
   void push_file(std::shared_ptr<const TokenFile> file, const std::filesystem::path& dir, bool standard);
   void if_directive(bool taken, int line);
   void skip_branch(bool to_end_only);
@@ -267,6 +278,15 @@ class Parser {
   int nesting_ = 0;     // primary() and directive() calls open: see Nesting in pov_language.cpp
   int no_greater_ = 0;  // inside <...> a '>' ends the vector, not a comparison
   size_t directive_guard_ = 0;  // directives in frames up to this depth wait (DirectiveGuard)
+  // File I/O: what the scene wrote (kept here, never written to disk), and the open handles.
+  struct OpenFile {
+    std::string name;
+    bool reading = false;
+    std::string text;  // reading: the file's text
+    size_t pos = 0;
+  };
+  std::map<std::string, std::string> written_;
+  std::map<std::string, OpenFile> open_files_;
   uint64_t steps_ = 0;
 };
 
