@@ -1,8 +1,9 @@
-// POV-Ray's patterns of distance and angle, as its documentation defines them (section 3.4.7.1):
+// POV-Ray's patterns of one closed formula, as its documentation defines them (section 3.4.7.1):
 // onion, mod(|q|, 1), concentric shells one unit thick; spherical, 1 - min(1, |q|); cylindrical,
 // 1 - min(1, distance from the y axis); planar, 1 - min(1, |y|); boxed, 1 - min(1, max(|x|, |y|,
-// |z|)); radial, the turn about +y from +x towards -z (0.25 at -z, 0.5 at -x, 0.75 at +z). Each
-// through the colour pipeline with a ramp wave, turbulence moving the point first.
+// |z|)); radial, the turn about +y from +x towards -z (0.25 at -z, 0.5 at -x, 0.75 at +z);
+// leopard, ((sin x + sin y + sin z) / 3)^2, round spots on a cubic lattice. Each through the
+// colour pipeline with a ramp wave, turbulence moving the point first.
 #include "glint/contract/plugin.h"
 #include "glint/kits/texturing/solid_pattern.h"
 
@@ -17,6 +18,10 @@ double spherical(const Vec3& q) { return 1 - std::min(1.0, glm::length(q)); }
 double cylindrical(const Vec3& q) { return 1 - std::min(1.0, std::sqrt(q.x * q.x + q.z * q.z)); }
 double planar(const Vec3& q) { return 1 - std::min(1.0, std::abs(q.y)); }
 double boxed(const Vec3& q) { return 1 - std::min(1.0, std::max({std::abs(q.x), std::abs(q.y), std::abs(q.z)})); }
+double leopard(const Vec3& q) {
+  const double s = (std::sin(q.x) + std::sin(q.y) + std::sin(q.z)) / 3;
+  return s * s;
+}
 double radial(const Vec3& q) {
   const double turn = std::atan2(-q.z, q.x) / (2 * kPi);
   return turn < 0 ? turn + 1 : turn;
@@ -52,5 +57,7 @@ GLINT_PLUGIN(registry) {
       cylindrical);
   add(registry, "planar", "POV-Ray's planar: 1 on the x-z plane down to 0 at height 1 and beyond.", planar);
   add(registry, "boxed", "POV-Ray's boxed: 1 at the origin down to 0 on the cube of half-size 1 and beyond.", boxed);
+  add(registry, "leopard", "POV-Ray's leopard: ((sin x + sin y + sin z) / 3)^2, round spots in a cubic lattice.",
+      leopard);
   add(registry, "radial", "POV-Ray's radial: the turn about +y, from +x (0) through -z (0.25).", radial);
 }

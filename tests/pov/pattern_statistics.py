@@ -34,6 +34,19 @@ PATTERNS = {
     "wood_turned": ({"type": "wood", "turbulence": 0.1, "scale": 0.2,
                      "transform": [{"scale": [1, 1, 4]}, {"rotate": {"axis": [0, 1, 0], "angle": 90}}]},
                     "wood turbulence 0.1 scale 0.2 scale <1, 1, 4> rotate y*90"),
+    "crackle": ({}, "crackle"),
+    "crackle_nearest": ({"type": "crackle", "form": [1, 0, 0]}, "crackle form <1,0,0>"),
+    "crackle_form_large": ({"type": "crackle", "form": [2, 0, 0]}, "crackle form <2,0,0>"),
+    "crackle_metric1": ({"type": "crackle", "metric": 1}, "crackle metric 1"),
+    "crackle_offset": ({"type": "crackle", "offset": 0.3}, "crackle offset 0.3"),
+    "crackle_solid": ({"type": "crackle", "solid": True}, "crackle solid"),
+    "cells": ({}, "cells"),
+    # A view holds few of agate's large features, so its mean varies by chance (POV-Ray's 0.516
+    # to 0.558 between planes): seen large, and turned so the bands lie across the view.
+    "agate_large": ({"type": "agate", "scale": 5}, "agate scale 5"),
+    "agate_turned": ({"type": "agate", "scale": 0.5, "transform": [{"rotate": {"axis": [1, 0, 0], "angle": 90}}]},
+                     "agate scale 0.5 rotate x*90"),
+    "leopard": ({"type": "leopard", "scale": 0.3}, "leopard scale 0.3"),
 }
 SIZE = 400
 WIDTH = 20  # units across: 0.05 a pixel, finer than the patterns' features
@@ -57,11 +70,14 @@ def main():
     ap.add_argument("--glint", required=True)
     ap.add_argument("--povray", default="povray")
     ap.add_argument("--tolerance", type=float, default=0.03, help="largest difference of mean and of deviation")
+    ap.add_argument("--only", nargs="*", help="these patterns alone")
     args = ap.parse_args()
     args.glint = os.path.abspath(args.glint)
     worst = 0.0
     with tempfile.TemporaryDirectory(prefix="glint-pattern-stats-") as tmp:
         for name, (params, pigment) in PATTERNS.items():
+            if args.only and name not in args.only:
+                continue
             scene = {"film": {"width": SIZE, "height": SIZE},
                      # Nearly orthographic: WIDTH units wide seen from 1000 away.
                      "camera": {"type": "pinhole", "position": [0, 0, 1000], "look_at": [0, 0, 0], "fov": 2 * math.degrees(math.atan(WIDTH / 2000))},

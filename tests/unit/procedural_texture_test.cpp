@@ -211,6 +211,8 @@ TEST(ProceduralTexture, ShapePatternsFollowPovRaysDefinitions) {
   EXPECT_NEAR(value("radial", Vec3(0, 0, -2)), 0.25, 1e-12);
   EXPECT_NEAR(value("radial", Vec3(-1, 0, 0)), 0.5, 1e-12);
   EXPECT_NEAR(value("radial", Vec3(0, 0, 1)), 0.75, 1e-12);
+  const double s = (std::sin(1.0) + std::sin(-2.0) + std::sin(0.5)) / 3;
+  EXPECT_NEAR(value("leopard", Vec3(1, -2, 0.5)), s * s, 1e-12);
 }
 
 

@@ -58,6 +58,7 @@ std::string_view to_string(ParamType type) {
     case ParamType::Shapes: return "shape[]";
     case ParamType::Transforms: return "transform[]";
     case ParamType::ColorMap: return "color_map";
+    case ParamType::Textures: return "(color|texture)[]";
   }
   return "?";
 }
@@ -250,6 +251,13 @@ void Params::validate(const ParamSpec& p, const Node& v) const {
       for (const auto& e : j)
         if (!e.is_object()) Node{&e, v.document}.fail(key + " must hold shape objects {\"type\": ...}");
       break;
+    case ParamType::Textures:
+      if (!j.is_array() || j.empty()) type_error("a non-empty array of colours or texture objects");
+      for (const auto& e : j) {
+        const ParamSpec one{p.name, ParamType::Texture, Default::none(), "", p.range};
+        validate(one, Node{&e, v.document});
+      }
+      break;
     case ParamType::Transforms:
       if (!j.is_array()) type_error("an array of transforms");
       for (const auto& e : j) parse_transform(Node{&e, v.document});
@@ -328,6 +336,13 @@ Json Params::resolved(const std::function<Json(const ParamSpec&, const Node&)>& 
       case ParamType::Material:
       case ParamType::Shape:
       case ParamType::Shapes: out[p.name] = nested(p, v); break;
+      case ParamType::Textures: {
+        const ParamSpec one{p.name, ParamType::Texture, Default::none(), ""};
+        Json list = Json::array();
+        for (const auto& e : *v.json) list.push_back(nested(one, Node{&e, v.document}));
+        out[p.name] = list;
+        break;
+      }
       case ParamType::Transform: out[p.name] = matrix_json(parse_transform(v)); break;
       case ParamType::ColorMap: {  // a stop that is a texture resolves as a texture parameter does
         const ParamSpec stop{p.name, ParamType::Texture, Default::none(), ""};
@@ -431,6 +446,13 @@ std::vector<std::shared_ptr<Shape>> Params::get_shapes(std::string_view name) co
   std::vector<std::shared_ptr<Shape>> shapes;
   for (const auto& e : *list.json) shapes.push_back(context_->shape(Node{&e, list.document}));
   return shapes;
+}
+
+std::vector<std::shared_ptr<const Texture>> Params::get_textures(std::string_view name) const {
+  const Node list = value(name);
+  std::vector<std::shared_ptr<const Texture>> textures;
+  for (const auto& e : *list.json) textures.push_back(context_->texture(Node{&e, list.document}));
+  return textures;
 }
 
 std::vector<Transform> Params::get_transforms(std::string_view name) const {

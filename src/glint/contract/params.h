@@ -40,6 +40,7 @@ enum class ParamType {
   Shapes,     // an array of shape objects, e.g. the operands of a CSG
   Transforms, // an array of transforms
   ColorMap,   // an array of [value, colour or texture] stops, values in [0, 1] and non-decreasing
+  Textures,   // a non-empty array of colours or texture objects, e.g. what an average blends
 };
 
 std::string_view to_string(ParamType type);
@@ -139,6 +140,7 @@ class Params {
   std::shared_ptr<const Material> get_material(std::string_view name) const;
   std::shared_ptr<Shape> get_shape(std::string_view name) const;
   std::vector<std::shared_ptr<Shape>> get_shapes(std::string_view name) const;
+  std::vector<std::shared_ptr<const Texture>> get_textures(std::string_view name) const;
   std::vector<Transform> get_transforms(std::string_view name) const;
   ColorMap get_color_map(std::string_view name) const;  // a texture stop's colour reads 0
   // The stops that are textures, null where a stop is a colour; empty when none is.

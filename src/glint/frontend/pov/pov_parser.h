@@ -241,7 +241,7 @@ class Parser {
   void block_entries(Pigment& p);
   bool is_block_entry(const Token& t);
   std::shared_ptr<const ColorMap> color_map_block();
-  std::vector<std::pair<double, std::shared_ptr<const Pigment>>> pigment_map_block();
+  std::vector<std::pair<double, std::shared_ptr<const Pigment>>> pigment_map_block(bool weights = false);
   void finish_block(Finish& f);
   std::shared_ptr<const Normal> normal_block();  // null for an empty block
   bool wave_modifier(Pigment& p, const Token& k);

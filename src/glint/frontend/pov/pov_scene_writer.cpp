@@ -358,8 +358,25 @@ class Writer {
       j["radius"] = p["radius"];
     } else if (o.type == "box") {
       const Vec3 a = mirror(vec_of(p["min"])), b = mirror(vec_of(p["max"]));
-      j["min"] = vec(glm::min(a, b));
-      j["max"] = vec(glm::max(a, b));
+      const Vec3 lo = glm::min(a, b), hi = glm::max(a, b);
+      const int flat = (lo.x == hi.x) + (lo.y == hi.y) + (lo.z == hi.z);
+      if (flat == 1) {
+        // POV-Ray shows a box of no thickness as its one face: a rectangle.
+        const int n = lo.x == hi.x ? 0 : lo.y == hi.y ? 1 : 2, u = (n + 1) % 3, v = (n + 2) % 3;
+        Json points = Json::array();
+        for (const auto& [du, dv] : {std::pair{0, 0}, {1, 0}, {1, 1}, {0, 1}}) {
+          Vec3 c = lo;
+          c[u] = du ? hi[u] : lo[u];
+          c[v] = dv ? hi[v] : lo[v];
+          for (int k = 0; k < 3; ++k) points.push_back(c[k]);
+        }
+        j = {{"type", "polygon"}, {"points", points}};
+      } else if (flat > 1) {
+        throw Unsupported(o.where, "a box flat in two or three axes (a line or a point) is not supported yet");
+      } else {
+        j["min"] = vec(lo);
+        j["max"] = vec(hi);
+      }
     } else if (o.type == "cylinder" || o.type == "cone") {
       j["base"] = vec(mirror(vec_of(p["base"])));
       j["cap"] = vec(mirror(vec_of(p["cap"])));
@@ -498,6 +515,7 @@ class Writer {
       check_colour(Vec3(e->color[0], e->color[1], e->color[2]), p->where);
     if (!p || p->pattern.empty()) return rgb(channel(p ? p->color : pov::Color5{0, 0, 0, 0, 0}, ch));
     const Mat4 to_object = space * p->transform;
+    if (p->pattern == "average") return average(*p, to_object, ch);
     if (p->pattern != "checker" && p->pattern != "hexagon") return mapped_pattern(*p, to_object, ch);
     // A block's colours, or its pigments, which the block's transforms move too.
     auto entry = [&](size_t i) {
@@ -524,6 +542,17 @@ class Writer {
     // whole) too. x and y just take the move back.
     return {{"type", "checker"}, {"color1", entry(0)}, {"color2", entry(1)}, {"size", size},
             {"offset", Json::array({-move.x, -move.y, move.z + 1 - 2e-10})}};
+  }
+
+  // POV-Ray's average: its pigment_map's pigments, each weighted, moved by its transforms too.
+  Json average(const pov::Pigment& p, const Mat4& to_object, Channel ch) {
+    if (p.pigment_map.empty()) throw Unsupported(p.where, "average without a pigment_map is not supported yet");
+    Json textures = Json::array(), weights = Json::array();
+    for (const auto& [weight, e] : p.pigment_map) {
+      textures.push_back(pigment(e.get(), to_object, p.where, ch));
+      weights.push_back(weight);
+    }
+    return {{"type", "average"}, {"textures", textures}, {"weights", weights}};
   }
 
   // A colour map cut to [0, 1], where pattern values lie (POV-Ray scenes have stops beyond):
@@ -564,10 +593,13 @@ class Writer {
                         {0.6, {0.4, 0.133, 0.066, 0, 0}}, {1.0, {0.4, 0.133, 0.066, 0, 0}}};
     static const M bozo{{0.0, {1, 1, 1, 0, 0}}, {0.4, {1, 1, 1, 0, 0}}, {0.4, {0, 1, 0, 0, 0}}, {0.6, {0, 1, 0, 0, 0}},
                         {0.6, {0, 0, 1, 0, 0}}, {0.8, {0, 0, 1, 0, 0}}, {0.8, {1, 0, 0, 0, 0}}, {1.0, {1, 0, 0, 0, 0}}};
+    static const M agate{{0.0, {1, 1, 1, 0, 0}},         {0.5, {0.95, 0.75, 0.5, 0, 0}}, {0.5, {0.9, 0.7, 0.5, 0, 0}},
+                         {0.6, {0.9, 0.7, 0.4, 0, 0}}, {0.6, {1, 0.7, 0.4, 0, 0}},      {1.0, {0.6, 0.3, 0, 0, 0}}};
     if (pattern == "bozo") return bozo;
     if (pattern == "radial") return radial;
     if (pattern == "marble") return marble;
     if (pattern == "wood") return wood;
+    if (pattern == "agate") return agate;
     return grey;
   }
 
@@ -577,7 +609,7 @@ class Writer {
   // evaluates them at T^-1 of its object point, which is POV-Ray's mirrored: T = S to_object.
   Json mapped_pattern(const pov::Pigment& p, const Mat4& to_object, Channel ch) {
     const bool turbulent = p.wave.turbulence != Vec3(0) || p.pattern == "wood" || p.pattern == "marble" ||
-                           p.pattern == "gradient";
+                           p.pattern == "gradient" || p.pattern == "agate";
     Json map = Json::array();
     // The map interpolates C·filter + transmit between stops linearly, where POV-Ray interpolates
     // C and filter and multiplies: the same at the stops and wherever filter or C is constant.
@@ -599,6 +631,13 @@ class Writer {
               {"transform", matrix_steps(pov::scaling({1, 1, -1}) * to_object)}};
     if (!p.wave.wave.empty()) t["wave"] = p.wave.wave;
     if (p.pattern == "gradient") t["direction"] = Json::array({p.gradient.x, p.gradient.y, p.gradient.z});
+    if (p.pattern == "crackle") {
+      t["form"] = vec(p.form);
+      t["metric"] = p.metric;
+      t["offset"] = p.offset;
+      t["solid"] = p.solid;
+    }
+    if (p.pattern == "agate") t["agate_turb"] = p.agate_turb;
     if (turbulent) {
       // A turbulence that differs by axis: its largest component, and each axis's share of it.
       const Vec3 turb = glm::abs(p.wave.turbulence);

@@ -20,21 +20,26 @@ bool is_color_start(const Token& t) {
 bool is_mapped_pattern(const std::string& w) {
   static const std::set<std::string> s = {"gradient", "wood",   "marble", "granite", "bozo",      "spotted",
                                           "onion",    "planar", "boxed",  "radial",  "spherical", "cylindrical",
-                                          "wrinkles"};
+                                          "wrinkles", "agate",  "cells",  "crackle", "leopard"};
   return s.count(w) > 0;
 }
 const char* const kMappedPatterns = "gradient, wood, marble, granite, bozo, onion, spherical, cylindrical, planar, "
-                                    "boxed, radial, wrinkles";
+                                    "boxed, radial, wrinkles, agate, cells, crackle, leopard";
 
 // Patterns POV-Ray has and glint does not translate yet.
 const std::set<std::string>& later_patterns() {
   static const std::set<std::string> s = {
-      "agate", "aoi", "average", "bozo", "bumps", "cells", "crackle", "density_file",
-      "dents", "facets", "function", "granite", "image_map", "image_pattern", "leopard",
+      "aoi", "bozo", "bumps", "density_file",
+      "dents", "facets", "function", "granite", "image_map", "image_pattern",
       "marble", "mandel", "julia", "magnet", "object", "pavement", "quilted",
       "ripples", "spiral1", "spiral2", "spotted", "square", "tiling", "triangular", "waves", "wood",
       "cubic", "slope", "pigment_pattern", "color_map", "colour_map", "pigment_map", "brick"};
   return s;
+}
+
+// Any pattern's name, translated or not.
+bool is_pattern_word(const std::string& w) {
+  return later_patterns().count(w) || is_mapped_pattern(w) || w == "average" || w == "hexagon";
 }
 
 }  // namespace
@@ -63,7 +68,8 @@ std::shared_ptr<const Texture> Parser::texture_block() {
       pattern->entries.push_back(texture_block());
     }
     *t = *pattern;
-  } else if (first.kind == TokenKind::Identifier && (later_patterns().count(first.text) || is_mapped_pattern(first.text))) {
+  } else if (first.kind == TokenKind::Identifier &&
+             is_pattern_word(first.text)) {
     unsupported("texture patterns (texture { " + first.text + " ... })");
   }
   const bool layered = !t->layers.empty() || !t->pattern.empty();
@@ -95,7 +101,7 @@ std::shared_ptr<const Texture> Parser::texture_block() {
     } else if (k.is_word("uv_mapping")) {
       unsupported("uv_mapping");
     } else if (k.is_word("checker") || k.is_word("tiles") || k.is_word("material_map") || k.is_word("texture_map") ||
-               later_patterns().count(k.text)) {
+               (k.kind == TokenKind::Identifier && is_pattern_word(k.text))) {
       unsupported("texture patterns (texture { " + k.text + " ... })");
     } else {
       fail_at(k, "expected pigment, finish, normal or a transformation in the texture, found " + k.describe());
@@ -167,6 +173,9 @@ void Parser::pigment_body(Pigment& p) {
         p.gradient = vector_expr();
         if (p.gradient == Vec3(0)) fail_at(at, "gradient needs a direction, not <0, 0, 0>");
       }
+    } else if (w == "average") {
+      next();
+      p.pattern = w;
     } else if (later_patterns().count(w)) {
       unsupported("the pigment pattern " + w);
     } else if (const auto v = base_value(Value::Type::Pigment)) {
@@ -204,6 +213,8 @@ void Parser::pigment_body(Pigment& p) {
     } else if (noise && k.is_word("pigment_map")) {
       p.pigment_map = pigment_map_block();
       p.color_map = nullptr;
+    } else if (p.pattern == "average" && k.is_word("pigment_map")) {
+      p.pigment_map = pigment_map_block(true);
     } else if (k.is_word("turbulence") || k.is_word("warp") || k.is_word("octaves") || k.is_word("omega") ||
                k.is_word("lambda") || k.is_word("frequency") || k.is_word("phase") || k.is_word("noise_generator") ||
                k.is_word("poly_wave")) {
@@ -217,19 +228,25 @@ void Parser::pigment_body(Pigment& p) {
 }
 
 // At `{` after `pigment_map`: `[value pigment]` entries, the pigment as inside `pigment { }`,
-// the comma after the value optional.
-std::vector<std::pair<double, std::shared_ptr<const Pigment>>> Parser::pigment_map_block() {
+// the comma after the value optional. For average the values are weights, each 1 if left out.
+std::vector<std::pair<double, std::shared_ptr<const Pigment>>> Parser::pigment_map_block(bool weights) {
   expect("{");
   if (peek().kind == TokenKind::Identifier) unsupported("a declared pigment_map");
   std::vector<std::pair<double, std::shared_ptr<const Pigment>>> map;
   while (!accept("}")) {
     expect("[");
-    const double at = float_expr();
+    const Token value = peek();
+    const double at = !weights || starts_float(value) ? float_expr() : 1.0;
+    if (weights && !(at >= 0)) fail_at(value, "an average's weights must not be negative");
     accept(",");
     auto entry = std::make_shared<Pigment>();
     entry->where = here();
     pigment_body(*entry);
     expect("]");
+    if (weights) {
+      map.emplace_back(at, entry);
+      continue;
+    }
     // A value below the one before it makes a sharp step there, as in a color_map.
     map.emplace_back(map.empty() ? at : std::max(at, map.back().first), entry);
   }
@@ -351,10 +368,22 @@ void Parser::finish_block(Finish& f) {
   }
 }
 
-// After a mapped pattern's modifier word k: turbulence, octaves, omega, lambda, frequency, phase
-// and the wave shapes. False (nothing read) for any other word.
+// After a mapped pattern's modifier word k: turbulence, octaves, omega, lambda, frequency, phase,
+// the wave shapes, and the pattern's own (crackle's form, metric, offset and solid, agate's
+// agate_turb). False (nothing read) for any other word.
 bool Parser::wave_modifier(Pigment& p, const Token& k) {
-  if (k.is_word("turbulence")) {
+  if (p.pattern == "crackle" && k.is_word("form")) {
+    p.form = vector_expr();
+  } else if (p.pattern == "crackle" && k.is_word("metric")) {
+    p.metric = float_expr();
+    if (!(p.metric > 0)) fail_at(k, "crackle's metric must be above 0");
+  } else if (p.pattern == "crackle" && k.is_word("offset")) {
+    p.offset = float_expr();
+  } else if (p.pattern == "crackle" && k.is_word("solid")) {
+    p.solid = true;
+  } else if (p.pattern == "agate" && k.is_word("agate_turb")) {
+    p.agate_turb = float_expr();
+  } else if (k.is_word("turbulence")) {
     p.wave.turbulence = vector_expr();
   } else if (k.is_word("octaves")) {
     const double n = float_expr();

@@ -36,10 +36,15 @@ struct Pigment {
   std::vector<std::shared_ptr<const Pigment>> entries;  // the pattern's colours, in order
   std::shared_ptr<const ColorMap> color_map;  // mapped patterns (gradient and the noise patterns)
   // Or pigments in place of the colours (pigment_map); the pigment's transforms move them too.
+  // For average, the values are the pigments' weights.
   std::vector<std::pair<double, std::shared_ptr<const Pigment>>> pigment_map;
   Vec3 gradient{1, 0, 0};                     // gradient's direction
   PatternWave wave;
   Vec3 brick_size{8, 3, 4.5};
+  Vec3 form{-1, 1, 0};  // crackle's
+  double metric = 2, offset = 0;
+  bool solid = false;
+  double agate_turb = 1;
   double mortar = 0.5;
   Mat4 transform{1.0};  // pattern space -> the space the pigment is written in
   SourceLocation where;
