@@ -213,6 +213,11 @@ TEST(ProceduralTexture, ShapePatternsFollowPovRaysDefinitions) {
   EXPECT_NEAR(value("radial", Vec3(0, 0, 1)), 0.75, 1e-12);
   const double s = (std::sin(1.0) + std::sin(-2.0) + std::sin(0.5)) / 3;
   EXPECT_NEAR(value("leopard", Vec3(1, -2, 0.5)), s * s, 1e-12);
+  // spiral1 (one arm, under its default triangle wave): r + z + theta / 2 pi + 1/4 is 0.4 at
+  // (0, -0.3, 0.1), where theta = -pi / 2, and 0.8 after the fold; a quarter turn on, 0.65 ->
+  // 0.7.
+  EXPECT_NEAR(value("spiral1", Vec3(0, -0.3, 0.1)), 0.8, 1e-9);
+  EXPECT_NEAR(value("spiral1", Vec3(0.3, 0, 0.1)), 0.7, 1e-9);
 }
 
 

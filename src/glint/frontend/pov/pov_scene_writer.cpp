@@ -638,6 +638,7 @@ class Writer {
       t["solid"] = p.solid;
     }
     if (p.pattern == "agate") t["agate_turb"] = p.agate_turb;
+    if (p.pattern == "spiral1") t["arms"] = p.arms;
     if (turbulent) {
       // A turbulence that differs by axis: its largest component, and each axis's share of it.
       const Vec3 turb = glm::abs(p.wave.turbulence);

@@ -20,11 +20,11 @@ bool is_color_start(const Token& t) {
 bool is_mapped_pattern(const std::string& w) {
   static const std::set<std::string> s = {"gradient", "wood",   "marble", "granite", "bozo",      "spotted",
                                           "onion",    "planar", "boxed",  "radial",  "spherical", "cylindrical",
-                                          "wrinkles", "agate",  "cells",  "crackle", "leopard"};
+                                          "wrinkles", "agate",  "cells",  "crackle", "leopard", "spiral1"};
   return s.count(w) > 0;
 }
 const char* const kMappedPatterns = "gradient, wood, marble, granite, bozo, onion, spherical, cylindrical, planar, "
-                                    "boxed, radial, wrinkles, agate, cells, crackle, leopard";
+                                    "boxed, radial, wrinkles, agate, cells, crackle, leopard, spiral1";
 
 // Patterns POV-Ray has and glint does not translate yet.
 const std::set<std::string>& later_patterns() {
@@ -32,7 +32,7 @@ const std::set<std::string>& later_patterns() {
       "aoi", "bozo", "bumps", "density_file",
       "dents", "facets", "function", "granite", "image_map", "image_pattern",
       "marble", "mandel", "julia", "magnet", "object", "pavement", "quilted",
-      "ripples", "spiral1", "spiral2", "spotted", "square", "tiling", "triangular", "waves", "wood",
+      "ripples", "spiral2", "spotted", "square", "tiling", "triangular", "waves", "wood",
       "cubic", "slope", "pigment_pattern", "color_map", "colour_map", "pigment_map", "brick"};
   return s;
 }
@@ -173,6 +173,7 @@ void Parser::pigment_body(Pigment& p) {
         p.gradient = vector_expr();
         if (p.gradient == Vec3(0)) fail_at(at, "gradient needs a direction, not <0, 0, 0>");
       }
+      if (w == "spiral1") p.arms = float_expr();
     } else if (w == "average") {
       next();
       p.pattern = w;
@@ -431,6 +432,10 @@ std::shared_ptr<const Normal> Parser::normal_block() {
       const Token at = peek();
       n->pattern.gradient = vector_expr();
       if (n->pattern.gradient == Vec3(0)) fail_at(at, "gradient needs a direction, not <0, 0, 0>");
+      accept(",");
+    }
+    if (w == "spiral1") {
+      n->pattern.arms = float_expr();
       accept(",");
     }
     if ((w == "checker" || w == "hexagon") && peek().is_word("normal"))

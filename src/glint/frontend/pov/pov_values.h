@@ -45,6 +45,7 @@ struct Pigment {
   double metric = 2, offset = 0;
   bool solid = false;
   double agate_turb = 1;
+  double arms = 1;  // spiral1's
   double mortar = 0.5;
   Mat4 transform{1.0};  // pattern space -> the space the pigment is written in
   SourceLocation where;
