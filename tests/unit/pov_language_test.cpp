@@ -72,6 +72,46 @@ TEST(PovExpressions, StringFunctions) {
   EXPECT_DOUBLE_EQ(probe("#declare Probe = strcmp(strupr(\"ab\"), \"AB\") + asc(\"a\");"), 97.0);
 }
 
+TEST(PovFunctions, CalledWhileParsingTheyComputeTheirBody) {
+  EXPECT_DOUBLE_EQ(probe("#declare F = function { x + y * z } #declare Probe = F(1, 2, 3);"), 7.0);
+  EXPECT_DOUBLE_EQ(probe("#declare Sq = function(a) { a * a } #declare G = function(a, b) { Sq(a) - b / 2 }"
+                         "#declare Probe = G(3, 4);"),
+                     7.0);
+  // u and v are x and y; POV-Ray's = compares, int() truncates, log() is base 10, ln() natural.
+  EXPECT_DOUBLE_EQ(probe("#declare F = function(u, v) { (x = 2) + int(-y) + log(100) + ln(1) }"
+                         "#declare Probe = F(2, 1.5);"),
+                     1 - 1 + 2 + 0);
+  EXPECT_DOUBLE_EQ(probe("#declare K = 4; #declare V = <1, 2, 3>;"
+                         "#declare F = function { select(x, K, V.y, V.z) } #declare Probe = F(0, 0, 0) + F(-1, 0, 0);"),
+                     2 + 4);
+  EXPECT_DOUBLE_EQ(probe("#declare F = function { max(x, y, z, 0.5) + mod(7, 3) + (x > 0 ? 10 : 20) }"
+                         "#declare Probe = F(0.25, 0, 0);"),
+                     0.5 + 1 + 10);
+  EXPECT_EQ(error_of("#declare F = function(a) { a } #declare P = F(1, 2);"),
+            "test.pov:1: \"F\" takes 1 arguments, not 2");
+  EXPECT_EQ(error_of("#declare F = function { x * Nothing }"),
+            "test.pov:1: unknown identifier \"Nothing\" in the function");
+  EXPECT_EQ(error_of("#declare F = function { pow(x) }"), "test.pov:1: pow() takes 2 arguments, not 1");
+  EXPECT_EQ(error_of("#declare P = function { pigment { rgb 1 } }\n#declare F = function { P(x, y, z) }"),
+            "test.pov:2: \"P\" gives a colour: the function takes a channel of it (.x, .red, .gray...)");
+  EXPECT_EQ(error_of("#declare F = function(a, a) { a }"), "test.pov:1: the parameter \"a\" is named twice");
+}
+
+TEST(PovFunctions, APigmentFunctionBecomesAnExpressionTexture) {
+  const PovScene s = run(
+      "#declare P = function { pigment { checker rgb 1, rgb 0 } }\n"
+      "#declare Sq = function(a) { a * a }\n"
+      "sphere { 0, 1 pigment { function { Sq(P(x * 2, y, z).gray) - 1e-3 } scale 2 } }\n");
+  const Json& colour = s.document->root()["materials"].begin().value()["color"];
+  EXPECT_EQ(colour["type"], "function");
+  EXPECT_EQ(colour["expression"],
+            "(((0.297 * input(0, 0, (x * 2), y, z) + 0.589 * input(0, 1, (x * 2), y, z) + 0.114 * input(0, 2, (x * 2), y, "
+            "z)) * (0.297 * input(0, 0, (x * 2), y, z) + 0.589 * input(0, 1, (x * 2), y, z) + 0.114 * input(0, 2, (x * "
+            "2), y, z))) - 0.001)");
+  ASSERT_EQ(colour["inputs"].size(), 1u);
+  EXPECT_EQ(colour["inputs"][0]["type"], "checker");
+}
+
 TEST(PovDirectives, ConditionalsAndSwitch) {
   EXPECT_DOUBLE_EQ(probe("#declare A = 2; #if (A = 1) #declare Probe = 1; #elseif (A = 2) #declare Probe = 2; "
                          "#else #declare Probe = 3; #end"),

@@ -247,6 +247,26 @@ TEST(ProceduralTexture, ColourMapStopsMayBeTextures) {
   EXPECT_THROW(make_texture(R"({"type": "gradient", "color_map": [[0, {"type": "nothing"}]]})"), SceneError);
   EXPECT_THROW(make_texture(R"({"type": "gradient", "color_map": [[0, "red"]]})"), SceneError);
 }
+// A function texture computes its expression at the pattern point and reads its inputs at the
+// points the expression names; a bad expression is refused with the character it stops at.
+TEST(ProceduralTexture, FunctionEvaluatesItsExpressionAndInputs) {
+  const auto t = make_texture(R"J({"type": "function", "frequency": 0, "scale": 2,
+      "expression": "x * y + input(0, 1, z, 0, 0)",
+      "inputs": [{"type": "gradient", "color_map": [[0, [0, 0, 0]], [1, [0, 0.5, 0]]]}],
+      "color_map": [[0, 0], [1, 1]]})J");
+  Hit hit;
+  hit.p_object = Vec3(1, 0.8, 1.2);  // the pattern point is half of it: (0.5, 0.4, 0.6)
+  // 0.5 * 0.4 + the gradient's green at x = 0.6: 0.3.
+  EXPECT_NEAR(t->evaluate(hit).x, 0.2 + 0.3, 1e-12);
+  try {
+    make_texture(R"J({"type": "function", "expression": "x + * y"})J");
+    ADD_FAILURE() << "a bad expression was accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("\"expression\": unexpected \"*\" (at character 5)"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(make_texture(R"J({"type": "function", "expression": "input(1, 0, x, y, z)", "inputs": [1]})J"), SceneError);
+}
+
 TEST(ProceduralTexture, BrickAveragesItsPointSamplesOverTheObjectSpaceBox) {
   const std::string params = R"("color1": 0, "color2": 1, "brick_size": [2, 0.7, 1.3], "mortar": 0.1)";
   const auto filtered = make_texture(R"({"type": "brick", )" + params + "}");

@@ -402,6 +402,7 @@ Value Parser::primary() {
   next();
   // A copy: the peek() below may end a macro body and with it the scope v lives in.
   const Value v = identifier_value(t);
+  if (v.type == Value::Type::Function && peek().is("(")) return Value::number(call_function(*v.function, t));
   if (v.type != Value::Type::Array || !peek().is("[")) return v;
   // An array element: A[i] or A[i][j]...
   const Array& a = *v.array;

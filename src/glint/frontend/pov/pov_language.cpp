@@ -49,6 +49,7 @@ const char* type_name(Value::Type t) {
     case Value::Type::Transform: return "transform";
     case Value::Type::ColorMap: return "color_map";
     case Value::Type::SkySphere: return "sky_sphere";
+    case Value::Type::Function: return "function";
     case Value::Type::Unsupported: return "unsupported item";
   }
   return "value";
@@ -835,7 +836,8 @@ Value Parser::parse_rvalue() {
       v.sky_sphere = std::make_shared<SkySphere>(sky_sphere_block());
       return v;
     }
-    static const char* later[] = {"function", "spline", "pigment_map", "normal_map",
+    if (w == "function") return function_value();
+    static const char* later[] = {"spline", "pigment_map", "normal_map",
                                   "texture_map", "slope_map", "density", "media", "fog", "rainbow",
                                   "density_map", "material_map", "isosurface"};
     for (const char* k : later)

@@ -210,6 +210,16 @@ class Parser {
   std::vector<double> as_vector(const Value& v, size_t n) const;
   double as_float(const Value& v) const;
 
+  // ---- pov_functions.cpp
+  Value function_value();  // at `function`
+  std::shared_ptr<const FnNode> function_body(const std::vector<std::string>& params);
+  std::shared_ptr<const FnNode> fn_condition(const std::vector<std::string>& ps);
+  std::shared_ptr<const FnNode> fn_binary(const std::vector<std::string>& ps, int level);
+  std::shared_ptr<const FnNode> fn_unary(const std::vector<std::string>& ps);
+  std::shared_ptr<const FnNode> fn_primary(const std::vector<std::string>& ps);
+  std::vector<std::shared_ptr<const FnNode>> fn_arguments(const std::vector<std::string>& ps);
+  double call_function(const Function& f, const Token& at);  // at '(' after its name
+
   // ---- pov_objects.cpp
   bool is_object_keyword(const std::string& word) const;
   std::shared_ptr<const Object> object_item();  // at the keyword

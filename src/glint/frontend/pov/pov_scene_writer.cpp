@@ -639,6 +639,18 @@ class Writer {
     }
     if (p.pattern == "agate") t["agate_turb"] = p.agate_turb;
     if (p.pattern == "spiral1") t["arms"] = p.arms;
+    if (p.pattern == "function") {
+      // The pigments the body reads, each once, at POV-Ray's pattern point: written in that
+      // space (mirrored back, so their own transform is all that moves them).
+      Json inputs = Json::array();
+      std::map<const pov::Pigment*, int> index;
+      t["expression"] = pov::function_text(*p.function, {"x", "y", "z"}, [&](const pov::FnNode& n) {
+        const auto [it, added] = index.emplace(n.pigment.get(), int(inputs.size()));
+        if (added) inputs.push_back(pigment(n.pigment.get(), pov::scaling({1, 1, -1}), p.where));
+        return it->second;
+      });
+      if (!inputs.empty()) t["inputs"] = inputs;
+    }
     if (turbulent) {
       // A turbulence that differs by axis: its largest component, and each axis's share of it.
       const Vec3 turb = glm::abs(p.wave.turbulence);

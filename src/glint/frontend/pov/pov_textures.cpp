@@ -20,17 +20,17 @@ bool is_color_start(const Token& t) {
 bool is_mapped_pattern(const std::string& w) {
   static const std::set<std::string> s = {"gradient", "wood",   "marble", "granite", "bozo",      "spotted",
                                           "onion",    "planar", "boxed",  "radial",  "spherical", "cylindrical",
-                                          "wrinkles", "agate",  "cells",  "crackle", "leopard", "spiral1"};
+                                          "wrinkles", "agate",  "cells",  "crackle", "leopard", "spiral1", "function"};
   return s.count(w) > 0;
 }
 const char* const kMappedPatterns = "gradient, wood, marble, granite, bozo, onion, spherical, cylindrical, planar, "
-                                    "boxed, radial, wrinkles, agate, cells, crackle, leopard, spiral1";
+                                    "boxed, radial, wrinkles, agate, cells, crackle, leopard, spiral1, function";
 
 // Patterns POV-Ray has and glint does not translate yet.
 const std::set<std::string>& later_patterns() {
   static const std::set<std::string> s = {
       "aoi", "bozo", "bumps", "density_file",
-      "dents", "facets", "function", "granite", "image_map", "image_pattern",
+      "dents", "facets", "granite", "image_map", "image_pattern",
       "marble", "mandel", "julia", "magnet", "object", "pavement", "quilted",
       "ripples", "spiral2", "spotted", "square", "tiling", "triangular", "waves", "wood",
       "cubic", "slope", "pigment_pattern", "color_map", "colour_map", "pigment_map", "brick"};
@@ -165,6 +165,12 @@ void Parser::pigment_body(Pigment& p) {
         p.entries.push_back(entry);
       }
       block_entries(p);
+    } else if (w == "function") {
+      next();
+      p.pattern = w;
+      expect("{");
+      p.function = function_body({"x", "y", "z"});
+      expect("}");
     } else if (is_mapped_pattern(w)) {
       next();
       p.pattern = w == "spotted" ? "bozo" : w;
@@ -437,6 +443,11 @@ std::shared_ptr<const Normal> Parser::normal_block() {
     if (w == "spiral1") {
       n->pattern.arms = float_expr();
       accept(",");
+    }
+    if (w == "function") {
+      expect("{");
+      n->pattern.function = function_body({"x", "y", "z"});
+      expect("}");
     }
     if ((w == "checker" || w == "hexagon") && peek().is_word("normal"))
       unsupported("a " + w + " of normals (normal { " + w + " normal {...} })");

@@ -9,6 +9,7 @@
 #include "glint/math/math.h"
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -30,8 +31,39 @@ struct PatternWave {
   std::string wave;  // "" for the pattern's default
 };
 
+struct Pigment;
+
+// A node of a POV-Ray function's body (docs/povray_import.md, "Functions"): a number, one of the
+// function's parameters, an operator or math function (by glint's expression name) over its
+// arguments, or a pigment read at the point its three arguments give.
+struct FnNode {
+  enum class Kind { Number, Param, Apply, Pigment };
+  Kind kind = Kind::Number;
+  double number = 0;
+  int param = 0;
+  std::string op;  // Apply: + - * / neg ! < <= > >= == != && || ?: or a function's name
+  std::vector<std::shared_ptr<const FnNode>> args;
+  std::shared_ptr<const Pigment> pigment;
+  int channel = 0;  // Pigment: 0 red, 1 green, 2 blue, 3 gray
+};
+
+// A declared function: a float function of its parameters, or one of a pigment (a colour of the
+// point) or of a pattern (its value, in the pigment's red).
+struct Function {
+  std::vector<std::string> params;
+  std::shared_ptr<const FnNode> body;
+  std::shared_ptr<const Pigment> pigment;
+  bool pattern = false;
+};
+
+// A function's body as glint expression text over the parameter names; `input` numbers each
+// pigment the body reads (the texture's inputs).
+std::string function_text(const FnNode& n, const std::vector<std::string>& params,
+                          const std::function<int(const FnNode&)>& input);
+
 struct Pigment {
   std::string pattern;  // "" for a plain colour; "checker", "wood", ...
+  std::shared_ptr<const FnNode> function;  // the function pattern's body, over x, y, z
   Color5 color{0, 0, 0, 0, 0};
   std::vector<std::shared_ptr<const Pigment>> entries;  // the pattern's colours, in order
   std::shared_ptr<const ColorMap> color_map;  // mapped patterns (gradient and the noise patterns)
@@ -162,7 +194,7 @@ struct Array;
 struct Value {
   enum class Type {
     Float, Vector, Color, String, Array, Object, Texture, Pigment, Finish, Normal, Interior, Material, Light, Camera,
-    Transform, ColorMap, SkySphere,
+    Transform, ColorMap, SkySphere, Function,
     Unsupported,  // declared from a feature glint does not translate: an error only where it is used
   };
   Type type = Type::Float;
@@ -182,6 +214,7 @@ struct Value {
   std::shared_ptr<const Camera> camera;
   std::shared_ptr<const ColorMap> color_map;
   std::shared_ptr<const SkySphere> sky_sphere;
+  std::shared_ptr<const Function> function;
   Mat4 transform{1.0};
 
   static Value number(double x) { Value r; r.f = x; return r; }

@@ -1,0 +1,324 @@
+// POV-Ray's user-defined functions (docs/povray_import.md, "Functions"): a function's body is
+// read into a tree, calls of other declared functions inlined, float identifiers taken at their
+// value, so the tree holds only numbers, the parameters, operators, math functions and pigments
+// read at a point. The scene writer turns it into a glint `function` texture's expression;
+// a call while parsing (`#declare A = F(1, 2, 3);`) compiles the same text and evaluates it.
+#include "glint/frontend/pov/pov_parser.h"
+#include "glint/math/expression.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+namespace glint::pov {
+namespace {
+
+// POV-Ray's math functions: glint's name for each and how many arguments it takes.
+struct MathFunction {
+  const char* glint;
+  int lo, hi;
+};
+const std::map<std::string, MathFunction>& math_functions() {
+  static const std::map<std::string, MathFunction> f = {
+      {"abs", {"abs", 1, 1}},     {"acos", {"acos", 1, 1}},     {"acosh", {"acosh", 1, 1}},
+      {"asin", {"asin", 1, 1}},   {"asinh", {"asinh", 1, 1}},   {"atan", {"atan", 1, 1}},
+      {"atanh", {"atanh", 1, 1}}, {"atan2", {"atan2", 2, 2}},   {"ceil", {"ceil", 1, 1}},
+      {"cos", {"cos", 1, 1}},     {"cosh", {"cosh", 1, 1}},     {"degrees", {"degrees", 1, 1}},
+      {"exp", {"exp", 1, 1}},     {"floor", {"floor", 1, 1}},   {"int", {"trunc", 1, 1}},
+      {"ln", {"log", 1, 1}},      {"log", {"log10", 1, 1}},     {"max", {"max", 1, 1 << 20}},
+      {"min", {"min", 1, 1 << 20}}, {"mod", {"fmod", 2, 2}},    {"pow", {"pow", 2, 2}},
+      {"radians", {"radians", 1, 1}}, {"sin", {"sin", 1, 1}},   {"sinh", {"sinh", 1, 1}},
+      {"sqrt", {"sqrt", 1, 1}},   {"tan", {"tan", 1, 1}},       {"tanh", {"tanh", 1, 1}},
+      {"select", {"select", 3, 4}},
+  };
+  return f;
+}
+
+// Inlining can multiply a body's size; past this many nodes the function is refused.
+constexpr size_t kMaxNodes = 100000;
+
+std::shared_ptr<FnNode> number_node(double v) {
+  auto n = std::make_shared<FnNode>();
+  n->number = v;
+  return n;
+}
+
+std::shared_ptr<FnNode> operation(std::string op, std::vector<std::shared_ptr<const FnNode>> args) {
+  auto n = std::make_shared<FnNode>();
+  n->kind = FnNode::Kind::Apply;
+  n->op = std::move(op);
+  n->args = std::move(args);
+  return n;
+}
+
+size_t node_count(const FnNode& n) {
+  size_t c = 1;
+  for (const auto& a : n.args) c += node_count(*a);
+  return c;
+}
+
+// The body with each parameter replaced by the argument given for it.
+std::shared_ptr<const FnNode> substitute(const std::shared_ptr<const FnNode>& body,
+                                         const std::vector<std::shared_ptr<const FnNode>>& args) {
+  if (body->kind == FnNode::Kind::Param) return args[size_t(body->param)];
+  if (body->args.empty()) return body;
+  auto copy = std::make_shared<FnNode>(*body);
+  for (auto& a : copy->args) a = substitute(a, args);
+  return copy;
+}
+
+std::string number_text(double v) {
+  if (std::isnan(v)) return "(0 / 0)";  // IEEE arithmetic gives them back
+  if (std::isinf(v)) return v > 0 ? "(1 / 0)" : "(-1 / 0)";
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.17g", v);
+  if (v >= 0) return buffer;
+  std::string text(1, '(');
+  return text.append(buffer).append(1, ')');
+}
+
+}  // namespace
+
+std::string function_text(const FnNode& n, const std::vector<std::string>& params,
+                          const std::function<int(const FnNode&)>& input) {
+  auto arg = [&](size_t i) { return function_text(*n.args[i], params, input); };
+  switch (n.kind) {
+    case FnNode::Kind::Number: return number_text(n.number);
+    case FnNode::Kind::Param: return params[size_t(n.param)];
+    case FnNode::Kind::Pigment: {
+      const std::string i = std::to_string(input(n)), at = arg(0) + ", " + arg(1) + ", " + arg(2);
+      auto channel = [&](int c) { return "input(" + i + ", " + std::to_string(c) + ", " + at + ")"; };
+      if (n.channel < 3) return channel(n.channel);
+      return "(0.297 * " + channel(0) + " + 0.589 * " + channel(1) + " + 0.114 * " + channel(2) + ")";
+    }
+    case FnNode::Kind::Apply: break;
+  }
+  if (n.op == "neg") return "(-" + arg(0) + ")";
+  if (n.op == "!") return "(!" + arg(0) + ")";
+  if (n.op == "?:") return "(" + arg(0) + " ? " + arg(1) + " : " + arg(2) + ")";
+  if (!std::isalpha(static_cast<unsigned char>(n.op[0])))  // a binary operator
+    return "(" + arg(0) + " " + n.op + " " + arg(1) + ")";
+  std::string call = n.op + "(";
+  for (size_t i = 0; i < n.args.size(); ++i) call += (i ? ", " : "") + arg(i);
+  return call + ")";
+}
+
+// At `function` in a declaration: `function [(params)] { body }`, `function { pigment {...} }`
+// or `function { pattern {...} }`.
+Value Parser::function_value() {
+  next();
+  auto f = std::make_shared<Function>();
+  if (accept("(")) {
+    do {
+      const std::string name = expect_identifier();
+      if (std::find(f->params.begin(), f->params.end(), name) != f->params.end())
+        fail("the parameter \"" + name + "\" is named twice");
+      f->params.push_back(name);
+    } while (accept(","));
+    expect(")");
+  } else {
+    f->params = {"x", "y", "z"};
+  }
+  expect("{");
+  if (accept_word("pigment")) {
+    f->pigment = pigment_block();
+  } else if (accept_word("pattern")) {
+    expect("{");
+    auto p = std::make_shared<Pigment>();
+    p->where = here();
+    pigment_body(*p);
+    expect("}");
+    // The pattern's value: under a map from black to white, its red.
+    if (p->pattern.empty() || p->pattern == "average") fail("a pattern function needs a pattern");
+    if (p->pattern == "checker" || p->pattern == "hexagon") {
+      for (size_t i = 0; i < p->entries.size(); ++i) {
+        auto level = std::make_shared<Pigment>();
+        const double v = p->pattern == "checker" ? double(i) : i / 2.0;
+        level->color = {v, v, v, 0, 0};
+        p->entries[i] = level;
+      }
+    } else {
+      p->color_map = std::make_shared<ColorMap>(ColorMap{{0.0, Color5{0, 0, 0, 0, 0}}, {1.0, Color5{1, 1, 1, 0, 0}}});
+      p->pigment_map.clear();
+    }
+    f->pigment = p;
+    f->pattern = true;
+  } else if (peek().is_word("transform") || peek().is_word("spline")) {
+    unsupported("a vector function (function { " + peek().text + " ... })");
+  } else if (peek().is_word("internal")) {
+    unsupported("POV-Ray's internal functions (functions.inc)");
+  } else {
+    f->body = function_body(f->params);
+  }
+  expect("}");
+  Value v;
+  v.type = Value::Type::Function;
+  v.function = f;
+  return v;
+}
+
+// A function's body, up to its closing '}' (not read). POV-Ray's x and u, y and v are one.
+std::shared_ptr<const FnNode> Parser::function_body(const std::vector<std::string>& params) {
+  const Token at = peek();
+  auto body = fn_condition(params);
+  if (node_count(*body) > kMaxNodes)
+    fail_at(at, "the function has more than " + std::to_string(kMaxNodes) + " operations once its calls are inlined");
+  return body;
+}
+
+std::shared_ptr<const FnNode> Parser::fn_condition(const std::vector<std::string>& ps) {
+  const Nesting nesting(*this, "functions");
+  auto c = fn_binary(ps, 0);
+  if (!accept("?")) return c;
+  auto a = fn_condition(ps);
+  expect(":");
+  auto b = fn_condition(ps);
+  return operation("?:", {c, a, b});
+}
+
+// The binary operators by level, lowest first: | & (comparisons) (+ -) (* /).
+std::shared_ptr<const FnNode> Parser::fn_binary(const std::vector<std::string>& ps, int level) {
+  static const std::vector<std::vector<std::pair<const char*, const char*>>> levels = {
+      {{"|", "||"}},
+      {{"&", "&&"}},
+      {{"<=", "<="}, {">=", ">="}, {"!=", "!="}, {"=", "=="}, {"<", "<"}, {">", ">"}},
+      {{"+", "+"}, {"-", "-"}},
+      {{"*", "*"}, {"/", "/"}},
+  };
+  if (level == int(levels.size())) return fn_unary(ps);
+  auto v = fn_binary(ps, level + 1);
+  for (;;) {
+    const char* op = nullptr;
+    for (const auto& [pov, glint_op] : levels[size_t(level)])
+      if (peek().is(pov)) op = glint_op;
+    if (!op) return v;
+    next();
+    v = operation(op, {v, fn_binary(ps, level + 1)});
+    if (level == 2) return v;  // comparisons do not chain
+  }
+}
+
+std::shared_ptr<const FnNode> Parser::fn_unary(const std::vector<std::string>& ps) {
+  const Nesting nesting(*this, "functions");
+  if (accept("-")) return operation("neg", {fn_unary(ps)});
+  if (accept("+")) return fn_unary(ps);
+  if (accept("!")) return operation("!", {fn_unary(ps)});
+  return fn_primary(ps);
+}
+
+// Arguments up to ')', after '('.
+std::vector<std::shared_ptr<const FnNode>> Parser::fn_arguments(const std::vector<std::string>& ps) {
+  std::vector<std::shared_ptr<const FnNode>> args;
+  if (accept(")")) return args;
+  do args.push_back(fn_condition(ps));
+  while (accept(","));
+  expect(")");
+  return args;
+}
+
+std::shared_ptr<const FnNode> Parser::fn_primary(const std::vector<std::string>& ps) {
+  const Token t = peek();
+  if (t.kind == TokenKind::Number) {
+    next();
+    return number_node(t.number);
+  }
+  if (accept("(")) {
+    auto v = fn_condition(ps);
+    expect(")");
+    return v;
+  }
+  if (t.kind != TokenKind::Identifier) fail_at(t, "expected a value in the function, found " + t.describe());
+  const std::string& w = t.text;
+  // A parameter; x and u, y and v name the same one.
+  for (size_t i = 0; i < ps.size(); ++i) {
+    const std::string& p = ps[i];
+    if (w == p || (w == "u" && p == "x") || (w == "x" && p == "u") || (w == "v" && p == "y") || (w == "y" && p == "v")) {
+      next();
+      auto n = std::make_shared<FnNode>();
+      n->kind = FnNode::Kind::Param;
+      n->param = int(i);
+      return n;
+    }
+  }
+  if (w == "pi") return next(), number_node(kPi);
+  if (w == "tau") return next(), number_node(2 * kPi);
+  if (w == "true" || w == "yes" || w == "on") return next(), number_node(1);
+  if (w == "false" || w == "no" || w == "off") return next(), number_node(0);
+  if (const auto m = math_functions().find(w); m != math_functions().end() && !lookup(w)) {
+    next();
+    expect("(");
+    auto args = fn_arguments(ps);
+    const int n = int(args.size());
+    if (n < m->second.lo || n > m->second.hi)
+      fail_at(t, w + "() takes " +
+                     (m->second.lo == m->second.hi ? std::to_string(m->second.lo)
+                                                   : std::to_string(m->second.lo) + " or more") +
+                     " arguments, not " + std::to_string(n));
+    return operation(m->second.glint, std::move(args));
+  }
+  if (w == "sum" || w == "prod") unsupported("the function " + w + "() in a function");
+  if (!lookup(w)) fail_at(t, "unknown identifier \"" + w + "\" in the function");
+  next();
+  const Value v = identifier_value(t);
+  if (v.type == Value::Type::Float) return number_node(v.f);
+  if (v.type == Value::Type::Vector || v.type == Value::Type::Color) {
+    // A vector's component: V.x, C.red ...
+    const Value c = postfix(v);
+    if (c.type != Value::Type::Float) fail_at(t, "\"" + w + "\" is a " + type_name(v.type) + ": a function takes one of its components");
+    return number_node(c.f);
+  }
+  if (v.type != Value::Type::Function) fail_at(t, "\"" + w + "\" is a " + type_name(v.type) + ", not a number or function");
+  const Function& f = *v.function;
+  expect("(");
+  auto args = fn_arguments(ps);
+  const size_t wanted = f.body ? f.params.size() : 3;
+  if (args.size() != wanted)
+    fail_at(t, "\"" + w + "\" takes " + std::to_string(wanted) + " arguments, not " + std::to_string(args.size()));
+  if (f.body) return substitute(f.body, args);
+  // A pigment (or pattern) read at the point: a colour, of which the function takes one channel.
+  auto n = std::make_shared<FnNode>();
+  n->kind = FnNode::Kind::Pigment;
+  n->pigment = f.pigment;
+  n->args = std::move(args);
+  if (!f.pattern) {
+    if (!accept(".")) fail_at(peek(), "\"" + w + "\" gives a colour: the function takes a channel of it (.x, .red, .gray...)");
+    const Token c = next();
+    static const std::map<std::string, int> channels = {{"x", 0}, {"red", 0},   {"y", 1},    {"green", 1}, {"z", 2},
+                                                        {"blue", 2}, {"gray", 3}, {"grey", 3}};
+    const auto k = channels.find(c.text);
+    if (c.text == "filter" || c.text == "transmit" || c.text == "t")
+      unsupported("a pigment function's ." + c.text);
+    if (k == channels.end()) fail_at(c, "no colour channel \"." + c.text + "\"");
+    n->channel = k->second;
+  }
+  return n;
+}
+
+// F(args) while parsing: the function's expression, compiled and evaluated.
+double Parser::call_function(const Function& f, const Token& at) {
+  expect("(");
+  std::vector<double> args;
+  if (!accept(")")) {
+    do args.push_back(float_expr());
+    while (accept(","));
+    expect(")");
+  }
+  if (!f.body) unsupported("a pigment function called while the scene is read");
+  if (args.size() != f.params.size())
+    fail_at(at, "\"" + at.text + "\" takes " + std::to_string(f.params.size()) + " arguments, not " +
+                    std::to_string(args.size()));
+  std::vector<std::string> names;
+  for (size_t i = 0; i < f.params.size(); ++i) names.push_back(std::string(1, 'p').append(std::to_string(i)));
+  const std::string text = function_text(*f.body, names, [](const FnNode&) { return 0; });
+  try {
+    return Expression(text, names).evaluate(args.data());
+  } catch (const ExpressionError& e) {
+    std::string message = "the function does not compile: ";
+    message += e.what();
+    fail_at(at, message);
+  }
+}
+
+}  // namespace glint::pov
