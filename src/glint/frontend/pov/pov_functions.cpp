@@ -321,4 +321,60 @@ double Parser::call_function(const Function& f, const Token& at) {
   }
 }
 
+// After `isosurface {`: `function { body }` first, then contained_by, threshold, accuracy,
+// max_gradient, open, max_trace and all_intersections (glint finds every crossing for CSG
+// anyway), in any order.
+void Parser::isosurface_body(Object& o) {
+  o.type = "isosurface";
+  if (!accept_word("function")) fail("an isosurface starts with its function { ... }, found " + peek().describe());
+  expect("{");
+  o.function = function_body({"x", "y", "z"});
+  expect("}");
+  Json& p = o.params;
+  for (;;) {
+    const Token k = peek();
+    if (k.is_word("contained_by")) {
+      next();
+      expect("{");
+      const Token shape = next();
+      expect("{");
+      if (shape.is_word("box")) {
+        const Vec3 a = vector_expr();
+        comma();
+        const Vec3 b = vector_expr();
+        p["bounds_min"] = Json::array({std::min(a.x, b.x), std::min(a.y, b.y), std::min(a.z, b.z)});
+        p["bounds_max"] = Json::array({std::max(a.x, b.x), std::max(a.y, b.y), std::max(a.z, b.z)});
+      } else if (shape.is_word("sphere")) {
+        const Vec3 c = vector_expr();
+        comma();
+        p["sphere_center"] = Json::array({c.x, c.y, c.z});
+        p["sphere_radius"] = float_expr();
+      } else {
+        fail_at(shape, "an isosurface is contained by a box or a sphere, not " + shape.describe());
+      }
+      expect("}");
+      expect("}");
+    } else if (k.is_word("threshold") || k.is_word("accuracy") || k.is_word("max_gradient")) {
+      next();
+      const double v = float_expr();
+      if (!k.is_word("threshold") && !(v > 0)) fail_at(k, k.text + " must be above 0");
+      p[k.text] = v;
+    } else if (k.is_word("open")) {
+      next();
+      p["open"] = true;
+    } else if (k.is_word("max_trace")) {
+      next();
+      float_expr();
+    } else if (k.is_word("all_intersections")) {
+      next();
+    } else if (k.is_word("evaluate")) {
+      unsupported("isosurface evaluate (a max_gradient estimated while rendering)");
+    } else if (k.is_word("polarity")) {
+      unsupported("isosurface polarity");
+    } else {
+      return;
+    }
+  }
+}
+
 }  // namespace glint::pov

@@ -407,6 +407,17 @@ class Writer {
     } else if (o.type == "text") {
       for (const char* k : {"font", "text", "thickness"}) j[k] = p[k];
       j["offset"] = vec(mirror(vec_of(p["offset"])));  // glint's text is extruded toward -z: the mirror
+    } else if (o.type == "isosurface") {
+      // glint's object point is POV-Ray's mirrored: the expression reads (x, y, -z).
+      function_expression(*o.function, {"x", "y", "(-z)"}, o.where, j);
+      for (const char* k : {"threshold", "accuracy", "max_gradient", "open", "sphere_radius"})
+        if (p.contains(k)) j[k] = p[k];
+      if (p.contains("bounds_min")) {
+        const Vec3 a = mirror(vec_of(p["bounds_min"])), b = mirror(vec_of(p["bounds_max"]));
+        j["bounds_min"] = vec(glm::min(a, b));
+        j["bounds_max"] = vec(glm::max(a, b));
+      }
+      if (p.contains("sphere_center")) j["sphere_center"] = vec(mirror(vec_of(p["sphere_center"])));
     } else if (o.type == "quadric" || o.type == "polynomial") {
       Json k = p["coefficients"];
       if (o.type == "quadric") {
@@ -555,6 +566,22 @@ class Writer {
     return {{"type", "average"}, {"textures", textures}, {"weights", weights}};
   }
 
+  // A POV-Ray function's body as an expression over `vars` (POV-Ray's x, y, z in glint's terms)
+  // into j's "expression", and the pigments it reads into "inputs", each once. They are read at
+  // POV-Ray's point, so they are written in that space (mirrored back: their own transform is
+  // all that moves them).
+  void function_expression(const pov::FnNode& body, const std::vector<std::string>& vars, const SourceLocation& where,
+                           Json& j) {
+    Json inputs = Json::array();
+    std::map<const pov::Pigment*, int> index;
+    j["expression"] = pov::function_text(body, vars, [&](const pov::FnNode& n) {
+      const auto [it, added] = index.emplace(n.pigment.get(), int(inputs.size()));
+      if (added) inputs.push_back(pigment(n.pigment.get(), pov::scaling({1, 1, -1}), where));
+      return it->second;
+    });
+    if (!inputs.empty()) j["inputs"] = inputs;
+  }
+
   // A colour map cut to [0, 1], where pattern values lie (POV-Ray scenes have stops beyond):
   // the colour at each end is interpolated from the stops around it.
   static pov::ColorMap clipped(const pov::ColorMap& m) {
@@ -639,18 +666,7 @@ class Writer {
     }
     if (p.pattern == "agate") t["agate_turb"] = p.agate_turb;
     if (p.pattern == "spiral1") t["arms"] = p.arms;
-    if (p.pattern == "function") {
-      // The pigments the body reads, each once, at POV-Ray's pattern point: written in that
-      // space (mirrored back, so their own transform is all that moves them).
-      Json inputs = Json::array();
-      std::map<const pov::Pigment*, int> index;
-      t["expression"] = pov::function_text(*p.function, {"x", "y", "z"}, [&](const pov::FnNode& n) {
-        const auto [it, added] = index.emplace(n.pigment.get(), int(inputs.size()));
-        if (added) inputs.push_back(pigment(n.pigment.get(), pov::scaling({1, 1, -1}), p.where));
-        return it->second;
-      });
-      if (!inputs.empty()) t["inputs"] = inputs;
-    }
+    if (p.pattern == "function") function_expression(*p.function, {"x", "y", "z"}, p.where, t);
     if (turbulent) {
       // A turbulence that differs by axis: its largest component, and each axis's share of it.
       const Vec3 turb = glm::abs(p.wave.turbulence);

@@ -155,6 +155,7 @@ struct Object {
   // Objects whose inside keeps this one's surface (clipped_by), in this object's space; the
   // object becomes a "clip" CSG of itself and them when its block ends.
   std::vector<std::shared_ptr<const Object>> clipped_by;
+  std::shared_ptr<const FnNode> function;  // an isosurface's, over x, y, z
   SourceLocation where;
 };
 
