@@ -1,6 +1,7 @@
 // glint's expression language against the values C++ computes for the same formulas, its
 // precedence, and the errors a bad text gets.
 #include "glint/math/expression.h"
+#include "glint/math/noise.h"
 
 #include <gtest/gtest.h>
 
@@ -35,6 +36,7 @@ TEST(Expression, FunctionsAreCmaths) {
   EXPECT_DOUBLE_EQ(eval("degrees(pi) + radians(180)"), 180 + M_PI);
   EXPECT_DOUBLE_EQ(eval("select(y, 1, 2) + select(x, 1, 2) + select(0, 1, 2, 3)"), 1 + 2 + 2);
   EXPECT_DOUBLE_EQ(eval("sin(x) * cos(y) + tanh(z)"), std::sin(0.3) * std::cos(-1.7) + std::tanh(2.5));
+  EXPECT_DOUBLE_EQ(eval("noise(x, y, z * 2)"), pov_noise(Vec3(0.3, -1.7, 5)));
 }
 
 TEST(Expression, InputsAreReadAtTheirPoint) {

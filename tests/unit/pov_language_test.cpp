@@ -87,6 +87,7 @@ TEST(PovFunctions, CalledWhileParsingTheyComputeTheirBody) {
   EXPECT_DOUBLE_EQ(probe("#declare F = function { max(x, y, z, 0.5) + mod(7, 3) + (x > 0 ? 10 : 20) }"
                          "#declare Probe = F(0.25, 0, 0);"),
                      0.5 + 1 + 10);
+  EXPECT_DOUBLE_EQ(probe("#declare F = function { x + clock + image_width * 0 } #declare Probe = F(2, 0, 0);"), 2.0);
   EXPECT_EQ(error_of("#declare F = function(a) { a } #declare P = F(1, 2);"),
             "test.pov:1: \"F\" takes 1 arguments, not 2");
   EXPECT_EQ(error_of("#declare F = function { x * Nothing }"),

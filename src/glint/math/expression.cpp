@@ -1,5 +1,7 @@
 #include "glint/math/expression.h"
 
+#include "glint/math/noise.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -10,7 +12,7 @@ namespace glint {
 
 enum class Expression::Op : uint8_t {
   Constant, Variable, Negate, Not, Add, Subtract, Multiply, Divide, Less, LessEqual, Greater, GreaterEqual,
-  Equal, NotEqual, And, Or, Choose, Unary, Binary, Min, Max, Select3, Select4, Input,
+  Equal, NotEqual, And, Or, Choose, Unary, Binary, Min, Max, Select3, Select4, Input, Noise,
 };
 
 namespace {
@@ -230,6 +232,9 @@ class Compiler {
     } else if (name == "select") {
       arity(3, 4);
       emit(n == 3 ? Op::Select3 : Op::Select4);
+    } else if (name == "noise") {
+      arity(3, 3);
+      emit(Op::Noise);
     } else {
       at_ = call;
       fail("unknown function \"" + name + "\"");
@@ -296,7 +301,8 @@ int pops(const Step& s) {
     case Op::Unary: return 1;
     case Op::Choose:
     case Op::Select3:
-    case Op::Input: return 3;
+    case Op::Input:
+    case Op::Noise: return 3;
     case Op::Select4: return 4;
     case Op::Min:
     case Op::Max: return s.a;
@@ -357,6 +363,10 @@ double Expression::evaluate(const double* values, const ExpressionInputs* inputs
         continue;
       case Op::Input:
         top[-3] = inputs ? inputs->input(s.a, s.b, Vec3(top[-3], top[-2], top[-1])) : 0.0;
+        n -= 2;
+        continue;
+      case Op::Noise:
+        top[-3] = pov_noise(Vec3(top[-3], top[-2], top[-1]));
         n -= 2;
         continue;
       default: break;

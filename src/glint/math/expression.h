@@ -1,8 +1,9 @@
 // A scalar expression over named variables, compiled once and evaluated per point: what a
-// `function` texture computes (docs/expressions.md gives the language). The text is C-like:
-// numbers, variables, + - * /, comparisons, && || !, c ? a : b, and the math functions of
-// <cmath> by name, plus input(i, c, x, y, z), channel c of input texture i at a point. It
-// compiles to a postfix program, so evaluating allocates nothing for ordinary depths.
+// `function` texture and an isosurface compute (docs/expressions.md gives the language). The
+// text is C-like: numbers, variables, + - * /, comparisons, && || !, c ? a : b, the math
+// functions of <cmath> by name, noise(x, y, z) (glint's solid noise in [0, 1]), and
+// input(i, c, x, y, z), channel c of input texture i at a point. It compiles to a postfix
+// program, so evaluating allocates nothing for ordinary depths.
 #pragma once
 
 #include "glint/math/math.h"

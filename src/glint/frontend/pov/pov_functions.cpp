@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 
 namespace glint::pov {
 namespace {
@@ -32,6 +33,29 @@ const std::map<std::string, MathFunction>& math_functions() {
       {"radians", {"radians", 1, 1}}, {"sin", {"sin", 1, 1}},   {"sinh", {"sinh", 1, 1}},
       {"sqrt", {"sqrt", 1, 1}},   {"tan", {"tan", 1, 1}},       {"tanh", {"tanh", 1, 1}},
       {"select", {"select", 3, 4}},
+  };
+  return f;
+}
+
+// POV-Ray's internal functions (functions.inc's `internal(N)`) glint has, by number: how many
+// parameters beyond x, y, z and the function in glint's syntax, $0 $1 $2 the point and $3... the
+// parameters, as POV-Ray's documentation describes each (docs/povray_import.md, "Functions").
+struct Internal {
+  int extra;
+  const char* text;
+};
+const std::map<int, Internal>& internal_functions() {
+  static const std::map<int, Internal> f = {
+      // f_ellipsoid(P0, P1, P2): inverse scales; the unit sphere at threshold 1.
+      {17, {3, "sqrt($0*$0*$3*$3 + $1*$1*$4*$4 + $2*$2*$5*$5)"}},
+      {57, {0, "sqrt($0*$0 + $1*$1 + $2*$2)"}},  // f_r
+      // f_rounded_box(P0 radius, P1 P2 P3 half-sizes): the distance to the box with rounded edges.
+      {60, {4, "(sqrt(pow(max(abs($0) - $4 + $3, 0), 2) + pow(max(abs($1) - $5 + $3, 0), 2) + "
+               "pow(max(abs($2) - $6 + $3, 0), 2)) + min(max(abs($0) - $4 + $3, abs($1) - $5 + $3, abs($2) - $6 + $3), 0) - $3)"}},
+      {61, {1, "(sqrt($0*$0 + $1*$1 + $2*$2) - $3)"}},  // f_sphere(P0 radius)
+      // f_torus(P0 major, P1 minor radius), about the y axis.
+      {70, {2, "(sqrt(pow(sqrt($0*$0 + $2*$2) - $3, 2) + $1*$1) - $4)"}},
+      {76, {0, "noise($0, $1, $2)"}},  // f_noise3d: glint's noise, in [0, 1]
   };
   return f;
 }
@@ -95,6 +119,19 @@ std::string function_text(const FnNode& n, const std::vector<std::string>& param
     }
     case FnNode::Kind::Apply: break;
   }
+  if (n.op == "template") {
+    std::string out;
+    for (size_t i = 0; i < n.text.size(); ++i) {
+      if (n.text[i] != '$') {
+        out += n.text[i];
+        continue;
+      }
+      size_t k = 0;
+      while (i + 1 < n.text.size() && std::isdigit(static_cast<unsigned char>(n.text[i + 1]))) k = 10 * k + size_t(n.text[++i] - '0');
+      out += "(" + arg(k) + ")";
+    }
+    return out;
+  }
   if (n.op == "neg") return "(-" + arg(0) + ")";
   if (n.op == "!") return "(!" + arg(0) + ")";
   if (n.op == "?:") return "(" + arg(0) + " ? " + arg(1) + " : " + arg(2) + ")";
@@ -147,8 +184,25 @@ Value Parser::function_value() {
     f->pattern = true;
   } else if (peek().is_word("transform") || peek().is_word("spline")) {
     unsupported("a vector function (function { " + peek().text + " ... })");
-  } else if (peek().is_word("internal")) {
-    unsupported("POV-Ray's internal functions (functions.inc)");
+  } else if (accept_word("internal")) {
+    expect("(");
+    const double number = float_expr();
+    expect(")");
+    const auto known = internal_functions().find(int(number));
+    if (known == internal_functions().end())
+      unsupported("POV-Ray's internal function " + std::to_string(int(number)) + " (functions.inc)");
+    f->params = {"x", "y", "z"};
+    for (int i = 0; i < known->second.extra; ++i) f->params.push_back("P" + std::to_string(i));
+    std::vector<std::shared_ptr<const FnNode>> args;
+    for (size_t i = 0; i < f->params.size(); ++i) {
+      auto param = std::make_shared<FnNode>();
+      param->kind = FnNode::Kind::Param;
+      param->param = int(i);
+      args.push_back(param);
+    }
+    auto body = operation("template", std::move(args));
+    body->text = known->second.text;
+    f->body = body;
   } else {
     f->body = function_body(f->params);
   }
@@ -259,6 +313,11 @@ std::shared_ptr<const FnNode> Parser::fn_primary(const std::vector<std::string>&
     return operation(m->second.glint, std::move(args));
   }
   if (w == "sum" || w == "prod") unsupported("the function " + w + "() in a function");
+  // The scene's own numbers (clock, image_width...) are constants of the function.
+  static const std::set<std::string> numbers = {"clock",         "clock_delta", "clock_on",    "initial_clock",
+                                                "final_clock",   "frame_number", "initial_frame", "final_frame",
+                                                "image_width",   "image_height", "version"};
+  if (numbers.count(w) && !lookup(w)) return number_node(as_float(primary()));
   if (!lookup(w)) fail_at(t, "unknown identifier \"" + w + "\" in the function");
   next();
   const Value v = identifier_value(t);

@@ -41,7 +41,9 @@ struct FnNode {
   Kind kind = Kind::Number;
   double number = 0;
   int param = 0;
-  std::string op;  // Apply: + - * / neg ! < <= > >= == != && || ?: or a function's name
+  std::string op;  // Apply: + - * / neg ! < <= > >= == != && || ?: or a function's name, or
+                   // "template": `text` in glint's syntax, $0, $1... standing for the arguments
+  std::string text;
   std::vector<std::shared_ptr<const FnNode>> args;
   std::shared_ptr<const Pigment> pigment;
   int channel = 0;  // Pigment: 0 red, 1 green, 2 blue, 3 gray
@@ -51,7 +53,7 @@ struct FnNode {
 // point) or of a pattern (its value, in the pigment's red).
 struct Function {
   std::vector<std::string> params;
-  std::shared_ptr<const FnNode> body;
+  std::shared_ptr<const FnNode> body;  // of a POV-Ray internal function: a template over its params
   std::shared_ptr<const Pigment> pigment;
   bool pattern = false;
 };
