@@ -436,4 +436,33 @@ void Parser::isosurface_body(Object& o) {
   }
 }
 
+// After `superellipsoid {`: <e, n>. The surface (|x|^(2/e) + |y|^(2/e))^(e/n) + |z|^(2/n) = 1
+// becomes an isosurface of that sum raised to n/2, which scales as the distance from the centre
+// does (homogeneous of degree 1), so its gradient stays near 1 where the sum's would grow to 2/n:
+// at most sqrt(3) for e, n <= 2 (convex, containing the octahedron), more for the pinched shapes
+// of larger exponents, bounded here by 2 max(1, e, n).
+void Parser::superellipsoid_body(Object& o) {
+  const Token at = peek();
+  const auto v = vector_n(2);
+  const double e = v[0], n = v[1];
+  if (!(e > 0 && n > 0)) fail_at(at, "a superellipsoid's exponents must be above 0");
+  if (e < 1e-3 || n < 1e-3 || e > 1e3 || n > 1e3) unsupported("a superellipsoid of exponents beyond 0.001 to 1000");
+  auto param = [](int i) {
+    auto p = std::make_shared<FnNode>();
+    p->kind = FnNode::Kind::Param;
+    p->param = i;
+    return std::shared_ptr<const FnNode>(p);
+  };
+  auto body = operation("template", {param(0), param(1), param(2)});
+  const std::string E = number_text(2 / e), EN = number_text(e / n), N = number_text(2 / n), H = number_text(n / 2);
+  body->text = "(pow(pow(pow(abs($0), " + E + ") + pow(abs($1), " + E + "), " + EN + ") + pow(abs($2), " + N + "), " +
+               H + ") - 1)";
+  o.type = "isosurface";
+  o.function = body;
+  o.params["bounds_min"] = Json::array({-1.0001, -1.0001, -1.0001});
+  o.params["bounds_max"] = Json::array({1.0001, 1.0001, 1.0001});
+  o.params["max_gradient"] = 2 * std::max({1.0, e, n});
+  o.params["accuracy"] = 1e-5;
+}
+
 }  // namespace glint::pov

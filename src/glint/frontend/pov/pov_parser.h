@@ -220,6 +220,7 @@ class Parser {
   std::vector<std::shared_ptr<const FnNode>> fn_arguments(const std::vector<std::string>& ps);
   double call_function(const Function& f, const Token& at);  // at '(' after its name
   void isosurface_body(Object& o);
+  void superellipsoid_body(Object& o);
 
   // ---- pov_objects.cpp
   bool is_object_keyword(const std::string& word) const;
