@@ -15,6 +15,7 @@ glint_add_plugin(shape_cone shapes/cone.cpp)
 glint_add_plugin(shape_csg shapes/csg.cpp)
 glint_add_plugin(shape_polygon shapes/polygon.cpp)
 glint_add_plugin(shape_isosurface shapes/isosurface.cpp)
+glint_add_plugin(shape_blob shapes/blob.cpp)
 glint_add_plugin(shape_bezier_patch shapes/bezier_patch.cpp shapes/bezier_tessellation.cpp)
 glint_add_plugin(shape_subdiv shapes/subdiv.cpp)
 target_link_libraries(shape_subdiv PRIVATE OpenSubdiv::osdCPU)  # the one plugin that needs it

@@ -2,7 +2,7 @@
 add_executable(glint_tests
   test_util.cpp document_test.cpp params_test.cpp plugin_test.cpp intersection_test.cpp
   optics_test.cpp acne_test.cpp render_test.cpp image_test.cpp sampling_test.cpp flat_shapes_test.cpp
-  robustness_test.cpp torus_test.cpp polynomial_surface_test.cpp isosurface_test.cpp gltf_scene_test.cpp csg_test.cpp normals_test.cpp edge_cases_test.cpp subdiv_test.cpp
+  robustness_test.cpp torus_test.cpp polynomial_surface_test.cpp isosurface_test.cpp blob_test.cpp gltf_scene_test.cpp csg_test.cpp normals_test.cpp edge_cases_test.cpp subdiv_test.cpp
   differentials_test.cpp texture_test.cpp native_image_test.cpp camera_test.cpp shadow_grid_test.cpp
   flip_test.cpp)
 add_dependencies(glint_tests glint_oiio)  # read_image loads it at run time

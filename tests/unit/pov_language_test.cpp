@@ -180,7 +180,7 @@ TEST(PovDirectives, IncludesRunInOrderAndDeclarationsWaitForUse) {
   fs::create_directories(dir);
   std::ofstream(dir / "first.inc") << "#declare Base = 2;\n";
   std::ofstream(dir / "second.inc") << "#declare Twice = Base * 2;\n"
-                                        "#declare Blobby = blob { threshold 0.5 sphere { 0, 1, 1 } }\n";
+                                        "#declare Blobby = julia_fractal { <-0.083, 0, -0.83, -0.025> }\n";
   // The second include needs the first: the directive after an include's name is the next one,
   // not part of it.
   const PovScene s = run("#include \"first.inc\"\n#include \"second.inc\"\nsphere { 0, Twice }\n", dir);
@@ -191,11 +191,11 @@ TEST(PovDirectives, IncludesRunInOrderAndDeclarationsWaitForUse) {
   EXPECT_TRUE(unused.document->root()["shapes"].empty());
   try {
     run("#declare Base = 1;\n#include \"second.inc\"\nobject { Blobby }\n", dir);
-    FAIL() << "a blob was used";
+    FAIL() << "a julia_fractal was used";
   } catch (const SceneError& e) {
     const std::string what = e.what();
     EXPECT_EQ(what.rfind("test.pov:3: ", 0), 0u) << what;
-    EXPECT_NE(what.find("blob is not supported yet"), std::string::npos) << what;
+    EXPECT_NE(what.find("julia_fractal is not supported yet"), std::string::npos) << what;
     EXPECT_NE(what.find("second.inc:2"), std::string::npos) << what;
   }
   fs::remove_all(dir);

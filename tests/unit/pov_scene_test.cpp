@@ -517,13 +517,13 @@ TEST(PovScene, NoShadowAndGlobalSettings) {
 }
 
 TEST(PovScene, LenientDropsWithAWarning) {
-  const std::string text = "sphere { 0, 1 }\nblob { threshold 0.5 sphere { 0, 1, 1 } }\nbox { -1, 1 }\n";
-  EXPECT_EQ(refusal(text), "test.pov:2: blob is not supported yet");
+  const std::string text = "sphere { 0, 1 }\njulia_fractal { <-0.083, 0, -0.83, -0.025> }\nbox { -1, 1 }\n";
+  EXPECT_EQ(refusal(text), "test.pov:2: julia_fractal is not supported yet");
   std::vector<std::string> warnings;
   const Json root = scene(text, true, &warnings);
   EXPECT_EQ(root["shapes"].size(), 2u);
   ASSERT_FALSE(warnings.empty());
-  EXPECT_EQ(warnings[0], "test.pov:2: warning: blob is not supported yet (dropped: --pov-lenient)");
+  EXPECT_EQ(warnings[0], "test.pov:2: warning: julia_fractal is not supported yet (dropped: --pov-lenient)");
 }
 
 TEST(PovScene, MeshesKeepTheirNormals) {

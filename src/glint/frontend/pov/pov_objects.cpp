@@ -16,13 +16,13 @@ Json json_vec(const Vec3& v) { return Json::array({v.x, v.y, v.z}); }
 const std::set<std::string>& translated_shapes() {
   static const std::set<std::string> s = {"sphere", "box", "cylinder", "cone", "plane", "torus", "disc", "polygon",
                                           "triangle", "smooth_triangle", "mesh", "mesh2", "quadric", "quartic",
-                                          "cubic", "poly", "polynomial", "text", "prism", "isosurface", "superellipsoid",
+                                          "cubic", "poly", "polynomial", "text", "prism", "isosurface", "superellipsoid", "blob",
                                           "bicubic_patch", "union", "merge", "intersection", "difference", "object"};
   return s;
 }
 
 const std::set<std::string>& later_shapes() {
-  static const std::set<std::string> s = {"blob", "height_field", "julia_fractal", "lathe", "lemon",
+  static const std::set<std::string> s = {"height_field", "julia_fractal", "lathe", "lemon",
                                           "ovus", "parametric", "sor", "sphere_sweep", "light_group"};
   return s;
 }
@@ -152,6 +152,8 @@ std::shared_ptr<Object> Parser::shape(const std::string& k) {
     isosurface_body(*o);
   } else if (k == "superellipsoid") {
     superellipsoid_body(*o);
+  } else if (k == "blob") {
+    blob_body(*o);
   } else {
     fail("\"" + k + "\" is not an object");
   }

@@ -221,6 +221,7 @@ class Parser {
   double call_function(const Function& f, const Token& at);  // at '(' after its name
   void isosurface_body(Object& o);
   void superellipsoid_body(Object& o);
+  void blob_body(Object& o);  // pov_blob.cpp
 
   // ---- pov_objects.cpp
   bool is_object_keyword(const std::string& word) const;

@@ -407,6 +407,29 @@ class Writer {
     } else if (o.type == "text") {
       for (const char* k : {"font", "text", "thickness"}) j[k] = p[k];
       j["offset"] = vec(mirror(vec_of(p["offset"])));  // glint's text is extruded toward -z: the mirror
+    } else if (o.type == "blob") {
+      // Centres and ends mirrored, each component's frame conjugated by the mirror.
+      j["threshold"] = p["threshold"];
+      for (const char* list : {"spheres", "cylinders"}) {
+        if (!p.contains(list)) continue;
+        const size_t stride = std::string(list) == "spheres" ? 5 : 8;
+        Json out = p[list];
+        for (size_t i = 0; i < out.size(); i += stride) {
+          out[i + 2] = -out[i + 2].get<double>();
+          if (stride == 8) out[i + 5] = -out[i + 5].get<double>();
+        }
+        j[list] = out;
+      }
+      if (p.contains("frames")) {
+        Json frames = Json::array();
+        for (const Json& f : p["frames"]) {
+          Mat4 m;
+          for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r) m[c][r] = f[size_t(4 * c + r)].get<double>();
+          frames.push_back(matrix_steps(mirror(m)));
+        }
+        j["frames"] = frames;
+      }
     } else if (o.type == "isosurface") {
       // glint's object point is POV-Ray's mirrored: the expression reads (x, y, -z).
       function_expression(*o.function, {"x", "y", "(-z)"}, o.where, j);
