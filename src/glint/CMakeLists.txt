@@ -23,7 +23,7 @@ add_library(glint SHARED
   frontend/builder.cpp frontend/gltf_scene.cpp frontend/resolve.cpp
   # The POV-Ray 3.7 scene language: tokens, the running language, scene items, the writer.
   frontend/pov/pov_lexer.cpp frontend/pov/pov_language.cpp frontend/pov/pov_expressions.cpp
-  frontend/pov/pov_blob.cpp frontend/pov/pov_file_io.cpp frontend/pov/pov_functions.cpp frontend/pov/pov_objects.cpp frontend/pov/pov_prism.cpp frontend/pov/pov_textures.cpp frontend/pov/pov_scene_items.cpp
+  frontend/pov/pov_blob.cpp frontend/pov/pov_file_io.cpp frontend/pov/pov_functions.cpp frontend/pov/pov_lathe.cpp frontend/pov/pov_objects.cpp frontend/pov/pov_prism.cpp frontend/pov/pov_textures.cpp frontend/pov/pov_scene_items.cpp
   frontend/pov/pov_scene_writer.cpp)
 add_library(glint::glint ALIAS glint)
 target_include_directories(glint PUBLIC

@@ -16,13 +16,13 @@ Json json_vec(const Vec3& v) { return Json::array({v.x, v.y, v.z}); }
 const std::set<std::string>& translated_shapes() {
   static const std::set<std::string> s = {"sphere", "box", "cylinder", "cone", "plane", "torus", "disc", "polygon",
                                           "triangle", "smooth_triangle", "mesh", "mesh2", "quadric", "quartic",
-                                          "cubic", "poly", "polynomial", "text", "prism", "isosurface", "superellipsoid", "blob",
+                                          "cubic", "poly", "polynomial", "text", "prism", "isosurface", "superellipsoid", "blob", "lathe",
                                           "bicubic_patch", "union", "merge", "intersection", "difference", "object"};
   return s;
 }
 
 const std::set<std::string>& later_shapes() {
-  static const std::set<std::string> s = {"height_field", "julia_fractal", "lathe", "lemon",
+  static const std::set<std::string> s = {"height_field", "julia_fractal", "lemon",
                                           "ovus", "parametric", "sor", "sphere_sweep", "light_group"};
   return s;
 }
@@ -154,6 +154,8 @@ std::shared_ptr<Object> Parser::shape(const std::string& k) {
     superellipsoid_body(*o);
   } else if (k == "blob") {
     blob_body(*o);
+  } else if (k == "lathe") {
+    lathe_body(*o);
   } else {
     fail("\"" + k + "\" is not an object");
   }

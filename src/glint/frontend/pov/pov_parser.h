@@ -222,6 +222,7 @@ class Parser {
   void isosurface_body(Object& o);
   void superellipsoid_body(Object& o);
   void blob_body(Object& o);  // pov_blob.cpp
+  void lathe_body(Object& o);  // pov_lathe.cpp
 
   // ---- pov_objects.cpp
   bool is_object_keyword(const std::string& word) const;
