@@ -516,6 +516,23 @@ TEST(PovScene, NoShadowAndGlobalSettings) {
   expect_vec(root["background"], 0, 0, 0.2);
 }
 
+// A lathe's mesh lies on its curve turned about y: every vertex of a linear lathe from radius 1
+// to 2 over height 0 to 1 sits on that cone, x^2 + z^2 = (1 + y)^2 (z mirrored, as everywhere).
+TEST(PovScene, ALatheIsItsCurveTurned) {
+  const Json root = scene("lathe { linear_spline 2, <1, 0>, <2, 1> }\n");
+  const Json& p = root["shapes"][0]["positions"];
+  ASSERT_GT(p.size(), 3u * 256);
+  for (size_t i = 0; i < p.size(); i += 3) {
+    const double x = p[i].get<double>(), y = p[i + 1].get<double>(), z = p[i + 2].get<double>();
+    EXPECT_NEAR(std::hypot(x, z), 1 + y, 1e-12);
+  }
+  EXPECT_EQ(refusal("lathe { cubic_spline 3, <1, 0>, <2, 1>, <1, 2> }"),
+            "test.pov:1: a cubic_spline lathe needs at least 4 points");
+  std::string huge = "lathe { cubic_spline 40000";
+  for (int i = 0; i < 40000; ++i) huge += ", <1, " + std::to_string(i) + ">";
+  EXPECT_EQ(refusal(huge + " }"), "test.pov:1: the lathe would need more than 20 million vertices");
+}
+
 TEST(PovScene, LenientDropsWithAWarning) {
   const std::string text = "sphere { 0, 1 }\njulia_fractal { <-0.083, 0, -0.83, -0.025> }\nbox { -1, 1 }\n";
   EXPECT_EQ(refusal(text), "test.pov:2: julia_fractal is not supported yet");

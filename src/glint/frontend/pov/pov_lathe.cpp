@@ -18,6 +18,7 @@ namespace {
 
 constexpr int kCurveSteps = 32;   // along a curved segment
 constexpr int kTurnSteps = 256;  // around the axis: a radial error of 7.5e-5 of the radius
+constexpr size_t kMaxVertices = 20000000;  // past this a lathe is refused, not a memory exhaustion
 
 struct Sample {
   Vec2 p, tangent;  // (radius, height) and d/dt
@@ -109,6 +110,10 @@ void Parser::lathe_body(Object& o) {
     }
   }
   if (segments.empty()) fail_at(at, "the lathe's points make no curve");
+  size_t rows = 0;
+  for (const auto& s : segments) rows += s.size();
+  if (rows * kTurnSteps > kMaxVertices)
+    fail_at(at, "the lathe would need more than " + std::to_string(kMaxVertices / 1000000) + " million vertices");
 
   // Which side of the curve is outside: away from the region the curve encloses, closed by the
   // chord from its end back to its start (on the axis for a curve that starts and ends there,
