@@ -7,7 +7,7 @@
 // As in POV-Ray, a max_gradient below the function's true one can miss thin parts.
 #include "glint/contract/plugin.h"
 #include "glint/kits/geometry/clip_box_face.h"
-#include "glint/math/expression.h"
+#include "glint/kits/texturing/expression_param.h"
 
 #include <sstream>
 
@@ -20,8 +20,7 @@ class Isosurface final : public AnalyticShape {
  public:
   explicit Isosurface(const Params& p)
       : AnalyticShape(p.get_transform("transform")),
-        inputs_(p.has("inputs") ? p.get_textures("inputs") : std::vector<std::shared_ptr<const Texture>>{}),
-        f_(compile(p, int(inputs_.size()))), threshold_(p.get_float("threshold")), accuracy_(p.get_float("accuracy")),
+        inputs_(get_expression_inputs(p)), f_(get_expression(p, int(inputs_.size()))), threshold_(p.get_float("threshold")), accuracy_(p.get_float("accuracy")),
         max_gradient_(p.get_float("max_gradient")), open_(p.get_bool("open")) {
     if (p.has("sphere_center") != p.has("sphere_radius"))
       p.fail(p.has("sphere_center") ? "sphere_center" : "sphere_radius",
@@ -106,28 +105,11 @@ class Isosurface final : public AnalyticShape {
   }
 
  private:
-  static Expression compile(const Params& p, int inputs) {
-    try {
-      return Expression(p.get_string("expression"), {"x", "y", "z"}, inputs);
-    } catch (const ExpressionError& e) {
-      p.fail("expression", std::string(e.what()) + " (at character " + std::to_string(e.offset() + 1) + ")");
-    }
-  }
-
-  // Textures the expression reads, each at the point it names.
-  struct Inputs final : ExpressionInputs {
-    explicit Inputs(const std::vector<std::shared_ptr<const Texture>>& t) : textures(t) {}
-    double input(int index, int channel, const Vec3& p) const override {
-      Hit hit;
-      hit.p_object = p;
-      return textures[size_t(index)]->evaluate(hit)[channel];
-    }
-    const std::vector<std::shared_ptr<const Texture>>& textures;
-  };
-
+  // The inputs are read at the point alone: a shape has no hit to give them yet.
   double g(const Vec3& p) const {
     const double v[3] = {p.x, p.y, p.z};
-    const Inputs inputs(inputs_);
+    static const Hit kNoHit{};
+    const TextureInputs inputs(inputs_, kNoHit);
     return f_.evaluate(v, &inputs) - threshold_;
   }
 

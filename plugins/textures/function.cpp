@@ -3,8 +3,8 @@
 // inputs are textures the expression reads at points of its choosing, input(i, c, x, y, z)
 // (POV-Ray's function { pigment { ... } } called at a point).
 #include "glint/contract/plugin.h"
+#include "glint/kits/texturing/expression_param.h"
 #include "glint/kits/texturing/solid_pattern.h"
-#include "glint/math/expression.h"
 
 namespace glint {
 namespace {
@@ -12,38 +12,18 @@ namespace {
 class Function final : public Texture {
  public:
   explicit Function(const Params& p)
-      : inputs_(p.has("inputs") ? p.get_textures("inputs") : std::vector<std::shared_ptr<const Texture>>{}),
-        expression_(compile(p, int(inputs_.size()))), transform_(p.get_transform("transform")),
-        scale_(p.get_float("scale")), warp_(get_turbulence_warp(p)), colours_(get_color_pipeline(p)) {}
+      : inputs_(get_expression_inputs(p)), expression_(get_expression(p, int(inputs_.size()))),
+        transform_(p.get_transform("transform")), scale_(p.get_float("scale")), warp_(get_turbulence_warp(p)),
+        colours_(get_color_pipeline(p)) {}
 
   Color evaluate(const Hit& hit) const override {
     const Vec3 q = warp_(transform_.inverse_point(hit.p_object) / scale_);
     const double point[3] = {q.x, q.y, q.z};
-    const Inputs inputs{*this, hit};
+    const TextureInputs inputs(inputs_, hit);
     return colours_(expression_.evaluate(point, &inputs), hit);
   }
 
  private:
-  static Expression compile(const Params& p, int inputs) {
-    try {
-      return Expression(p.get_string("expression"), {"x", "y", "z"}, inputs);
-    } catch (const ExpressionError& e) {
-      p.fail("expression", std::string(e.what()) + " (at character " + std::to_string(e.offset() + 1) + ")");
-    }
-  }
-
-  // The inputs, each read at the hit moved to the point the expression names.
-  struct Inputs final : ExpressionInputs {
-    Inputs(const Function& f, const Hit& h) : function(f), hit(h) {}
-    double input(int index, int channel, const Vec3& p) const override {
-      Hit at = hit;
-      at.p_object = p;
-      return function.inputs_[size_t(index)]->evaluate(at)[channel];
-    }
-    const Function& function;
-    const Hit& hit;
-  };
-
   std::vector<std::shared_ptr<const Texture>> inputs_;
   Expression expression_;
   Transform transform_;

@@ -14,7 +14,7 @@ add_library(glint SHARED
   kits/shading/area_light.cpp kits/shading/photon_map.cpp kits/shading/photon_tracing.cpp
   kits/shading/shadow_grid.cpp kits/shading/surface_emitter.cpp kits/shading/whitted_shading.cpp
   kits/texturing/bump.cpp kits/texturing/file_cache.cpp kits/texturing/filtered_pattern.cpp kits/texturing/gltf_image.cpp
-  kits/texturing/image_mapping.cpp
+  kits/texturing/expression_param.cpp kits/texturing/image_mapping.cpp
   kits/texturing/pattern_params.cpp kits/texturing/solid_pattern.cpp
   kits/texturing/synthesis_cache.cpp
   kits/texturing/texture_synthesis.cpp kits/texturing/texture_system.cpp

@@ -122,12 +122,6 @@ TEST(ColorMap, InterpolatesClampsAndStepsLikePovRay) {
 
 // The solid texture plugins through a scene: each is a function of the object-space point, so a
 // moved or scaled object carries its pattern; marble with no turbulence is a triangle wave in x.
-std::shared_ptr<const Texture> make_texture(const std::string& json) {
-  static std::vector<std::shared_ptr<Document>> documents;
-  documents.push_back(Document::parse_string(json, "texture.json"));
-  SceneBuildContext context(plugins(), FilmSettings{});
-  return context.texture(Node{&documents.back()->root(), documents.back().get()});
-}
 
 TEST(SolidTexture, PatternsFollowPovRaysDefinitions) {
   Hit hit;

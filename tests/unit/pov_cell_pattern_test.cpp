@@ -10,13 +10,6 @@
 namespace glint::test {
 namespace {
 
-std::shared_ptr<const Texture> make_texture(const std::string& json) {
-  static std::vector<std::shared_ptr<Document>> documents;  // textures keep pointers into them
-  documents.push_back(Document::parse_string(json, "texture.json"));
-  SceneBuildContext context(plugins(), FilmSettings{});
-  return context.texture(Node{&documents.back()->root(), documents.back().get()});
-}
-
 // The pattern's value itself: a map from 0 to 1, no wrap.
 std::function<double(const Vec3&)> pattern(const std::string& type, const std::string& more = "") {
   const auto t = make_texture(R"({"type": ")" + type + R"(", "frequency": 0, "color_map": [[0, 0], [1, 1]])" +

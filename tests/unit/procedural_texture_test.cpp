@@ -15,13 +15,6 @@
 namespace glint::test {
 namespace {
 
-std::shared_ptr<const Texture> make_texture(const std::string& json) {
-  static std::vector<std::shared_ptr<Document>> documents;  // textures keep pointers into them
-  documents.push_back(Document::parse_string(json, "texture.json"));
-  SceneBuildContext context(plugins(), FilmSettings{});
-  return context.texture(Node{&documents.back()->root(), documents.back().get()});
-}
-
 // The exact average over [lo, hi] (per axis) of a piecewise-constant pattern whose value changes
 // only across the given planes: the mean of point samples at the cell midpoints, weighted by
 // cell volume. Only point samples of the pattern enter, never its closed form.

@@ -16,6 +16,13 @@ std::unique_ptr<Scene> scene_from_json(const std::string& json, std::vector<std:
   return build_scene(describe_json_scene(std::move(doc)), plugins(), {}, warnings);
 }
 
+std::shared_ptr<const Texture> make_texture(const std::string& json) {
+  static std::vector<std::shared_ptr<Document>> documents;  // textures keep pointers into them
+  documents.push_back(Document::parse_string(json, "texture.json"));
+  SceneBuildContext context(plugins(), FilmSettings{});
+  return context.texture(Node{&documents.back()->root(), documents.back().get()});
+}
+
 std::string scene_error(const std::string& json) {
   try {
     scene_from_json(json);

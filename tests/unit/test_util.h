@@ -28,6 +28,9 @@ inline Ray ray(const Vec3& o, const Vec3& d) {
   return r;
 }
 
+// A texture built from JSON object text (kept alive with the documents it points into).
+std::shared_ptr<const Texture> make_texture(const std::string& json);
+
 // A scene with one shape (JSON object text) and a pinhole camera, no lights.
 std::unique_ptr<Scene> single_shape(const std::string& shape_json);
 
