@@ -2,6 +2,7 @@
 glint_add_plugin(camera_pinhole cameras/pinhole.cpp)
 glint_add_plugin(camera_thin_lens cameras/thin_lens.cpp)
 glint_add_plugin(camera_orthographic cameras/orthographic.cpp)
+glint_add_plugin(camera_wide_angle cameras/wide_angle.cpp)
 glint_add_plugin(shape_sphere shapes/sphere.cpp)
 glint_add_plugin(shape_quadric shapes/quadric.cpp)
 glint_add_plugin(shape_polynomial shapes/polynomial.cpp)

@@ -1,5 +1,6 @@
 // The view frame glint's cameras share. Either a right-handed look-at frame whose image plane at
-// distance 1 spans the vertical field of view and the film's aspect ratio, or, with image_right
+// distance 1 spans the vertical field of view (or, for the wide-angle cameras, a height of 1) and
+// the film's aspect ratio, or, with image_right
 // and image_up, an image plane given outright: centred on look_at and spanned by those two
 // vectors, which may be oblique or mirrored (POV-Ray's direction, right and up).
 #pragma once
@@ -21,12 +22,12 @@ struct CameraFrame {
   bool explicit_plane;    // image_right and image_up given
   Vec3 pixel_dx, pixel_dy;  // one pixel step on the image plane, for ray differentials
 
-  static std::vector<ParamSpec> params() {
-    return {
+  // with_fov false: the plane is 1 high (what the wide-angle cameras measure their image in).
+  static std::vector<ParamSpec> params(bool with_fov = true) {
+    std::vector<ParamSpec> list = {
         {"position", ParamType::Vec3, Default::vec(0, 0, 5), "Eye position"},
         {"look_at", ParamType::Vec3, Default::vec(0, 0, 0), "Point the camera looks at"},
         {"up", ParamType::Vec3, Default::vec(0, 1, 0), "Up direction (need not be orthogonal)"},
-        {"fov", ParamType::Float, 45.0, "Vertical field of view in degrees", {0, 180, true, true}},
         {"aspect", ParamType::Float, Default::none(),
          "Width over height of the image plane; default the film's (a POV-Ray camera brings its own, and "
          "then a film of another shape stretches the image)",
@@ -36,9 +37,12 @@ struct CameraFrame {
          "and aspect are not used); it may be oblique to look_at or mirrored"},
         {"image_up", ParamType::Vec3, Default::none(), "With image_right: the image plane's height as a vector"},
     };
+    if (with_fov)
+      list.insert(list.begin() + 3, {"fov", ParamType::Float, 45.0, "Vertical field of view in degrees", {0, 180, true, true}});
+    return list;
   }
 
-  explicit CameraFrame(const Params& p) {
+  explicit CameraFrame(const Params& p, bool with_fov = true) {
     position = p.get_vec3("position");
     const Vec3 target = p.get_vec3("look_at");
     look_distance = glm::length(target - position);
@@ -62,7 +66,7 @@ struct CameraFrame {
       forward = (target - position) / look_distance;
       const Vec3 side = glm::cross(forward, p.get_vec3("up"));
       if (glm::length(side) < 1e-9) p.fail("up", "is parallel to the viewing direction");
-      const double height = 2.0 * std::tan(radians(p.get_float("fov")) / 2);
+      const double height = with_fov ? 2.0 * std::tan(radians(p.get_float("fov")) / 2) : 1.0;
       const double aspect = p.has("aspect") ? p.get_float("aspect") : film.aspect();
       right = glm::normalize(side) * height * aspect;
       up = glm::normalize(glm::cross(side, forward)) * height;

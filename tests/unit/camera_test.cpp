@@ -1,6 +1,6 @@
 // The cameras' rays against the geometry of their frames: an image plane given outright (oblique
 // or mirrored, as POV-Ray's direction, right and up), the orthographic view and the thin lens's
-// plane of focus on such a frame.
+// plane of focus on such a frame, and the wide-angle projections' closed forms.
 #include "test_util.h"
 
 #include "glint/contract/camera.h"
@@ -87,6 +87,71 @@ TEST(Cameras, AnImagePlaneNeedsBothVectorsApart) {
   EXPECT_NE(scene_error(R"({"camera": {"type": "pinhole", "image_right": [1, 0, 0], "image_up": [2, 0, 0]}})")
                 .find("parallel"),
             std::string::npos);
+}
+
+
+// The wide-angle cameras below look from the origin down -z with +x to the right and +y up, on an
+// 8x4 film (a plane 2 wide and 1 high): film position (x, y) is u = x - 1/2, v = 1/2 - y.
+std::unique_ptr<Scene> wide(const std::string& type, const std::string& extra = "") {
+  return with_camera(R"({"type": ")" + type + R"(", "position": [0, 0, 0], "look_at": [0, 0, -1])" + extra + "}");
+}
+Vec3 spherical_direction(double azimuth, double elevation) {  // azimuth from -z toward +x
+  return {std::sin(azimuth) * std::cos(elevation), std::sin(elevation), -std::cos(azimuth) * std::cos(elevation)};
+}
+
+TEST(Cameras, FisheyeAngleGrowsWithDistanceFromTheCentre) {
+  auto scene = wide("fisheye", R"(, "angle": 180)");
+  expect_near(ray_at(*scene, 0.5, 0.5).direction, Vec3(0, 0, -1));
+  // On the plane 2 wide and 1 high, u = 0.125 lies 0.25 from the centre, half the circle's radius: 45 degrees.
+  expect_near(ray_at(*scene, 0.625, 0.5).direction, spherical_direction(kPi / 4, 0), 1e-12);
+  expect_near(ray_at(*scene, 0.5, 0.25).direction, spherical_direction(0, kPi / 4), 1e-12);
+  // The circle is as wide as the plane is high: its edge looks sideways, and past it there is no image.
+  expect_near(ray_at(*scene, 0.75, 0.5).direction, Vec3(1, 0, 0), 1e-12);
+  EXPECT_TRUE(scene->camera().sees(Vec2(0.74, 0.5)));
+  EXPECT_FALSE(scene->camera().sees(Vec2(0.76, 0.5)));
+  EXPECT_FALSE(scene->camera().sees(Vec2(0.72, 0.05)));
+  // 360 degrees sees straight back at the rim.
+  expect_near(ray_at(*wide("fisheye", R"(, "angle": 360)"), 0.5, 0).direction, Vec3(0, 0, 1), 1e-12);
+}
+
+TEST(Cameras, UltraWideAngleMapsTheRectangleOntoItsQuartic) {
+  auto scene = wide("ultra_wide_angle", R"(, "angle": 240)");
+  // Horizontal angle u * 240, vertical v * 240 * (1 / 2) (height over width).
+  const double a = -0.375 * radians(240.0), b = 0.25 * radians(120.0);
+  const Ray r = ray_at(*scene, 0.125, 0.25);
+  const Vec3 m(std::sin(a), std::sin(b), -std::cos(a) * std::cos(b));
+  expect_near(r.direction, glm::normalize(m), 1e-12);
+  // The unnormalised point lies on x^2 + y^2 + z^2 = x^2 y^2 + 1.
+  EXPECT_NEAR(glm::dot(m, m), m.x * m.x * m.y * m.y + 1, 1e-12);
+  EXPECT_TRUE(scene->camera().sees(Vec2(0, 0)));
+}
+
+TEST(Cameras, PanoramicAndSphericalAreLongitudeAndLatitude) {
+  // Panoramic: 180 degrees each way on the ellipsoid of the frame's lengths (here 2, 1 and 1).
+  const Ray p = ray_at(*wide("panoramic"), 0.75, 0.375);
+  const double a = kPi / 4, e = kPi / 8;
+  expect_near(p.direction, glm::normalize(Vec3(2 * std::sin(a) * std::cos(e), std::sin(e), -std::cos(a) * std::cos(e))),
+              1e-12);
+  // Spherical: the angles as given; the vertical one defaults to half the horizontal.
+  auto sphere = wide("spherical", R"(, "angle": 300)");
+  expect_near(ray_at(*sphere, 0.9, 0.1).direction, spherical_direction(0.4 * radians(300.0), 0.4 * radians(150.0)),
+              1e-12);
+  expect_near(ray_at(*sphere, 0, 0.5).direction, spherical_direction(-radians(150.0), 0), 1e-12);
+}
+
+TEST(Cameras, CylindersSweepAroundTheirAxisAndRunAlongIt) {
+  // Vertical axis, fixed eye: around by u * angle, up by the plane's length v.
+  const Ray v1 = ray_at(*wide("cylinder", R"(, "angle": 120)"), 0.25, 0.25);
+  const double a = -0.25 * radians(120.0);
+  expect_near(v1.origin, Vec3(0.0));
+  expect_near(v1.direction, glm::normalize(Vec3(std::sin(a), 0.25, -std::cos(a))), 1e-12);
+  // Horizontal axis, moving eye: the eye slides by u times the width; the rays turn by v * angle.
+  const Ray h4 = ray_at(*wide("cylinder", R"(, "angle": 120, "axis": "horizontal", "eye": "moving")"), 0.25, 0.25);
+  const double e = 0.25 * radians(120.0);
+  expect_near(h4.origin, Vec3(-0.5, 0, 0), 1e-12);
+  expect_near(h4.direction, Vec3(0, std::sin(e), -std::cos(e)), 1e-12);
+  // Ray differentials follow the neighbouring pixel's eye as well.
+  expect_near(h4.rx_origin, Vec3(-0.25, 0, 0), 1e-12);
 }
 
 }  // namespace

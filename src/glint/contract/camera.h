@@ -18,6 +18,9 @@ class Camera : public Object {
   virtual Ray generate_ray(const CameraSample& sample) const = 0;
   virtual bool has_lens() const { return false; }  // depth of field: lens samples matter
   virtual Vec3 position() const = 0;
+  // Whether the camera forms an image at this film position; where it does not (outside a
+  // fisheye's circle) the film is black and no ray is traced.
+  virtual bool sees(const Vec2& film) const { (void)film; return true; }
   // The width in world units that one pixel covers at p (0 where the camera cannot say):
   // shapes that tessellate aim for edges about this long.
   virtual double pixel_footprint(const Vec3& p) const { (void)p; return 0.0; }

@@ -25,7 +25,7 @@
 namespace glint {
 
 // Raised whenever an interface in src/glint (contract, maths, rendering, kits) changes in a way a compiled plugin would notice.
-inline constexpr int kPluginAbiVersion = 17;
+inline constexpr int kPluginAbiVersion = 18;
 
 class Registry {
  public:

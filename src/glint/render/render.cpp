@@ -56,9 +56,9 @@ void SamplingIntegrator::render(const Scene& scene, Film& film, const RenderOpti
             cs.lens = lens ? sampler.get_2d() : Vec2(0.5);
             // One stratified dimension over the shutter [0, 1] (the first of a 2D pair).
             if (motion) cs.time = sampler.get_2d().x;
-            const Ray ray = camera.generate_ray(cs);
             AovSample aov;
-            const Color L = li(scene, ray, sampler, want_aovs ? &aov : nullptr);
+            const Color L = camera.sees(cs.film) ? li(scene, camera.generate_ray(cs), sampler, want_aovs ? &aov : nullptr)
+                                                 : Color(0.0);
             if (s == 0) {
               pixel.has_first = true;
               pixel.depth = float(aov.depth);

@@ -104,10 +104,15 @@ Camera Parser::camera_block() {
     }
     next();
     const std::string& w = k.text;
-    if (w == "perspective" || w == "orthographic") {
+    if (w == "perspective" || w == "orthographic" || w == "fisheye" || w == "ultra_wide_angle" || w == "panoramic" ||
+        w == "spherical") {
       c.kind = w;
-    } else if (w == "fisheye" || w == "ultra_wide_angle" || w == "omnimax" || w == "panoramic" || w == "cylinder" ||
-               w == "spherical" || w == "mesh_camera") {
+    } else if (w == "cylinder") {
+      c.kind = w;
+      const double type = float_expr();
+      if (type != 1 && type != 2 && type != 3 && type != 4) fail_at(k, "the cylinder camera's type must be 1, 2, 3 or 4");
+      c.cylinder_type = int(type);
+    } else if (w == "omnimax" || w == "mesh_camera") {
       unsupported("the " + w + " camera");
     } else if (w == "location") {
       c.location = vector_expr();
@@ -125,7 +130,7 @@ Camera Parser::camera_block() {
       c.sky = vector_expr();
     } else if (w == "angle") {
       c.angle = float_expr();
-      if (accept(",")) float_expr();  // the vertical angle: POV-Ray uses it for spherical cameras only
+      if (accept(",")) c.vertical_angle = float_expr();  // POV-Ray uses it for spherical cameras only
     } else if (w == "aperture") {
       c.aperture = float_expr();
     } else if (w == "focal_point") {

@@ -171,8 +171,9 @@ class Writer {
   Json camera() {
     const pov::Camera c = scene_.camera.value_or(pov::Camera{});
     const bool orthographic = c.kind == "orthographic";
+    const bool wide = !orthographic && c.kind != "perspective";
     Vec3 d = c.direction, r = c.right, u = c.up;
-    if (c.angle) {
+    if (c.angle && !wide) {
       if (!(*c.angle > 0 && *c.angle < 180)) throw SceneError(c.where, "camera angle must be in (0, 180)");
       d = glm::normalize(d) * glm::length(r) / (2 * std::tan(radians(*c.angle) / 2));
     }
@@ -214,6 +215,7 @@ class Writer {
       throw SceneError(c.where, "the camera's right and up are parallel");
     if (std::abs(glm::dot(glm::cross(r, u), d)) < 1e-9 * glm::length(r) * glm::length(u) * glm::length(d))
       throw SceneError(c.where, "the camera's direction lies in the plane of its right and up");
+    if (wide) return wide_angle_camera(c, loc, d, r, u);
     const double tol = 1e-6;
     const bool square = std::abs(glm::dot(glm::normalize(d), glm::normalize(r))) <= tol &&
                         std::abs(glm::dot(glm::normalize(d), glm::normalize(u))) <= tol &&
@@ -235,6 +237,28 @@ class Writer {
       j["aperture_radius"] = c.aperture / 4;  // section 1: the lens radius is aperture/4
       j["focus_distance"] = c.focal_point ? glm::length(pov::apply_point(c.transform, *c.focal_point) - loc)
                                           : glm::length(d);
+    }
+    return j;
+  }
+
+  // Section 1: the wide-angle projections take their frame as it is and measure the image in
+  // their own angle (90 degrees unless given; spherical 360 by half that).
+  Json wide_angle_camera(const pov::Camera& c, const Vec3& loc, const Vec3& d, const Vec3& r, const Vec3& u) {
+    if (c.aperture > 0) throw Unsupported(c.where, "focal blur with the " + c.kind + " camera is not supported yet");
+    const double angle = c.angle.value_or(c.kind == "spherical" ? 360.0 : 90.0);
+    const double vertical = c.vertical_angle.value_or(angle / 2);
+    for (const double a : {angle, vertical})
+      if (!(a > 0 && a <= 360)) throw SceneError(c.where, "the " + c.kind + " camera's angle must be in (0, 360]");
+    Json j = {{"type", c.kind},
+              {"position", vec(mirror(loc))},
+              {"look_at", vec(mirror(loc + d))},
+              {"image_right", vec(mirror(r))},
+              {"image_up", vec(mirror(u))}};
+    if (c.kind != "panoramic") j["angle"] = angle;
+    if (c.kind == "spherical") j["vertical_angle"] = vertical;
+    if (c.kind == "cylinder") {
+      j["axis"] = c.cylinder_type % 2 ? "vertical" : "horizontal";
+      j["eye"] = c.cylinder_type <= 2 ? "fixed" : "moving";
     }
     return j;
   }

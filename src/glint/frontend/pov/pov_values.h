@@ -183,7 +183,8 @@ struct Camera {
   std::string kind = "perspective";
   Vec3 location{0, 0, 0}, direction{0, 0, 1}, up{0, 1, 0}, right{1.33, 0, 0}, sky{0, 1, 0};
   std::optional<Vec3> look_at;
-  std::optional<double> angle;
+  std::optional<double> angle, vertical_angle;
+  int cylinder_type = 1;  // 1 to 4, for the cylinder camera
   bool right_or_up_given = false;  // an orthographic camera's view is then their size
   double aperture = 0;
   std::optional<Vec3> focal_point;

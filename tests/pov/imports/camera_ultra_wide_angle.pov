@@ -1,0 +1,5 @@
+// The ultra_wide_angle camera from POV-Ray's documentation and its measured mapping, with a tilted view
+// and frame lengths of its own (docs/povray_model.md section 1).
+global_settings { assumed_gamma 1 }
+#include "direction_sphere.inc"
+camera { ultra_wide_angle angle 240 right 2*x up y location Centre look_at <0, 0.5, 0> }
