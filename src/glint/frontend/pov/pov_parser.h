@@ -259,6 +259,8 @@ class Parser {
   void finish_block(Finish& f);
   std::shared_ptr<const Normal> normal_block();  // null for an empty block
   bool wave_modifier(Pigment& p, const Token& k);
+  void fractal_header(Pigment& p);
+  void fractal_modifier(Pigment& p, const Token& k);
   Interior interior_block();
   void material_block(Object& o);
   void attach_texture(Object& o, std::shared_ptr<const Texture> t);

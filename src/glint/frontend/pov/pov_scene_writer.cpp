@@ -713,6 +713,7 @@ class Writer {
     }
     if (p.pattern == "agate") t["agate_turb"] = p.agate_turb;
     if (p.pattern == "spiral1") t["arms"] = p.arms;
+    if (p.pattern == "mandel" || p.pattern == "julia" || p.pattern == "magnet") fractal(p.fractal, t);
     if (p.pattern == "function") function_expression(*p.function, {"x", "y", "z"}, p.where, t);
     if (turbulent) {
       // A turbulence that differs by axis: its largest component, and each axis's share of it.
@@ -725,6 +726,19 @@ class Writer {
       t["lambda"] = p.wave.lambda;
     }
     return t;
+  }
+
+  static void fractal(const pov::Pigment::Fractal& f, Json& t) {
+    t["type"] = "fractal";
+    t["set"] = f.julia ? "julia" : "mandel";
+    t["formula"] = f.formula == 0 ? "power" : f.formula == 1 ? "magnet1" : "magnet2";
+    if (f.julia) t["c"] = Json::array({f.c_re, f.c_im});
+    if (f.formula == 0) t["exponent"] = f.exponent;
+    t["iterations"] = f.iterations;
+    t["interior"] = f.interior;
+    t["interior_factor"] = f.interior_factor;
+    t["exterior"] = f.exterior;
+    t["exterior_factor"] = f.exterior_factor;
   }
 
   // A normal pattern as glint's bump (docs/povray_model.md section 6): the pattern's value as a

@@ -20,22 +20,26 @@ bool is_color_start(const Token& t) {
 bool is_mapped_pattern(const std::string& w) {
   static const std::set<std::string> s = {"gradient", "wood",   "marble", "granite", "bozo",      "spotted",
                                           "onion",    "planar", "boxed",  "radial",  "spherical", "cylindrical",
-                                          "wrinkles", "agate",  "cells",  "crackle", "leopard", "spiral1", "function"};
+                                          "wrinkles", "agate",  "cells",  "crackle", "leopard", "spiral1", "function",
+                                          "mandel",   "julia",  "magnet"};
   return s.count(w) > 0;
 }
 const char* const kMappedPatterns = "gradient, wood, marble, granite, bozo, onion, spherical, cylindrical, planar, "
-                                    "boxed, radial, wrinkles, agate, cells, crackle, leopard, spiral1, function";
+                                    "boxed, radial, wrinkles, agate, cells, crackle, leopard, spiral1, function, "
+                                    "mandel, julia, magnet";
 
 // Patterns POV-Ray has and glint does not translate yet.
 const std::set<std::string>& later_patterns() {
   static const std::set<std::string> s = {
       "aoi", "bozo", "bumps", "density_file",
       "dents", "facets", "granite", "image_map", "image_pattern",
-      "marble", "mandel", "julia", "magnet", "object", "pavement", "quilted",
+      "marble", "object", "pavement", "quilted",
       "ripples", "spiral2", "spotted", "square", "tiling", "triangular", "waves", "wood",
       "cubic", "slope", "pigment_pattern", "color_map", "colour_map", "pigment_map", "brick"};
   return s;
 }
+
+bool is_fractal(const std::string& w) { return w == "mandel" || w == "julia" || w == "magnet"; }
 
 // Any pattern's name, translated or not.
 bool is_pattern_word(const std::string& w) {
@@ -180,6 +184,10 @@ void Parser::pigment_body(Pigment& p) {
         if (p.gradient == Vec3(0)) fail_at(at, "gradient needs a direction, not <0, 0, 0>");
       }
       if (w == "spiral1") p.arms = float_expr();
+      if (is_fractal(w)) {
+        fractal_header(p);
+        if (accept(",")) float_expr();  // a normal's bump size, which a pigment ignores
+      }
     } else if (w == "average") {
       next();
       p.pattern = w;
@@ -379,7 +387,9 @@ void Parser::finish_block(Finish& f) {
 // the wave shapes, and the pattern's own (crackle's form, metric, offset and solid, agate's
 // agate_turb). False (nothing read) for any other word.
 bool Parser::wave_modifier(Pigment& p, const Token& k) {
-  if (p.pattern == "crackle" && k.is_word("form")) {
+  if (is_fractal(p.pattern) && (k.is_word("exponent") || k.is_word("interior") || k.is_word("exterior"))) {
+    fractal_modifier(p, k);
+  } else if (p.pattern == "crackle" && k.is_word("form")) {
     p.form = vector_expr();
   } else if (p.pattern == "crackle" && k.is_word("metric")) {
     p.metric = float_expr();
@@ -407,6 +417,57 @@ bool Parser::wave_modifier(Pigment& p, const Token& k) {
     return false;
   }
   return true;
+}
+
+// After mandel, julia or magnet: `mandel N`, `julia <re, im>, N`, `magnet 1|2 mandel N` or
+// `magnet 1|2 julia <re, im>, N`.
+void Parser::fractal_header(Pigment& p) {
+  Pigment::Fractal& f = p.fractal;
+  std::string set = p.pattern;
+  if (set == "magnet") {
+    const Token at = peek();
+    const double type = float_expr();
+    if (type != 1 && type != 2) fail_at(at, "the magnet type must be 1 or 2");
+    f.formula = int(type);
+    const Token word = next();
+    if (!word.is_word("mandel") && !word.is_word("julia"))
+      fail_at(word, "expected mandel or julia after the magnet type, found " + word.describe());
+    set = word.text;
+  }
+  f.julia = set == "julia";
+  if (f.julia) {
+    const Vec3 c = vector_expr();
+    f.c_re = c.x;
+    f.c_im = c.y;
+    accept(",");
+  }
+  const Token at = peek();
+  const double n = float_expr();
+  if (!(n >= 1 && n <= double(1 << 20)))
+    fail_at(at, "a fractal's iterations must be 1 to " + std::to_string(1 << 20));
+  f.iterations = int(n);
+}
+
+// exponent E, interior T, F and exterior T, F of a fractal pattern.
+void Parser::fractal_modifier(Pigment& p, const Token& k) {
+  Pigment::Fractal& f = p.fractal;
+  const Token at = peek();
+  const double v = float_expr();
+  if (k.is_word("exponent")) {
+    if (!(v >= 2 && v <= 33) || v != std::floor(v)) fail_at(at, "a fractal's exponent must be a whole number 2 to 33");
+    if (f.formula != 0 && v != 2) fail_at(at, "the magnet patterns take no exponent");
+    f.exponent = int(v);
+    return;
+  }
+  const bool inside = k.is_word("interior");
+  if (!(v >= 0 && v <= (inside ? 6 : 8)) || v != std::floor(v))
+    fail_at(at, std::string("a fractal's ") + (inside ? "interior type must be 0 to 6" : "exterior type must be 0 to 8"));
+  expect(",");
+  const Token factor_at = peek();
+  const double factor = float_expr();
+  if (!inside && v >= 7 && !(factor > 0)) fail_at(factor_at, "exterior types 7 and 8 need a factor above 0");
+  (inside ? f.interior : f.exterior) = int(v);
+  (inside ? f.interior_factor : f.exterior_factor) = factor;
 }
 
 // At '{' after `normal`: `normal { [Id] [PATTERN [amount]] [modifiers] }`, starting from the
@@ -442,6 +503,10 @@ std::shared_ptr<const Normal> Parser::normal_block() {
     }
     if (w == "spiral1") {
       n->pattern.arms = float_expr();
+      accept(",");
+    }
+    if (is_fractal(w)) {
+      fractal_header(n->pattern);
       accept(",");
     }
     if (w == "function") {

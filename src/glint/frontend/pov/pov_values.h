@@ -81,6 +81,14 @@ struct Pigment {
   double agate_turb = 1;
   double arms = 1;  // spiral1's
   double mortar = 0.5;
+  // mandel, julia and magnet: the set, formula (0 power, 1 and 2 magnet), Julia constant and colourings.
+  struct Fractal {
+    bool julia = false;
+    int formula = 0, exponent = 2, iterations = 0;
+    double c_re = 0, c_im = 0;
+    int interior = 0, exterior = 1;
+    double interior_factor = 1, exterior_factor = 1;
+  } fractal;
   Mat4 transform{1.0};  // pattern space -> the space the pigment is written in
   SourceLocation where;
 };
