@@ -13,12 +13,14 @@ namespace glint::oiio {
 namespace {
 
 // `what` begins its errors: "cannot read " or, for textures, "cannot read image ".
-std::unique_ptr<OIIO::ImageInput> open_input(const std::filesystem::path& path, const std::string& what) {
+// `config`: OpenImageIO's open options, or null.
+std::unique_ptr<OIIO::ImageInput> open_input(const std::filesystem::path& path, const std::string& what,
+                                             const OIIO::ImageSpec* config = nullptr) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw std::runtime_error(what + path.string() + ": no such file");
   if (!std::filesystem::is_regular_file(path, ec))
     throw std::runtime_error(what + path.string() + ": not a regular file");
-  auto in = OIIO::ImageInput::open(path.string());
+  auto in = OIIO::ImageInput::open(path.string(), config);
   if (!in) throw std::runtime_error(what + path.string() + ": " + OIIO::geterror());
   check_image_size(path, in->spec().width, in->spec().height, in->spec().nchannels);
   return in;
@@ -27,7 +29,10 @@ std::unique_ptr<OIIO::ImageInput> open_input(const std::filesystem::path& path, 
 class Library : public ImageLibrary {
  public:
   Image read(const std::filesystem::path& path) const override {
-    auto in = open_input(path, "cannot read ");
+    // Colours as the file stores them: a PNG's straight alpha is not multiplied in.
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    auto in = open_input(path, "cannot read ", &config);
     const OIIO::ImageSpec& spec = in->spec();
     Image image;
     image.width = spec.width;

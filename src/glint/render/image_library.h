@@ -49,6 +49,7 @@ class TextureBackend {
 class ImageLibrary {
  public:
   virtual ~ImageLibrary() = default;
+  // Pixels as stored, alpha unassociated (straight, as PNG stores it).
   virtual Image read(const std::filesystem::path& path) const = 0;
   // The header only, checked against glint's size limits; errors begin "cannot read image".
   virtual ImageInfo info(const std::filesystem::path& path) const = 0;

@@ -64,6 +64,25 @@ bool find_text(std::FILE* file, const char* key, std::string* value) {
   return true;
 }
 
+double find_gamma(std::FILE* file) {
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, fail_quietly, ignore_warning);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!info || setjmp(png_jmpbuf(png))) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    return 0;
+  }
+  png_init_io(png, file);
+  png_read_info(png, info);
+  double result = 0, gamma = 0;
+  int intent = 0;
+  if (png_get_sRGB(png, info, &intent))
+    result = kPngSrgb;
+  else if (png_get_gAMA(png, info, &gamma) && gamma > 0)
+    result = 1 / gamma;
+  png_destroy_read_struct(&png, &info, nullptr);
+  return result;
+}
+
 }  // namespace
 
 std::string encode_png(int width, int height, int channels, const uint8_t* pixels, const Metadata& metadata) {
@@ -88,6 +107,11 @@ std::string read_png_text(const std::filesystem::path& path, const std::string& 
   std::string value;
   if (!file || !find_text(file.get(), key.c_str(), &value)) return "";
   return value;
+}
+
+double read_png_gamma(const std::filesystem::path& path) {
+  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), std::fclose);
+  return file ? find_gamma(file.get()) : 0;
 }
 
 }  // namespace glint

@@ -15,5 +15,9 @@ namespace glint {
 std::string encode_png(int width, int height, int channels, const uint8_t* pixels, const Metadata& text);
 // The text chunk `key` of a PNG file; "" when it has none or the file is no readable PNG.
 std::string read_png_text(const std::filesystem::path& path, const std::string& key);
+// How a PNG file says its values are encoded: kPngSrgb for an sRGB chunk, the decoding exponent
+// 1/g for a gAMA chunk of g, 0 when it says neither (or is no readable PNG).
+inline constexpr double kPngSrgb = -1;
+double read_png_gamma(const std::filesystem::path& path);
 
 }  // namespace glint

@@ -260,6 +260,7 @@ class Parser {
   std::shared_ptr<const Normal> normal_block();  // null for an empty block
   bool wave_modifier(Pigment& p, const Token& k);
   void fractal_header(Pigment& p);
+  void image_map_block(Pigment::ImageMap& m);
   void fractal_modifier(Pigment& p, const Token& k);
   Interior interior_block();
   void material_block(Object& o);

@@ -491,6 +491,17 @@ class Writer {
       j["operation"] = o.type;
       if (o.inverse) j["inverse"] = true;
       Json parts = Json::array();
+      // glint's CSG hands its operands' textures the point in the outermost composite's frame:
+      // their texture spaces are placed there, not in each operand's own frame.
+      const bool outermost = !in_composite_;
+      if (outermost) composite_to_world_ = to_world_;
+      in_composite_ = true;
+      struct EndComposite {
+        bool& flag;
+        bool outermost;
+        ~EndComposite() { if (outermost) flag = false; }
+      } end_composite{in_composite_, outermost};
+      const Mat4 to_composite = glm::inverse(composite_to_world_) * to_world_;
       for (const auto& c : o.children) {
         // POV-Ray gives the flat shapes a plane's inside in CSG; glint's CSG takes closed solids.
         if (c->type == "disc" || c->type == "polygon")
@@ -501,7 +512,7 @@ class Writer {
           throw Unsupported(c->where, std::string(o.type == "clip" ? "clipped_by on" : "CSG of") + " a " + c->type +
                                           " (a triangle mesh in glint) is not supported yet");
         const pov::Texture* ct = c->texture ? c->texture.get() : tex;
-        const Mat4 cs = c->texture ? c->texture_to_object : glm::inverse(c->transform) * tex_space;
+        const Mat4 cs = c->texture ? to_composite * c->transform * c->texture_to_object : tex_space;
         const std::optional<pov::Interior> ci = c->interior ? c->interior : interior;
         parts.push_back(shape(*c, c->transform, ct, cs, ci, pointer + "/shapes/" + std::to_string(parts.size()), false));
       }
@@ -519,7 +530,7 @@ class Writer {
     // glint's triangle meshes (mesh, bezier_patch, text) give textures the world point, not the
     // object's: their texture space is then placed in the world.
     const bool world_frame = o.type == "mesh" || o.type == "bezier_patch" || o.type == "text";
-    texture_frame_to_world_ = world_frame ? Mat4(1.0) : to_world_;
+    texture_frame_to_world_ = world_frame ? Mat4(1.0) : in_composite_ ? composite_to_world_ : to_world_;
     j["material"] = material(tex, world_frame ? to_world_ * tex_space : tex_space, interior, o.where);
     if (o.inverse && j["type"] != "csg" && !top) {
       // An inverted part of a CSG is its complement: glint inverts composites, so it becomes a
@@ -556,6 +567,9 @@ class Writer {
   static bool is_clear(const pov::Pigment* p) {
     if (!p) return false;
     if (p->color[3] != 0 || p->color[4] != 0) return true;
+    if (p->pattern == "image_map" &&
+        (p->image.once || p->image.alpha || p->image.filter_all != 0 || p->image.transmit_all != 0))
+      return true;
     for (const auto& e : p->entries)
       if (is_clear(e.get())) return true;
     for (const auto& [at, e] : p->pigment_map)
@@ -574,6 +588,7 @@ class Writer {
     if (!p || p->pattern.empty()) return rgb(channel(p ? p->color : pov::Color5{0, 0, 0, 0, 0}, ch));
     const Mat4 to_object = space * p->transform;
     if (p->pattern == "average") return average(*p, to_object, ch);
+    if (p->pattern == "image_map") return image_map(p->image, to_object, ch);
     if (p->pattern != "checker" && p->pattern != "hexagon") return mapped_pattern(*p, to_object, ch);
     // A block's colours, or its pigments, which the block's transforms move too.
     auto entry = [&](size_t i) {
@@ -600,6 +615,32 @@ class Writer {
     // whole) too. x and y just take the move back.
     return {{"type", "checker"}, {"color1", entry(0)}, {"color2", entry(1)}, {"size", size},
             {"offset", Json::array({-move.x, -move.y, move.z + 1 - 2e-10})}};
+  }
+
+  // The image itself, with the filter and transmit it lends the pigment.
+  Json image_map(const pov::Pigment::ImageMap& m, const Mat4& to_object, Channel ch) {
+    static const char* const kMappings[] = {"planar", "spherical", "cylindrical"};
+    Json t = {{"type", "image_map"},
+              {"file", m.file},
+              {"mapping", kMappings[m.map_type]},
+              {"interpolate", m.interpolate == 2 ? "bilinear" : m.interpolate == 4 ? "normalized_distance" : "none"},
+              {"once", m.once},
+              {"filter_all", m.filter_all},
+              {"transmit_all", m.transmit_all},
+              {"output", ch == Channel::Colour ? "color" : ch == Channel::Transmit ? "transmit" : "opacity"},
+              {"transform", matrix_steps(pov::scaling({1, 1, -1}) * to_object)}};
+    if (m.gamma > 0) t["gamma"] = m.gamma;
+    if (m.srgb) t["decode"] = "srgb";
+    // What POV-Ray computes on (see the warnings in write()): values encoded by assumed_gamma G.
+    // A scene for POV-Ray < 3.7, or one without #version, takes the file's values as stored unless
+    // its image_map says otherwise (measured: its files are read in the scene's own gamma).
+    const double working = scene_.assumed_gamma && *scene_.assumed_gamma > 0 ? *scene_.assumed_gamma : 1.0;
+    if ((scene_.version < 3.7 || !scene_.version_given) && m.gamma == 0 && !m.srgb) {
+      t["decode"] = "linear";
+    } else if (std::abs(working - 1) > 1e-9) {
+      t["working_gamma"] = working;
+    }
+    return t;
   }
 
   // POV-Ray's average: its pigment_map's pigments, each weighted, moved by its transforms too.
@@ -667,6 +708,10 @@ class Writer {
                         {0.6, {0.4, 0.133, 0.066, 0, 0}}, {1.0, {0.4, 0.133, 0.066, 0, 0}}};
     static const M bozo{{0.0, {1, 1, 1, 0, 0}}, {0.4, {1, 1, 1, 0, 0}}, {0.4, {0, 1, 0, 0, 0}}, {0.6, {0, 1, 0, 0, 0}},
                         {0.6, {0, 0, 1, 0, 0}}, {0.8, {0, 0, 1, 0, 0}}, {0.8, {1, 0, 0, 0, 0}}, {1.0, {1, 0, 0, 0, 0}}};
+    // mandel alone of the fractal patterns (julia and magnet render grey).
+    static const M mandel{{0.0, {0, 0, 0, 0, 0}},     {0.001, {0, 0, 0, 0, 0}}, {0.001, {0, 1, 1, 0, 0}},
+                          {0.012, {1, 1, 0, 0, 0}}, {0.015, {1, 0, 1, 0, 0}}, {0.1, {0, 1, 1, 0, 0}},
+                          {1.0, {0, 1, 1, 0, 0}}};
     static const M agate{{0.0, {1, 1, 1, 0, 0}},         {0.5, {0.95, 0.75, 0.5, 0, 0}}, {0.5, {0.9, 0.7, 0.5, 0, 0}},
                          {0.6, {0.9, 0.7, 0.4, 0, 0}}, {0.6, {1, 0.7, 0.4, 0, 0}},      {1.0, {0.6, 0.3, 0, 0, 0}}};
     if (pattern == "bozo") return bozo;
@@ -674,6 +719,7 @@ class Writer {
     if (pattern == "marble") return marble;
     if (pattern == "wood") return wood;
     if (pattern == "agate") return agate;
+    if (pattern == "mandel") return mandel;
     return grey;
   }
 
@@ -700,7 +746,7 @@ class Writer {
         map.push_back(Json::array({at, rgb(channel(c, ch))}));
       }
     }
-    Json t = {{"type", p.pattern == "bozo" ? "noise" : p.pattern}, {"color_map", map},
+    Json t = {{"type", p.pattern == "bozo" || p.pattern == "spotted" ? "noise" : p.pattern}, {"color_map", map},
               {"frequency", p.wave.frequency}, {"phase", p.wave.phase},
               {"transform", matrix_steps(pov::scaling({1, 1, -1}) * to_object)}};
     if (!p.wave.wave.empty()) t["wave"] = p.wave.wave;
@@ -923,6 +969,8 @@ class Writer {
   bool lenient_;
   Mat4 to_world_{1.0};  // the shape being written, object space to the world
   Mat4 texture_frame_to_world_{1.0};  // the frame its textures are evaluated in, to the world
+  bool in_composite_ = false;           // writing the operands of a CSG
+  Mat4 composite_to_world_{1.0};        // the outermost CSG's frame, where its operands' textures are read
   Json lights_, shapes_, materials_;
   std::map<std::string, std::string> material_names_;
   bool no_shadow_ = false;  // inside a top-level union marked no_shadow

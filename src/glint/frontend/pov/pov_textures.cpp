@@ -1,6 +1,8 @@
 // Textures: texture, pigment, finish, normal, interior and material blocks, and #default
 // (docs/povray_import.md, "Textures").
 #include "glint/frontend/pov/pov_parser.h"
+#include "glint/contract/files.h"
+#include "glint/render/image_library.h"
 
 #include <set>
 
@@ -32,7 +34,7 @@ const char* const kMappedPatterns = "gradient, wood, marble, granite, bozo, onio
 const std::set<std::string>& later_patterns() {
   static const std::set<std::string> s = {
       "aoi", "bozo", "bumps", "density_file",
-      "dents", "facets", "granite", "image_map", "image_pattern",
+      "dents", "facets", "granite", "image_pattern",
       "marble", "object", "pavement", "quilted",
       "ripples", "spiral2", "spotted", "square", "tiling", "triangular", "waves", "wood",
       "cubic", "slope", "pigment_pattern", "color_map", "colour_map", "pigment_map", "brick"};
@@ -177,7 +179,7 @@ void Parser::pigment_body(Pigment& p) {
       expect("}");
     } else if (is_mapped_pattern(w)) {
       next();
-      p.pattern = w == "spotted" ? "bozo" : w;
+      p.pattern = w;  // spotted is bozo's noise with the plain grey map (section 5)
       if (w == "gradient") {
         const Token at = peek();
         p.gradient = vector_expr();
@@ -191,6 +193,10 @@ void Parser::pigment_body(Pigment& p) {
     } else if (w == "average") {
       next();
       p.pattern = w;
+    } else if (w == "image_map") {
+      next();
+      p.pattern = w;
+      image_map_block(p.image);
     } else if (later_patterns().count(w)) {
       unsupported("the pigment pattern " + w);
     } else if (const auto v = base_value(Value::Type::Pigment)) {
@@ -417,6 +423,73 @@ bool Parser::wave_modifier(Pigment& p, const Token& k) {
     return false;
   }
   return true;
+}
+
+// At '{' after image_map: `[type] "file" [gamma G | srgb] [premultiplied B]` and the bitmap
+// modifiers (docs/povray_model.md section 5, "image_map").
+void Parser::image_map_block(Pigment::ImageMap& m) {
+  expect("{");
+  static const std::set<std::string> kTypes = {"exr", "gif", "hdr", "iff", "jpeg", "pgm", "png",
+                                               "pot", "ppm", "sys", "tga", "tiff", "bmp"};
+  std::string type;
+  if (peek().kind == TokenKind::Identifier && kTypes.count(peek().text)) type = next().text;
+  const Token at = peek();
+  const std::string name = string_expr();
+  std::filesystem::path found = find_file(name);
+  // A name without its extension is found with the type's, as POV-Ray finds it.
+  if (found.empty() && !type.empty() && std::filesystem::path(name).extension().empty())
+    for (const std::string& ext : type == "jpeg" ? std::vector<std::string>{".jpg", ".jpeg"}
+                                  : type == "tiff" ? std::vector<std::string>{".tif", ".tiff"}
+                                                   : std::vector<std::string>{"." + type})
+      if (found.empty()) found = find_file(name + ext);
+  if (found.empty()) fail_at(at, "cannot find the image \"" + name + "\" beside the scene or in the include folders");
+  if (const std::string problem = read_scope_problem(found); !problem.empty())
+    fail_at(at, "cannot read the image \"" + name + "\": " + problem);
+  scene_.inputs.push_back(found);
+  m.file = std::filesystem::absolute(found).string();
+  try {
+    const ImageInfo info = image_library().info(found);
+    m.alpha = info.channels == 2 || info.channels >= 4;
+  } catch (const std::exception& e) {
+    fail_at(at, e.what());
+  }
+  for (;;) {
+    const Token k = next();
+    if (k.is("}")) return;
+    if (k.is_word("gamma")) {
+      if (accept_word("srgb")) {
+        m.gamma = 0;
+        m.srgb = true;
+      } else {
+        const Token g = peek();
+        m.gamma = float_expr();
+        m.srgb = false;
+        if (!(m.gamma > 0)) fail_at(g, "an image's gamma must be above 0");
+      }
+    } else if (k.is_word("premultiplied")) {
+      float_expr();  // alpha is read straight, as POV-Ray reads PNG
+    } else if (k.is_word("map_type")) {
+      const Token t = peek();
+      const double type = float_expr();
+      if (type == 5) unsupported("image_map map_type 5 (torus)");
+      if (type != 0 && type != 1 && type != 2) fail_at(t, "image_map's map_type must be 0, 1, 2 or 5");
+      m.map_type = int(type);
+    } else if (k.is_word("once")) {
+      m.once = true;
+    } else if (k.is_word("interpolate")) {
+      const Token t = peek();
+      const double type = float_expr();
+      if (type == 3) unsupported("image_map interpolate 3 (bicubic)");
+      if (type != 0 && type != 2 && type != 4) fail_at(t, "image_map's interpolate must be 0, 2, 3 or 4");
+      m.interpolate = int(type);
+    } else if (k.is_word("filter") || k.is_word("transmit")) {
+      if (!accept_word("all")) unsupported("image_map " + k.text + " of one palette entry");
+      (k.is_word("filter") ? m.filter_all : m.transmit_all) = float_expr();
+    } else if (k.is_word("use_alpha")) {
+    } else {
+      fail_at(k, "expected an image_map modifier or '}', found " + k.describe());
+    }
+  }
 }
 
 // After mandel, julia or magnet: `mandel N`, `julia <re, im>, N`, `magnet 1|2 mandel N` or

@@ -89,6 +89,15 @@ struct Pigment {
     int interior = 0, exterior = 1;
     double interior_factor = 1, exterior_factor = 1;
   } fractal;
+  // image_map: the file found, how its values decode, the projection and the transparency it adds.
+  struct ImageMap {
+    std::string file;
+    double gamma = 0;  // 0: as the file says
+    bool srgb = false;  // gamma srgb
+    int map_type = 0, interpolate = 0;
+    bool once = false, alpha = false;  // alpha: the file has an alpha channel (transmit 1 - alpha)
+    double filter_all = 0, transmit_all = 0;
+  } image;
   Mat4 transform{1.0};  // pattern space -> the space the pigment is written in
   SourceLocation where;
 };
