@@ -196,9 +196,17 @@ TEST(PovScene, ClearPigmentsAndLayeredTextures) {
   const Json bumped = material(2);
   EXPECT_EQ(bumped["bump"]["type"], "noise");
   EXPECT_FALSE(bumped["under"].contains("bump"));
-  EXPECT_NE(refusal("#declare T = texture { pigment { rgb 1 } } texture { pigment { rgbt 1 } }\n"
-                    "sphere { 0, 1 texture { T pigment { rgb 0 } } }")
-                .find("changing a layered or patterned texture's pigment"),
+  // A pigment or finish given after a layered texture changes its top layer (POV-Ray's renders).
+  const Json changed = scene("#declare T = texture { pigment { rgb 1 } } texture { pigment { rgbt <1, 1, 0, 0.5> } }\n"
+                             "sphere { 0, 1 texture { T pigment { rgbt <0, 0, 1, 0.25> } finish { ambient 0.7 } } }");
+  const Json top = changed["materials"][changed["shapes"][0]["material"].get<std::string>()];
+  expect_vec(top["color"], 0, 0, 1);
+  EXPECT_EQ(top["ambient"], 0.7);
+  EXPECT_EQ(top["under"]["color"], 1.0);
+  EXPECT_NE(top["under"]["ambient"], 0.7);
+  EXPECT_NE(refusal("sphere { 0, 1 texture { checker texture { pigment { rgb 1 } } texture { pigment { rgb 0 } } "
+                    "pigment { rgb 0 } } }")
+                .find("changing a patterned texture's pigment"),
             std::string::npos);
 }
 

@@ -506,15 +506,25 @@ void Parser::object_modifiers(Object& o) {
     } else if (w == "pigment" || w == "finish" || w == "normal") {
       // Parts of the object's own texture.
       next();
-      if (o.texture && (!o.texture->layers.empty() || !o.texture->pattern.empty()))
-        unsupported("changing a layered or patterned texture's " + w);
+      if (o.texture && !o.texture->pattern.empty()) unsupported("changing a patterned texture's " + w);
       auto tex = std::make_shared<Texture>(o.texture ? *o.texture : *default_texture());
-      if (w == "pigment") tex->pigment = pigment_block();
+      // A layered texture's pigment, finish or normal is its top layer's (measured on POV-Ray).
+      Texture& target = tex->layers.empty() ? *tex : top_layer(*tex);
+      const Mat4 undo = &target == tex.get() ? Mat4(1.0) : glm::inverse(target.transform);
+      if (w == "pigment") target.pigment = changed_pigment(target.pigment.get(), tex->transform * glm::inverse(undo));
       if (w == "finish") {
         expect("{");
-        finish_block(tex->finish);
+        finish_block(target.finish);
       }
-      if (w == "normal") tex->normal = normal_block();
+      if (w == "normal") {
+        if (auto n = normal_block()) {
+          auto moved = std::make_shared<Normal>(*n);
+          moved->pattern.transform = undo * moved->pattern.transform;
+          target.normal = moved;
+        } else {
+          target.normal = nullptr;
+        }
+      }
       if (!o.texture) attach_texture(o, tex);
       else o.texture = tex;
     } else if (w == "interior") {

@@ -250,7 +250,8 @@ class Parser {
 
   // ---- pov_textures.cpp
   std::shared_ptr<const Texture> texture_block();
-  std::shared_ptr<const Pigment> pigment_block();
+  std::shared_ptr<const Pigment> pigment_block(const Pigment* base = nullptr);  // starting from base
+  std::shared_ptr<const Pigment> changed_pigment(const Pigment* base, const Mat4& seen);
   void pigment_body(Pigment& p);
   void block_entries(Pigment& p);
   bool is_block_entry(const Token& t);
@@ -265,7 +266,9 @@ class Parser {
   Interior interior_block();
   void material_block(Object& o);
   void attach_texture(Object& o, std::shared_ptr<const Texture> t);
-  static void add_layer(Texture& layered, std::shared_ptr<const Texture> t);  // on top; flattens
+  static // A copy of the top layer, put in its place, to change (pigment, finish or normal).
+  Texture& top_layer(Texture& layered);
+  void add_layer(Texture& layered, std::shared_ptr<const Texture> t);  // on top; flattens
   std::shared_ptr<const Texture> default_texture() const;
 
   // ---- pov_scene_items.cpp

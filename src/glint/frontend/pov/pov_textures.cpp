@@ -78,7 +78,7 @@ std::shared_ptr<const Texture> Parser::texture_block() {
              is_pattern_word(first.text)) {
     unsupported("texture patterns (texture { " + first.text + " ... })");
   }
-  const bool layered = !t->layers.empty() || !t->pattern.empty();
+  const bool patterned = !t->pattern.empty();
   for (;;) {
     const Token k = peek();
     if (k.is("}")) break;
@@ -88,21 +88,21 @@ std::shared_ptr<const Texture> Parser::texture_block() {
       continue;
     }
     next();
-    if (layered && (k.is_word("pigment") || k.is_word("finish") || k.is_word("normal")))
-      unsupported("changing a layered or patterned texture's " + k.text);
+    const bool part = k.is_word("pigment") || k.is_word("finish") || k.is_word("normal");
+    if (patterned && part) unsupported("changing a patterned texture's " + k.text);
+    // A layered texture's pigment, finish or normal is its top layer's (measured on POV-Ray).
+    Texture& target = part && !t->layers.empty() ? top_layer(*t) : *t;
+    const Mat4 seen = &target == t.get() ? t->transform : t->transform * target.transform;
     if (k.is_word("pigment")) {
-      // A pigment given after transforms of the texture is not moved by them.
-      auto p = std::make_shared<Pigment>(*pigment_block());
-      p->transform = glm::inverse(t->transform) * p->transform;
-      t->pigment = p;
+      target.pigment = changed_pigment(target.pigment.get(), seen);
     } else if (k.is_word("finish")) {
       expect("{");
-      finish_block(t->finish);
+      finish_block(target.finish);
     } else if (k.is_word("normal")) {
       if (auto n = normal_block()) {
         auto moved = std::make_shared<Normal>(*n);  // like the pigment: not moved by earlier transforms
-        moved->pattern.transform = glm::inverse(t->transform) * moved->pattern.transform;
-        t->normal = moved;
+        moved->pattern.transform = glm::inverse(seen) * moved->pattern.transform;
+        target.normal = moved;
       }
     } else if (k.is_word("uv_mapping")) {
       unsupported("uv_mapping");
@@ -118,9 +118,9 @@ std::shared_ptr<const Texture> Parser::texture_block() {
 }
 
 // At `{` after `pigment`.
-std::shared_ptr<const Pigment> Parser::pigment_block() {
+std::shared_ptr<const Pigment> Parser::pigment_block(const Pigment* base) {
   expect("{");
-  auto p = std::make_shared<Pigment>();
+  auto p = base ? std::make_shared<Pigment>(*base) : std::make_shared<Pigment>();
   p->where = here();
   pigment_body(*p);
   expect("}");
@@ -204,6 +204,7 @@ void Parser::pigment_body(Pigment& p) {
     } else if (lookup(w)) {
       const Value& v = identifier_value(first);
       if (v.type == Value::Type::Color) {
+        p.pattern.clear();  // a colour makes a pigment plain, whatever it was
         p.color = color_expr();
       } else {
         fail_at(first, "\"" + w + "\" is a " + type_name(v.type) + ", not a pigment or colour");
@@ -213,6 +214,7 @@ void Parser::pigment_body(Pigment& p) {
       identifier_value(first);  // unknown identifier
     }
   } else if (is_color_start(first)) {
+    p.pattern.clear();
     p.color = color_expr();
   }
   for (;;) {
@@ -687,6 +689,28 @@ void Parser::material_block(Object& o) {
     }
   }
   expect("}");
+}
+
+// At `{` after a pigment that changes a texture's: POV-Ray starts from the pigment there (its
+// pattern, map and transforms stay unless given again, as its renders show) and applies the new
+// transforms after everything before them; a pigment where there was none is not moved by the
+// texture's transforms given before it. `seen`: the texture's transforms over the pigment's.
+std::shared_ptr<const Pigment> Parser::changed_pigment(const Pigment* base, const Mat4& seen) {
+  auto p = std::make_shared<Pigment>(*pigment_block(base));
+  if (!base) {
+    p->transform = glm::inverse(seen) * p->transform;
+  } else {
+    const Mat4 added = p->transform * glm::inverse(base->transform);
+    p->transform = glm::inverse(seen) * added * seen * base->transform;
+  }
+  return p;
+}
+
+Texture& Parser::top_layer(Texture& layered) {
+  auto top = std::make_shared<Texture>(*layered.layers.back());
+  Texture& result = *top;
+  layered.layers.back() = std::move(top);
+  return result;
 }
 
 void Parser::add_layer(Texture& layered, std::shared_ptr<const Texture> t) {
