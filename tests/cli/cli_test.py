@@ -105,7 +105,7 @@ class Errors(TempDirTest):
         self.check('{"camera": {"type": "pinhole", "fov": 200}}', '1: "fov" must be in (0, 180), not 200')
         self.check('{"camera": {"type": "pinhole"},\n"materials": {"g": {"type": "glass", "ior": -1}}}',
                    '2: "ior" must be > 0, not -1')
-        self.check('{"camera": {"type": "fisheye"}}', '1: unknown camera type "fisheye" (known: orthographic, pinhole, thin_lens)')
+        self.check('{"camera": {"type": "light_field"}}', '1: unknown camera type "light_field" (known: cylinder, fisheye, orthographic, panoramic, pinhole, spherical, thin_lens, ultra_wide_angle)')
         self.check('{"camera": {"type": "pinhole", "position": [0, 0, 0], "look_at": [0, 0, 0]}}',
                    '1: "look_at": is the camera position')
         self.check('{"camera": {"type": "pinhole"},\n"shapes": [{"type": "mesh", "file": "missing.glb"}]}',

@@ -49,7 +49,7 @@ target_sources(glint_tests PRIVATE path_test.cpp distributed_test.cpp motion_blu
 add_dependencies(glint_tests integrator_path integrator_distributed light_rect light_sphere light_environment)
 
 # Procedural and solid textures, bump and normal maps.
-target_sources(glint_tests PRIVATE procedural_texture_test.cpp pov_cell_pattern_test.cpp fractal_pattern_test.cpp expression_test.cpp noise_test.cpp bump_test.cpp)
+target_sources(glint_tests PRIVATE procedural_texture_test.cpp pov_cell_pattern_test.cpp fractal_pattern_test.cpp ray_kind_test.cpp expression_test.cpp noise_test.cpp bump_test.cpp)
 add_dependencies(glint_tests texture_stripes texture_grid texture_brick texture_noise texture_fbm texture_turbulence
                  texture_marble texture_wood texture_granite texture_hexagon texture_shape_patterns)
 

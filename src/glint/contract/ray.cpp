@@ -52,6 +52,7 @@ Ray Hit::spawn(const Vec3& d) const {
   ray.origin = offset_ray_origin(p, p_error, ng, d);
   ray.direction = d;
   ray.time = time;
+  ray.kind = glm::dot(d, ng) * glm::dot(wo, ng) > 0 ? RayKind::Reflected : RayKind::Other;
   return ray;
 }
 

@@ -8,12 +8,20 @@ namespace glint {
 class Shape;
 class Material;
 
+// What sent a ray, for the shapes that hide from some rays (POV-Ray's no_image, no_reflection).
+enum class RayKind : uint8_t {
+  Camera,     // from the camera
+  Reflected,  // from a surface, back to the side the incoming ray came from
+  Other,      // refracted or transmitted, towards a light, or traced for analysis
+};
+
 struct Ray {
   Vec3 origin{0.0};
   Vec3 direction{0.0, 0.0, 1.0};  // not necessarily unit length
   double tmin = 0.0;
   double tmax = kInfinity;
   double time = 0.0;  // shutter time in [0, 1], for motion blur
+  RayKind kind = RayKind::Other;
 
   // Ray differentials (Igehy 1999) for texture filtering: the rays of the neighbouring pixels.
   bool has_differentials = false;

@@ -43,6 +43,9 @@ std::vector<ParamSpec> Shape::base_params() {
       {"material", ParamType::Material, Default::none(), "A material name from \"materials\", or a material object"},
       {"name", ParamType::String, Default::none(), "A name for messages and info"},
       {"shadows", ParamType::Bool, true, "Whether the shape blocks light (false: POV-Ray's no_shadow)"},
+      {"seen_by_camera", ParamType::Bool, true, "Whether camera rays see the shape (false: POV-Ray's no_image)"},
+      {"seen_in_reflections", ParamType::Bool, true,
+       "Whether reflected rays see the shape (false: POV-Ray's no_reflection); refracted rays always do"},
   };
 }
 
@@ -52,6 +55,8 @@ void Shape::apply_base_params(const Params& p) {
   if (p.has("material")) set_material(p.get_material("material"));
   if (p.has("name")) set_name(p.get_string("name"));
   casts_shadows_ = p.get_bool("shadows");
+  seen_by_camera_ = p.get_bool("seen_by_camera");
+  seen_in_reflections_ = p.get_bool("seen_in_reflections");
   if (p.has("transform_end")) {
     try {
       set_motion(p.get_transform("transform"), p.get_transform("transform_end"));

@@ -60,11 +60,13 @@ class Shape : public Object {
   void set_name(std::string name) { name_ = std::move(name); }
   const std::string& name() const { return name_; }
   bool casts_shadows() const { return casts_shadows_; }
+  bool seen_by_camera() const { return seen_by_camera_; }
+  bool seen_in_reflections() const { return seen_in_reflections_; }
 
  private:
   std::shared_ptr<const Material> material_;
   std::string name_;
-  bool casts_shadows_ = true;
+  bool casts_shadows_ = true, seen_by_camera_ = true, seen_in_reflections_ = true;
 };
 
 // The surface of an analytic shape at a hit, in its own frame.

@@ -55,9 +55,25 @@ struct Context {
   }
 };
 
-// Embree ray masks: every ray a camera or a surface sends sees every shape; shadow rays see the
+// Embree ray masks: a shape is seen by the kinds of ray it has a bit for; shadow rays see the
 // shapes that cast shadows.
-constexpr unsigned kSeenByRays = 1, kBlocksLight = 2;
+constexpr unsigned kSeenByCamera = 1, kBlocksLight = 2, kSeenInReflections = 4, kSeenByOtherRays = 8;
+
+unsigned geometry_mask(const Shape* owner) {
+  if (!owner) return kSeenByCamera | kBlocksLight | kSeenInReflections | kSeenByOtherRays;
+  return kSeenByOtherRays | (owner->casts_shadows() ? kBlocksLight : 0) | (owner->seen_by_camera() ? kSeenByCamera : 0) |
+         (owner->seen_in_reflections() ? kSeenInReflections : 0);
+}
+
+unsigned ray_mask(const Ray& ray, bool shadow) {
+  if (shadow) return kBlocksLight;
+  switch (ray.kind) {
+    case RayKind::Camera: return kSeenByCamera;
+    case RayKind::Reflected: return kSeenInReflections;
+    case RayKind::Other: return kSeenByOtherRays;
+  }
+  return kSeenByOtherRays;
+}
 
 RTCRay to_embree(const Ray& r, unsigned mask) {
   RTCRay e{};
@@ -142,7 +158,7 @@ void set_index_buffer(RTCGeometry geom, const std::vector<uint32_t>& indices) {
 
 // The last step of every add_*: commit, attach, and remember which shape owns the geometry.
 unsigned attach(RTCScene scene, RTCGeometry geom, std::vector<const Shape*>& owners, const Shape* owner) {
-  rtcSetGeometryMask(geom, owner && !owner->casts_shadows() ? kSeenByRays : kSeenByRays | kBlocksLight);
+  rtcSetGeometryMask(geom, geometry_mask(owner));
   rtcCommitGeometry(geom);
   const unsigned id = rtcAttachGeometry(scene, geom);
   rtcReleaseGeometry(geom);
@@ -237,7 +253,7 @@ bool traceable(const RTCRay& r) {
 bool Accel::intersect(const Ray& ray, RawHit& out, bool shadow) const {
   Context ctx(ray, impl_->transforms);
   RTCRayHit rh;
-  rh.ray = to_embree(ray, shadow ? kBlocksLight : kSeenByRays);
+  rh.ray = to_embree(ray, ray_mask(ray, shadow));
   if (!traceable(rh.ray)) return false;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;

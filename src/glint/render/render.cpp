@@ -57,8 +57,12 @@ void SamplingIntegrator::render(const Scene& scene, Film& film, const RenderOpti
             // One stratified dimension over the shutter [0, 1] (the first of a 2D pair).
             if (motion) cs.time = sampler.get_2d().x;
             AovSample aov;
-            const Color L = camera.sees(cs.film) ? li(scene, camera.generate_ray(cs), sampler, want_aovs ? &aov : nullptr)
-                                                 : Color(0.0);
+            Color L(0.0);
+            if (camera.sees(cs.film)) {
+              Ray ray = camera.generate_ray(cs);
+              ray.kind = RayKind::Camera;
+              L = li(scene, ray, sampler, want_aovs ? &aov : nullptr);
+            }
             if (s == 0) {
               pixel.has_first = true;
               pixel.depth = float(aov.depth);

@@ -544,7 +544,8 @@ void Parser::object_modifiers(Object& o) {
       if (w != "no_shadow" && w != "no_image" && w != "no_reflection" && starts_float(peek()))
         on = float_expr() != 0;
       if (w == "no_shadow") o.no_shadow = true;
-      if (w == "no_image" || w == "no_reflection") drop(w + " (glint's shapes are seen by every kind of ray)");
+      if (w == "no_image") o.no_image = true;
+      if (w == "no_reflection") o.no_reflection = true;
       if (w == "open") o.params["open"] = on;
     } else if (w == "bounded_by") {
       // Only a speed-up in POV-Ray; Embree bounds every object itself.
@@ -700,7 +701,7 @@ void Parser::apply_clipping(Object& o) {
   inner->transform = Mat4(1.0);
   inner->texture = nullptr;
   inner->interior.reset();
-  inner->inverse = inner->no_shadow = false;
+  inner->inverse = inner->no_shadow = inner->no_image = inner->no_reflection = false;
   inner->lights.clear();
   Object clip;
   clip.type = "clip";

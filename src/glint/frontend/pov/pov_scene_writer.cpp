@@ -347,10 +347,13 @@ class Writer {
     const std::optional<pov::Interior> in = o.interior ? o.interior : interior;
     for (const auto& l : o.lights) light(*l, world);
     if (o.type == "union" && !o.inverse) {
-      const bool outer = no_shadow_;
-      no_shadow_ = no_shadow_ || o.no_shadow;  // the union's no_shadow holds for its parts
+      // The union's no_shadow, no_image and no_reflection hold for its parts.
+      const bool shadow = no_shadow_, image = no_image_, reflection = no_reflection_;
+      no_shadow_ = no_shadow_ || o.no_shadow;
+      no_image_ = no_image_ || o.no_image;
+      no_reflection_ = no_reflection_ || o.no_reflection;
       for (const auto& c : o.children) top_level(*c, world, tex, tex_space, in);
-      no_shadow_ = outer;
+      no_shadow_ = shadow, no_image_ = image, no_reflection_ = reflection;
       return;
     }
     if (!o.params.size() && o.children.empty()) return;  // an empty CSG
@@ -527,6 +530,10 @@ class Writer {
     if (!steps.empty()) j["transform"] = steps;
     if (o.no_shadow && !top) throw Unsupported(o.where, "no_shadow on a part of a CSG is not supported yet");
     if (o.no_shadow || no_shadow_) j["shadows"] = false;
+    if ((o.no_image || o.no_reflection) && !top)
+      throw Unsupported(o.where, std::string(o.no_image ? "no_image" : "no_reflection") + " on a part of a CSG is not supported yet");
+    if (o.no_image || (top && no_image_)) j["seen_by_camera"] = false;
+    if (o.no_reflection || (top && no_reflection_)) j["seen_in_reflections"] = false;
     // glint's triangle meshes (mesh, bezier_patch, text) give textures the world point, not the
     // object's: their texture space is then placed in the world.
     const bool world_frame = o.type == "mesh" || o.type == "bezier_patch" || o.type == "text";
@@ -973,7 +980,9 @@ class Writer {
   Mat4 composite_to_world_{1.0};        // the outermost CSG's frame, where its operands' textures are read
   Json lights_, shapes_, materials_;
   std::map<std::string, std::string> material_names_;
-  bool no_shadow_ = false;  // inside a top-level union marked no_shadow
+  bool no_shadow_ = false;      // inside a top-level union marked no_shadow
+  bool no_image_ = false;       // ... no_image
+  bool no_reflection_ = false;  // ... no_reflection
 };
 
 PovScene finish(pov::ParsedScene parsed, const std::string& name, const fs::path& dir,
