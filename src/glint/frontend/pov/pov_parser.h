@@ -60,7 +60,7 @@ struct ParsedScene {
   Color5 background{0, 0, 0, 0, 0};
   std::optional<SourceLocation> sky_sphere;  // given
   std::vector<FogBlock> fogs;
-  std::shared_ptr<const Pigment> sky_pigment;  // a sky_sphere's patterned pigment, or null
+  std::vector<std::shared_ptr<const Pigment>> sky_pigments;  // a sky_sphere's pigments, bottom up, unless plain
   Mat4 sky_transform{1.0};                     // the sky_sphere's own transforms
   std::optional<double> assumed_gamma;
   double version = 3.7;

@@ -342,13 +342,13 @@ void Parser::background() {
 // direction (POV-Ray's sky sphere is centred on the camera, radius 1), its transforms kept.
 void Parser::sky_sphere() {
   const SkySphere sky = sky_sphere_block();
-  if (!sky.pigment) return;
-  if (sky.pigment->pattern.empty()) {
-    scene_.background = sky.pigment->color;
-    scene_.sky_pigment = nullptr;
+  if (sky.pigments.empty()) return;
+  if (sky.pigments.size() == 1 && sky.pigments[0]->pattern.empty()) {
+    scene_.background = sky.pigments[0]->color;
+    scene_.sky_pigments.clear();
     return;
   }
-  scene_.sky_pigment = sky.pigment;
+  scene_.sky_pigments = sky.pigments;
   scene_.sky_transform = sky.transform;
 }
 
@@ -367,12 +367,11 @@ SkySphere Parser::sky_sphere_block() {
     const Token k = next();
     if (k.is("}")) break;
     if (k.is_word("pigment")) {
-      if (sky.pigment) unsupported("a sky_sphere of several pigments");
       auto pigment = std::make_shared<Pigment>(*pigment_block());
       if (pigment->where.file.empty()) pigment->where = where;
       // Transforms given before the pigment turn it too: it is placed in the sky's frame.
       pigment->transform = glm::inverse(sky.transform) * pigment->transform;
-      sky.pigment = pigment;
+      sky.pigments.push_back(pigment);  // each over the ones before
     } else if (k.is_word("emission")) {
       color_expr();
     } else {

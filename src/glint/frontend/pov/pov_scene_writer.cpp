@@ -110,8 +110,7 @@ class Writer {
                           {"max_depth", std::clamp(scene_.max_trace_level, 1, 256)},
                           {"cutoff", std::max(0.0, scene_.adc_bailout)}};
     root["background"] = rgb(scene_.background);
-    if (scene_.sky_pigment)
-      or_drop([&] { root["background"] = pigment(scene_.sky_pigment.get(), scene_.sky_transform, scene_.sky_pigment->where); });
+    if (!scene_.sky_pigments.empty()) or_drop([&] { root["background"] = sky(); });
     root["ambient_light"] = rgb(scene_.ambient_light);
     if (!scene_.fogs.empty()) {
       root["fog"] = Json::array();
@@ -142,6 +141,25 @@ class Writer {
                          " without assumed_gamma: POV-Ray writes its colours without gamma handling; glint reads "
                          "them as linear light");
     return root;
+  }
+
+  // The sky_sphere's pigments, each over the ones below it and the lowest over the background,
+  // through their filter and transmit.
+  Json sky() {
+    Json result = rgb(scene_.background);
+    for (const auto& p : scene_.sky_pigments) {
+      const Json color = pigment(p.get(), scene_.sky_transform, p->where);
+      if (!is_clear(p.get())) {
+        result = color;
+        continue;
+      }
+      result = {{"type", "layer"},
+                {"color", color},
+                {"opacity", pigment(p.get(), scene_.sky_transform, p->where, Channel::Opacity)},
+                {"transmit", pigment(p.get(), scene_.sky_transform, p->where, Channel::Transmit)},
+                {"under", result}};
+    }
+    return result;
   }
 
   std::vector<std::pair<std::string, SourceLocation>> locations;  // JSON pointer, outermost first

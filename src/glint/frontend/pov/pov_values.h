@@ -102,9 +102,10 @@ struct Pigment {
   SourceLocation where;
 };
 
-// A sky_sphere: its pigment (evaluated at the unit direction) and its own transforms.
+// A sky_sphere: its pigments from the bottom up (evaluated at the unit direction) and its own
+// transforms.
 struct SkySphere {
-  std::shared_ptr<const Pigment> pigment;
+  std::vector<std::shared_ptr<const Pigment>> pigments;
   Mat4 transform{1.0};
 };
 
