@@ -120,5 +120,34 @@ TEST(PovCellPattern, AverageIsTheWeightedMean) {
   EXPECT_THROW(make_texture(R"({"type": "average", "textures": [-1]})"), SceneError);
 }
 
+// ripples reads its frequency and phase inside the sine too, so these evaluate it at frequency 1
+// (where POV-Ray's wrap leaves a value below 1 as it is) rather than through pattern().
+double ripples_at(const Vec3& q, const std::string& more) {
+  const auto t = make_texture(R"({"type": "ripples", "wave": "ramp", "color_map": [[0, 0], [1, 1]])" + more + "}");
+  Hit hit;
+  hit.p_object = q;
+  return t->evaluate(hit).x;
+}
+
+TEST(PovRipples, RingsAboutTheMeasuredSourcesWithFrequencyInside) {
+  // One source, at (-0.60438, 0.49204, -0.62660): a point 1.3 from it reads 1/2 + 1/2 sin(2.6 pi).
+  const Vec3 source(-0.60438, 0.49204, -0.62660);
+  const Vec3 at = source + 1.3 * glm::normalize(Vec3(1, 2, 2));
+  EXPECT_NEAR(ripples_at(at, R"(, "waves": 1)"), 0.5 + 0.5 * std::sin(2.6 * kPi), 1e-9);
+  // Frequency and phase act inside the sine, then wrap the value as for every pattern.
+  const double inside = 0.5 + 0.5 * std::sin(2 * kPi * (2 * 1.3 + 0.1));
+  EXPECT_NEAR(ripples_at(at, R"(, "waves": 1, "frequency": 2, "phase": 0.1)"), std::fmod(inside * 2 + 0.1, 1.00001),
+              1e-9);
+  // Ten sources average: the value stays within [0, 1] and varies over space.
+  double lo = 1, hi = 0;
+  for (int i = 0; i < 200; ++i) {
+    const double v = ripples_at(Vec3(0.013 * i, 0.5, -0.2), "");
+    lo = std::min(lo, v), hi = std::max(hi, v);
+  }
+  EXPECT_GE(lo, 0.0);
+  EXPECT_LE(hi, 1.0);
+  EXPECT_GT(hi - lo, 0.3);
+}
+
 }  // namespace
 }  // namespace glint::test

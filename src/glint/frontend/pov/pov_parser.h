@@ -64,6 +64,7 @@ struct ParsedScene {
   Mat4 sky_transform{1.0};                     // the sky_sphere's own transforms
   std::optional<double> assumed_gamma;
   double version = 3.7;
+  int number_of_waves = 10;  // ripples' wave sources
   bool version_given = false;
   int max_trace_level = 5;
   double adc_bailout = 1.0 / 255;

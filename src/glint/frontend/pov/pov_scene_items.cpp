@@ -269,8 +269,13 @@ void Parser::global_settings() {
     } else if (w == "ambient_light") {
       const Color5 c = color_expr();
       scene_.ambient_light = Vec3(c[0], c[1], c[2]);
-    } else if (w == "max_intersections" || w == "number_of_waves" || w == "noise_generator" || w == "hf_gray_16" ||
-               w == "mm_per_unit") {
+    } else if (w == "number_of_waves") {
+      const Token at = peek();
+      const double n = float_expr();
+      if (!(n >= 1)) fail_at(at, "number_of_waves must be at least 1");
+      if (n > 10) unsupported("number_of_waves above 10 (glint has measured POV-Ray's first ten wave sources)");
+      scene_.number_of_waves = int(n);
+    } else if (w == "max_intersections" || w == "noise_generator" || w == "hf_gray_16" || w == "mm_per_unit") {
       if (peek().kind == TokenKind::Number || peek().is("(") || peek().kind == TokenKind::Identifier) float_expr();
     } else if (w == "charset") {
       next();

@@ -784,6 +784,7 @@ class Writer {
     }
     if (p.pattern == "agate") t["agate_turb"] = p.agate_turb;
     if (p.pattern == "spiral1") t["arms"] = p.arms;
+    if (p.pattern == "ripples") t["waves"] = scene_.number_of_waves;
     if (p.pattern == "mandel" || p.pattern == "julia" || p.pattern == "magnet") fractal(p.fractal, t);
     if (p.pattern == "function") function_expression(*p.function, {"x", "y", "z"}, p.where, t);
     if (turbulent) {
