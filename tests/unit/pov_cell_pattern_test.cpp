@@ -120,7 +120,7 @@ TEST(PovCellPattern, AverageIsTheWeightedMean) {
   EXPECT_THROW(make_texture(R"({"type": "average", "textures": [-1]})"), SceneError);
 }
 
-// ripples reads its frequency and phase inside the sine too, so these evaluate it at frequency 1
+// ripples reads its ring frequency inside the sine, so these evaluate it at frequency 1
 // (where POV-Ray's wrap leaves a value below 1 as it is) rather than through pattern().
 double ripples_at(const Vec3& q, const std::string& more) {
   const auto t = make_texture(R"({"type": "ripples", "wave": "ramp", "color_map": [[0, 0], [1, 1]])" + more + "}");
@@ -134,10 +134,17 @@ TEST(PovRipples, RingsAboutTheMeasuredSourcesWithFrequencyInside) {
   const Vec3 source(-0.60438, 0.49204, -0.62660);
   const Vec3 at = source + 1.3 * glm::normalize(Vec3(1, 2, 2));
   EXPECT_NEAR(ripples_at(at, R"(, "waves": 1)"), 0.5 + 0.5 * std::sin(2.6 * kPi), 1e-9);
-  // Frequency and phase act inside the sine, then wrap the value as for every pattern.
+  // ring_frequency and ring_phase act inside the sine; frequency and phase then wrap the value as
+  // for every pattern (a POV-Ray pigment sets both pairs alike).
   const double inside = 0.5 + 0.5 * std::sin(2 * kPi * (2 * 1.3 + 0.1));
-  EXPECT_NEAR(ripples_at(at, R"(, "waves": 1, "frequency": 2, "phase": 0.1)"), std::fmod(inside * 2 + 0.1, 1.00001),
+  EXPECT_NEAR(ripples_at(at, R"(, "waves": 1, "ring_frequency": 2, "ring_phase": 0.1, "frequency": 2, "phase": 0.1)"),
+              std::fmod(inside * 2 + 0.1, 1.00001),
               1e-9);
+  // waves: the same source with its own frequency 0.91912 and amplitude 0.2 / 0.91912.
+  const auto w = make_texture(R"({"type": "waves", "waves": 1, "wave": "ramp", "color_map": [[0, 0], [1, 1]]})");
+  Hit hit;
+  hit.p_object = at;
+  EXPECT_NEAR(w->evaluate(hit).x, 0.5 + 0.2 / 0.91912 * std::sin(2 * kPi * 0.91912 * 1.3), 1e-9);
   // Ten sources average: the value stays within [0, 1] and varies over space.
   double lo = 1, hi = 0;
   for (int i = 0; i < 200; ++i) {

@@ -168,7 +168,7 @@ TEST(PovScene, NormalPatternsBecomeBumps) {
   EXPECT_EQ(hexagon["bump"]["color2"], 0.5);
   EXPECT_EQ(hexagon["bump"]["color3"], 1.0);
   EXPECT_TRUE(hexagon.contains("bump_frame"));
-  EXPECT_NE(refusal("sphere { 0, 1 normal { waves 0.5 } }").find("the normal pattern waves is not supported yet"),
+  EXPECT_NE(refusal("sphere { 0, 1 normal { dents 0.5 } }").find("the normal pattern dents is not supported yet"),
             std::string::npos);
   EXPECT_NE(refusal("sphere { 0, 1 normal { bozo 0.5 slope_map { [0 <0, 1>] [1 <1, 0>] } } }")
                 .find("slope_map in a normal bozo is not supported yet"),

@@ -784,7 +784,12 @@ class Writer {
     }
     if (p.pattern == "agate") t["agate_turb"] = p.agate_turb;
     if (p.pattern == "spiral1") t["arms"] = p.arms;
-    if (p.pattern == "ripples") t["waves"] = scene_.number_of_waves;
+    if (p.pattern == "ripples" || p.pattern == "waves") {
+      // POV-Ray applies frequency and phase inside the pattern, and to a pigment's value again.
+      t["waves"] = scene_.number_of_waves;
+      t["ring_frequency"] = p.wave.frequency;
+      t["ring_phase"] = p.wave.phase;
+    }
     if (p.pattern == "mandel" || p.pattern == "julia" || p.pattern == "magnet") fractal(p.fractal, t);
     if (p.pattern == "function") function_expression(*p.function, {"x", "y", "z"}, p.where, t);
     if (turbulent) {
@@ -843,7 +848,12 @@ class Writer {
       values.color_map = std::make_shared<pov::ColorMap>(
           pov::ColorMap{{0.0, pov::Color5{0, 0, 0, 0, 0}}, {1.0, pov::Color5{1, 1, 1, 0, 0}}});
     }
-    const Json height = pigment(&values, space, n.where);
+    Json height = pigment(&values, space, n.where);
+    if (values.pattern == "ripples" || values.pattern == "waves") {
+      // Their normals take frequency and phase inside the pattern only (POV-Ray allows them no wave).
+      height["frequency"] = 0.0;
+      height["phase"] = 0.0;
+    }
     if (n.pattern.pattern == "bumps")  // POV-Ray's four samples lie accuracy away, accuracy/sqrt(3) along an axis
       return Bump{height, kBumpsSlope * n.amount * scale, n.accuracy / std::sqrt(3.0) * scale, Json()};
     return Bump{height, 2.0 / 15.0 * n.amount, n.accuracy,

@@ -23,12 +23,12 @@ bool is_mapped_pattern(const std::string& w) {
   static const std::set<std::string> s = {"gradient", "wood",   "marble", "granite", "bozo",      "spotted",
                                           "onion",    "planar", "boxed",  "radial",  "spherical", "cylindrical",
                                           "wrinkles", "agate",  "cells",  "crackle", "leopard", "spiral1", "function",
-                                          "mandel",   "julia",  "magnet", "ripples"};
+                                          "mandel",   "julia",  "magnet", "ripples", "waves"};
   return s.count(w) > 0;
 }
 const char* const kMappedPatterns = "gradient, wood, marble, granite, bozo, onion, spherical, cylindrical, planar, "
                                     "boxed, radial, wrinkles, agate, cells, crackle, leopard, spiral1, function, "
-                                    "mandel, julia, magnet, ripples";
+                                    "mandel, julia, magnet, ripples, waves";
 
 // Patterns POV-Ray has and glint does not translate yet.
 const std::set<std::string>& later_patterns() {
@@ -36,7 +36,7 @@ const std::set<std::string>& later_patterns() {
       "aoi", "bozo", "bumps", "density_file",
       "dents", "facets", "granite", "image_pattern",
       "marble", "object", "pavement", "quilted",
-      "spiral2", "spotted", "square", "tiling", "triangular", "waves", "wood",
+      "spiral2", "spotted", "square", "tiling", "triangular", "wood",
       "cubic", "slope", "pigment_pattern", "color_map", "colour_map", "pigment_map", "brick"};
   return s;
 }
@@ -593,8 +593,7 @@ std::shared_ptr<const Normal> Parser::normal_block() {
       unsupported("a " + w + " of normals (normal { " + w + " normal {...} })");
     n->amount = starts_float(peek()) ? float_expr() : 0.5;
     given = true;
-  } else if (first.kind == TokenKind::Identifier && (later_patterns().count(w) || w == "bump_map" ||
-                                                     w == "waves" || w == "dents" || w == "wrinkles" || w == "facets" ||
+  } else if (first.kind == TokenKind::Identifier && (later_patterns().count(w) || w == "bump_map" || w == "dents" || w == "wrinkles" || w == "facets" ||
                                                      w == "average")) {
     unsupported("the normal pattern " + w);
   }

@@ -1,7 +1,11 @@
-// POV-Ray's ripples in object space: rings about up to ten wave sources,
-// v = 1/2 + 1/2 mean_i sin(2 pi (f |q - c_i| + phase)), then POV-Ray's usual frequency and phase
-// on top (it applies them twice). The sources are the points POV-Ray's renders place them at, all
-// at distance 1 from the origin (docs/povray_model.md section 5, "ripples").
+// POV-Ray's ripples and waves in object space: rings about up to ten wave sources c_i, each of
+// waves with a frequency k_i of its own,
+//   ripples: v = 1/2 + mean_i 1/2 sin(2 pi (f |q - c_i| + phase)),
+//   waves:   v = 1/2 + mean_i (0.2 / k_i) sin(2 pi (f k_i |q - c_i| + phase)),
+// f and phase are ring_frequency and ring_phase; a POV-Ray pigment sets frequency and phase to the
+// same values, since POV-Ray applies them twice, and a POV-Ray normal only these. The sources and
+// frequencies are the values POV-Ray's renders give, the points all at distance 1 from the origin
+// (docs/povray_model.md section 5, "ripples and waves").
 #include "glint/contract/plugin.h"
 #include "glint/kits/texturing/solid_pattern.h"
 
@@ -22,14 +26,19 @@ constexpr std::array<std::array<double, 3>, 10> kSources = {{{-0.60438, 0.49204,
                                                              {-0.52050, -0.38605, -0.76166},
                                                              {0.13796, -0.70464, -0.69601},
                                                              {0.56489, 0.72204, -0.39941}}};
+// waves' frequency for each source, fitted with its source.
+constexpr std::array<double, 10> kWaveFrequencies = {0.91912, 0.96004, 0.43317, 0.70931, 0.68918, 0.99145, 0.78297, 0.40066, 0.22967, 0.16852};
 
-class Ripples final : public SolidPattern {
+enum class Kind { Ripples, Waves };
+
+class WaveSources final : public SolidPattern {
  public:
-  explicit Ripples(const Params& p)
+  WaveSources(const Params& p, Kind kind)
       : SolidPattern(p),
+        kind_(kind),
         sources_(p.get_int("waves")),
-        frequency_(p.get_float("frequency")),
-        phase_(p.get_float("phase")),
+        frequency_(p.get_float("ring_frequency")),
+        phase_(p.get_float("ring_phase")),
         warp_(get_turbulence_warp(p)) {}
 
  private:
@@ -39,11 +48,17 @@ class Ripples final : public SolidPattern {
     for (int i = 0; i < sources_; ++i) {
       const auto& c = kSources[size_t(i)];
       const double d = glm::length(q - Vec3(c[0], c[1], c[2]));
-      sum += std::sin(2 * kPi * (frequency_ * d + phase_));
+      if (kind_ == Kind::Ripples) {
+        sum += 0.5 * std::sin(2 * kPi * (frequency_ * d + phase_));
+      } else {
+        const double k = kWaveFrequencies[size_t(i)];
+        sum += 0.2 / k * std::sin(2 * kPi * (frequency_ * k * d + phase_));
+      }
     }
-    return 0.5 + 0.5 * sum / sources_;
+    return 0.5 + sum / sources_;
   }
 
+  Kind kind_;
   int sources_;
   double frequency_, phase_;
   TurbulenceWarp warp_;
@@ -56,10 +71,16 @@ GLINT_PLUGIN(registry) {
   using namespace glint;
   std::vector<ParamSpec> own = {{"waves", ParamType::Int, 10,
                                  "How many wave sources (POV-Ray's number_of_waves, which stops at its ten)",
-                                 Range::closed(1, 10)}};
+                                 Range::closed(1, 10)},
+                                {"ring_frequency", ParamType::Float, 1.0, "Rings per unit (waves: times each source's own)"},
+                                {"ring_phase", ParamType::Float, 0.0, "Moves the rings outwards, in cycles"}};
   for (const ParamSpec& s : turbulence_warp_params("How far turbulence moves the point first (POV-Ray's turbulence)"))
     own.push_back(s);
   registry.add<Texture>(Schema{"texture", "ripples", "POV-Ray's ripples: rings about ten wave sources.",
                                solid_pattern_params(own, "ramp", 1.0, true)},
-                        [](const Params& p) { return std::make_unique<Ripples>(p); });
+                        [](const Params& p) { return std::make_unique<WaveSources>(p, Kind::Ripples); });
+  registry.add<Texture>(Schema{"texture", "waves",
+                               "POV-Ray's waves: broader rings about the same sources, each of its own frequency.",
+                               solid_pattern_params(own, "ramp", 1.0, true)},
+                        [](const Params& p) { return std::make_unique<WaveSources>(p, Kind::Waves); });
 }
