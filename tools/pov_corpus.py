@@ -178,10 +178,15 @@ def run_glint(args, scene, rel):
     if out.returncode == 2 and refusal:
         feature, where = refusal
         return dict(row, status="refused", feature=feature, where=short_path(where, args.scenes)), None, None
-    if out.returncode != 0 or "NaN/Inf" in out.stderr:
+    exr = out_dir / f"{scene.stem}.exr"
+    if out.returncode != 0 and "LeakSanitizer has encountered a fatal error" in out.stderr and exr.exists():
+        # The sanitizer build's leak checker can crash at exit after the image is written (its
+        # tracer on a bogus dynamic-TLS entry, tools/test.sh says more): the image stands.
+        row["notes"].append("LeakSanitizer's own crash at exit")
+    elif out.returncode != 0 or "NaN/Inf" in out.stderr:
         row["notes"].append(short_path(glint_failure(out), args.scenes))
         return dict(row, status="failed"), None, None
-    return dict(row, status="imported"), out_dir / f"{scene.stem}.exr", scene_gamma(out.stderr)
+    return dict(row, status="imported"), exr, scene_gamma(out.stderr)
 
 
 class PovFailed(Exception):

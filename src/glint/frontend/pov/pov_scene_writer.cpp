@@ -944,7 +944,7 @@ class Writer {
         throw Unsupported(f.where, "fresnel reflection on a surface that is not a pure mirror is not supported yet");
       m = {{"type", "mirror"}, {"tint", rgb(f.reflection_max)}, {"fresnel", true},
            {"ior", interior ? interior->ior : 1.0}};
-    } else if (bends && pg->pattern.empty() && std::abs(1 - c[3] - c[4]) <= 1e-9 && f.phong == 0 &&
+    } else if (bends && pg && pg->pattern.empty() && std::abs(1 - c[3] - c[4]) <= 1e-9 && f.phong == 0 &&
                f.specular == 0 && f.fresnel && f.reflection_min == Vec3(0) && f.reflection_max == Vec3(1) &&
                f.conserve_energy) {
       // POV-Ray's glass: all clear, Fresnel reflection, energy conserved.
